@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.16)
+project(tillage_sim CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(TILLAGE_WARNINGS -Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs diagnostic_msgs tf2 tf2_ros tf2_eigen)
+find_package(Eigen3 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
+catkin_package(
+  INCLUDE_DIRS src
+  LIBRARIES tillage_dem tillage_scene
+  CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs diagnostic_msgs tf2 tf2_ros tf2_eigen
+  DEPENDS EIGEN3
+)
+
+# ---------------------------------------------------------------- ROS-free core libraries
+# The core knows nothing of roscpp: it links Eigen, Bullet, urdfdom, yaml-cpp and OpenMP only.
+add_library(tillage_dem
+  src/dem/types.cpp
+  src/dem/material.cpp
+  src/dem/particles.cpp
+  src/dem/clumps.cpp
+  src/dem/neighbor_list.cpp
+  src/dem/force_buffers.cpp
+  src/dem/pair_force.cpp
+  src/dem/walls.cpp
+  src/dem/bonds.cpp
+  src/dem/time_step.cpp
+  src/dem/stability_guard.cpp
+  src/dem/simulation.cpp
+)
+target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX)
+target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
+
+add_library(tillage_scene
+  src/scene/yaml_reader.cpp
+  src/scene/scenario.cpp
+  src/scene/scene_builder.cpp
+  src/scene/runner.cpp
+  src/metrics/bed_metrics.cpp
+)
+target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tillage_scene PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json
+  PkgConfig::BULLET PkgConfig::URDFDOM)
+target_compile_options(tillage_scene PRIVATE ${TILLAGE_WARNINGS})
+
+# ---------------------------------------------------------------- command-line tools (ROS-free)
+add_executable(tillage_run src/tools/tillage_run.cpp)
+target_link_libraries(tillage_run tillage_scene)
+target_compile_options(tillage_run PRIVATE ${TILLAGE_WARNINGS})
+
+add_executable(tillage_bench src/tools/tillage_bench.cpp)
+target_link_libraries(tillage_bench tillage_scene)
+target_compile_options(tillage_bench PRIVATE ${TILLAGE_WARNINGS})
+
+# ---------------------------------------------------------------- ROS nodes (only these link roscpp)
+add_executable(soil_dem_node src/nodes/soil_dem_node.cpp src/nodes/ros_conversions.cpp)
+target_include_directories(soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(soil_dem_node tillage_scene ${catkin_LIBRARIES})
+target_compile_options(soil_dem_node PRIVATE ${TILLAGE_WARNINGS})
+
+# ---------------------------------------------------------------- install
+install(TARGETS tillage_dem tillage_scene
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS tillage_run tillage_bench soil_dem_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY src/dem src/scene DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+  FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------- tests
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(UNIT_TESTS
+    test_contact_normal
+    test_scenario
+  )
+  foreach(t ${UNIT_TESTS})
+    catkin_add_gtest(${t} tests/unit/${t}.cpp)
+    target_link_libraries(${t} tillage_scene ${GTEST_MAIN_LIBRARIES})
+    target_compile_options(${t} PRIVATE ${TILLAGE_WARNINGS})
+    target_compile_definitions(${t} PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+
+  add_rostest_gtest(test_soil_dem_node tests/ros/soil_dem_node.test tests/ros/test_soil_dem_node.cpp)
+  target_include_directories(test_soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_soil_dem_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(test_soil_dem_node soil_dem_node)
+endif()

@@ -1,0 +1,49 @@
+# Single entry point. Every target installs what it needs first (make deps), so a fresh Debian 12
+# machine goes from clone to running demo with `make demo` and to a tested build with `make test`.
+SHELL := /bin/bash
+.SHELLFLAGS := -o pipefail -c
+WS := catkin_ws
+DEVEL := $(WS)/devel/lib/tillage_sim
+# Debian's catkin needs the system python (a pyenv shim earlier on PATH lacks catkin_pkg).
+ROSPATH := env PATH=/usr/bin:$$PATH
+CATKIN := $(ROSPATH) catkin_make -C $(WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+JOBS ?= 2
+OUT ?= results
+
+.PHONY: deps build demo test bench clean help
+
+help:
+	@echo "make demo    - install deps, build, run the default scenario headless, print its metrics"
+	@echo "make test    - install deps, build, run all gtest + rostest tests and catkin_lint"
+	@echo "make bench   - throughput benchmarks (DEM core vs LIGGGHTS)"
+
+deps:
+	@bash tools/install_deps.sh
+
+build: deps
+	@mkdir -p $(WS)
+	@$(CATKIN) -j$(JOBS) 2>&1 | tee $(WS)/build.log | grep -E "error|warning|Built target|\[ *[0-9]+%\] Linking" || true
+	@test -x $(DEVEL)/tillage_run || { echo "build: FAILED (see $(WS)/build.log)"; exit 1; }
+	@if grep -E "^$(CURDIR)/(src|tests)/.*warning:" $(WS)/build.log; then echo "build: warnings in our code"; exit 1; fi
+	@echo "build: OK ($(DEVEL))"
+
+demo: build
+	@rm -rf $(OUT)/demo
+	@$(DEVEL)/tillage_run config/scenarios/settled_bed.yaml --profile quick --out $(OUT)/demo
+	@echo "demo: the default scenario is the settled-bed pour (quick profile) until the in-situ plough pass lands"
+	@echo "demo: outputs in $(CURDIR)/$(OUT)/demo (metrics.json, timeseries.csv)"
+
+test: build
+	@rm -rf $(WS)/build/test_results
+	@$(CATKIN) -j$(JOBS) tests 2>&1 | tee $(WS)/build-tests.log | grep -E "error|warning:" || true
+	@if grep -E "^$(CURDIR)/(src|tests)/.*warning:" $(WS)/build-tests.log; then echo "test: warnings in our code"; exit 1; fi
+	@$(CATKIN) -j1 run_tests > $(WS)/run_tests.log 2>&1 || true
+	@grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|FAILURE|rostest" $(WS)/run_tests.log | grep -v "RUN" | tail -n 60 || true
+	@bash tools/run_catkin_lint.sh $(WS)/build/test_results/tillage_sim/catkin_lint.xml || true
+	@$(ROSPATH) python3 tools/test_summary.py $(WS)/build/test_results
+
+bench: build
+	@bash bench/run_bench.sh
+
+clean:
+	rm -rf $(WS)/build $(WS)/devel $(WS)/src/CMakeLists.txt $(OUT)

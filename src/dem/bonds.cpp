@@ -1,0 +1,135 @@
+#include "dem/bonds.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/neighbor_list.h"
+
+namespace tillage::dem {
+
+void BondParameters::validate() const {
+  require_range("bonds.normal_stiffness", normal_stiffness, 0.0, 1e16);
+  require_range("bonds.shear_stiffness", shear_stiffness, 0.0, 1e16);
+  require_range("bonds.critical_normal_stress", critical_normal_stress, 0.0, 1e12);
+  require_range("bonds.critical_shear_stress", critical_shear_stress, 0.0, 1e12);
+  require_range("bonds.disc_radius", disc_radius, 0.0, 1.0);
+  require_range("bonds.formation_ratio", formation_ratio, 0.5, 3.0);
+}
+
+BondEngine::BondEngine(BondParameters params) : params_(params) { params_.validate(); }
+
+size_t BondEngine::form(const Particles& p) {
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  // A neighbour list with a skin covering the formation gap finds all candidate pairs.
+  const double gap = std::max(1e-12, (params_.formation_ratio - 1.0) * 2.0 * r_max);
+  NeighborList list(gap + 1e-9, 0);
+  list.build(p, nullptr);
+  size_t made = 0;
+  for (uint32_t i = 0; i < list.size(); ++i) {
+    for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      const uint32_t j = list.neighbors()[k];
+      const double lim = params_.formation_ratio * (p.radius[i] + p.radius[j]);
+      if ((p.x[j] - p.x[i]).squaredNorm() >= lim * lim) continue;
+      Bond b;
+      b.i = i;
+      b.j = j;
+      b.disc_radius = params_.disc_radius > 0.0 ? params_.disc_radius : std::min(p.radius[i], p.radius[j]);
+      bonds_.push_back(b);
+      ++made;
+    }
+  }
+  formed_ += made;
+  return made;
+}
+
+void BondEngine::compute(StepContext& ctx) {
+  Particles& p = ctx.particles;
+  const double dt = ctx.dt;
+  const long nb = static_cast<long>(bonds_.size());
+  std::vector<uint8_t> broken(bonds_.size(), 0);
+#pragma omp parallel
+  {
+    const int t = omp_thread_id();
+    Vec3* F = ctx.buffers.force(t);
+    Vec3* T = ctx.buffers.torque(t);
+#pragma omp for schedule(static)
+    for (long bi = 0; bi < nb; ++bi) {
+      Bond& b = bonds_[bi];
+      const Vec3 d = p.x[b.j] - p.x[b.i];
+      const double dist = d.norm();
+      const Vec3 n = d / dist;
+      const double li = p.radius[b.i], lj = p.radius[b.j];
+      const Vec3 v_rel = p.v[b.i] - p.v[b.j] + (li * p.omega[b.i] + lj * p.omega[b.j]).cross(n);
+      const Vec3 w_rel = p.omega[b.i] - p.omega[b.j];
+      const double vn = v_rel.dot(n);
+      const Vec3 vt = v_rel - vn * n;
+      const double wn = w_rel.dot(n);
+      const Vec3 wt = w_rel - wn * n;
+      const double rb = b.disc_radius;
+      const double area = kPi * rb * rb;
+      const double inertia = 0.25 * kPi * rb * rb * rb * rb;
+      const double polar = 2.0 * inertia;
+      // Carry the tangential vectors into the current tangent plane (rigid rotation).
+      auto rotate = [&](Vec3& a) {
+        const double len = a.norm();
+        a -= a.dot(n) * n;
+        const double l2 = a.norm();
+        if (l2 > 0.0) a *= len / l2;
+      };
+      rotate(b.shear_force);
+      rotate(b.bend_moment);
+      b.normal_force += params_.normal_stiffness * area * vn * dt;
+      b.shear_force -= params_.shear_stiffness * area * vt * dt;
+      b.twist_moment -= params_.shear_stiffness * polar * wn * dt;
+      b.bend_moment -= params_.normal_stiffness * inertia * wt * dt;
+      const double sigma = -b.normal_force / area + b.bend_moment.norm() * rb / inertia;
+      const double tau = b.shear_force.norm() / area + std::fabs(b.twist_moment) * rb / polar;
+      if (sigma > params_.critical_normal_stress) {
+        broken[bi] = 1;
+        continue;
+      }
+      if (tau > params_.critical_shear_stress) {
+        broken[bi] = 2;
+        continue;
+      }
+      const Vec3 f = -b.normal_force * n + b.shear_force;
+      const Vec3 nxf = n.cross(b.shear_force);
+      const Vec3 m = b.twist_moment * n + b.bend_moment;
+      F[b.i] += f;
+      F[b.j] -= f;
+      T[b.i] += li * nxf + m;
+      T[b.j] += lj * nxf - m;
+    }
+  }
+  // Remove broken bonds in bond order so the record is deterministic.
+  size_t keep = 0;
+  for (size_t bi = 0; bi < bonds_.size(); ++bi) {
+    if (broken[bi]) {
+      const Bond& b = bonds_[bi];
+      breaks_.push_back({p.id[b.i], p.id[b.j], ctx.time, broken[bi] == 1 ? BreakCause::tension : BreakCause::shear,
+                         0.5 * (p.x[b.i] + p.x[b.j])});
+    } else {
+      bonds_[keep++] = bonds_[bi];
+    }
+  }
+  bonds_.resize(keep);
+}
+
+void BondEngine::on_permute(const std::vector<uint32_t>&, const std::vector<uint32_t>& new_of_old) {
+  for (Bond& b : bonds_) {
+    b.i = new_of_old[b.i];
+    b.j = new_of_old[b.j];
+  }
+}
+
+size_t BondEngine::bytes() const { return bonds_.capacity() * sizeof(Bond) + breaks_.capacity() * sizeof(BondBreak); }
+
+double BondEngine::max_stiffness(const Particles&) const {
+  double k = 0.0;
+  for (const Bond& b : bonds_)
+    k = std::max(k, std::max(params_.normal_stiffness, params_.shear_stiffness) * kPi * b.disc_radius * b.disc_radius);
+  return k;
+}
+
+}  // namespace tillage::dem

@@ -1,0 +1,68 @@
+// EDEM-style bonding (a Potyondy-Cundall parallel bond): a cylinder of radius R_b between two
+// particle centres carrying normal and shear force and twisting and bending moment, each built up
+// incrementally from the relative motion with stiffness per unit area. A bond breaks, for good,
+// when the tensile stress -Fn/A + |Mt| R_b / I exceeds the critical normal stress or the shear
+// stress |Ft|/A + |Mn| R_b / J exceeds the critical shear stress.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/engine.h"
+
+namespace tillage::dem {
+
+struct BondParameters {
+  double normal_stiffness = 4000.0;      // per unit area, N/m3
+  double shear_stiffness = 5500.0;       // per unit area, N/m3
+  double critical_normal_stress = 4000;  // Pa
+  double critical_shear_stress = 9000;   // Pa
+  double disc_radius = 0.0;              // m; 0: the smaller of the two particle radii
+  double formation_ratio = 1.0;          // bond pairs with centre distance < ratio * (ri + rj)
+  void validate() const;
+};
+
+enum class BreakCause : uint8_t { tension, shear };
+
+struct BondBreak {
+  uint32_t id_i, id_j;  // stable particle ids
+  double time;
+  BreakCause cause;
+  Vec3 position;        // midpoint at breakage
+};
+
+struct Bond {
+  uint32_t i, j;
+  double disc_radius;
+  double normal_force = 0.0;          // > 0 compression (force on i is -normal_force n)
+  Vec3 shear_force = Vec3::Zero();    // on i
+  double twist_moment = 0.0;          // on i, along n
+  Vec3 bend_moment = Vec3::Zero();    // on i
+};
+
+class BondEngine final : public ForceEngine {
+ public:
+  explicit BondEngine(BondParameters params);
+  std::string name() const override { return "bonds"; }
+  // Bonds every pair of particles closer than formation_ratio (ri + rj); returns bonds made.
+  // Pairs inside one clump are skipped (already rigid).
+  size_t form(const Particles& p);
+  void compute(StepContext& ctx) override;
+  void on_permute(const std::vector<uint32_t>& order, const std::vector<uint32_t>& new_of_old) override;
+  size_t bytes() const override;
+
+  const std::vector<Bond>& bonds() const { return bonds_; }
+  const std::vector<BondBreak>& breaks() const { return breaks_; }
+  size_t formed() const { return formed_; }
+  const BondParameters& parameters() const { return params_; }
+  double max_stiffness(const Particles& p) const;  // largest kn A over bonds, N/m (time-step check)
+
+ private:
+  BondParameters params_;
+  std::vector<Bond> bonds_;
+  std::vector<BondBreak> breaks_;
+  size_t formed_ = 0;
+};
+
+}  // namespace tillage::dem

@@ -1,0 +1,34 @@
+// The explicit structs that contact sub-models exchange. Every contact (particle pair, particle-wall,
+// particle-triangle) is first reduced to a ContactGeometry; the sub-models then fill a ContactResult
+// in a fixed order: normal -> cohesion -> damping -> tangential -> rolling.
+#pragma once
+
+#include "dem/types.h"
+
+namespace tillage::dem {
+
+struct ContactGeometry {
+  Vec3 n;             // unit normal pointing from body i towards body j
+  double overlap;     // > 0 when touching; < 0 is a gap (only seen by cohesive models)
+  double r_eff;       // R* = ri rj / (ri + rj); ri for a wall
+  double m_eff;       // m* = mi mj / (mi + mj); mi for a wall
+  double lever_i;     // distance from centre of i to the contact point
+  double lever_j;     // same for j (0 for a wall)
+  double radius_i;    // rolling lever arms (EDEM uses the particle radii)
+  double radius_j;
+  Vec3 v_rel;         // velocity of i relative to j at the contact point
+  Vec3 omega_rel;     // angular velocity of i relative to j
+};
+
+struct ContactResult {
+  double contact_radius = 0.0;  // a
+  double normal_stiffness = 0.0;  // Sn = dFn/d(overlap) = 2 E* a
+  double normal_force = 0.0;      // scalar along -n on i; > 0 repulsive
+  double friction_load = 0.0;     // normal load the Coulomb and rolling limits use (repulsive part)
+  Vec3 tangential_force = Vec3::Zero();  // on i
+  Vec3 rolling_torque_i = Vec3::Zero();
+  Vec3 rolling_torque_j = Vec3::Zero();
+  bool sliding = false;
+};
+
+}  // namespace tillage::dem

@@ -1,0 +1,35 @@
+// Names of the sub-models a scene lists per slot, and the factory that turns them into a force
+// engine whose inner loop is compiled for exactly that combination.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/engine.h"
+#include "dem/material.h"
+#include "dem/neighbor_list.h"
+
+namespace tillage::dem {
+
+struct ContactModelSpec {
+  std::string normal = "hertz";
+  std::string cohesion = "none";
+  std::string damping = "hertz_mindlin";
+  std::string tangential = "mindlin";
+  std::string rolling = "none";
+  void validate() const;  // ConfigError naming the slot and the allowed names
+  int history_stride() const;
+  bool cohesive() const { return cohesion != "none"; }
+  std::string describe() const;
+};
+
+std::vector<std::string> allowed_models(const std::string& slot);
+
+// Largest cohesive reach beyond touching over all material pairs for spheres up to r_max.
+double interaction_range(const ContactModelSpec& spec, const MaterialTable& materials, double r_max);
+
+std::unique_ptr<ForceEngine> make_pair_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
+                                                    NeighborList& list);
+
+}  // namespace tillage::dem

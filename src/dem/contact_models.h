@@ -1,0 +1,207 @@
+// Contact sub-models, one struct per slot. Each slot declares how many history doubles it keeps
+// (kHistory) and how far beyond touching it acts (range). A model is a composition
+// ContactModel<Normal, Cohesion, Damping, Tangential, Rolling>; the evaluation order is fixed in
+// evaluate_contact. Unused slots are the *None structs: zero history, zero range, empty bodies that
+// the compiler removes, so a scene pays only for what it lists.
+#pragma once
+
+#include <cmath>
+
+#include "dem/contact_geometry.h"
+#include "dem/material.h"
+
+namespace tillage::dem {
+
+// ---------------------------------------------------------------- normal
+struct HertzNormal {
+  static constexpr const char* kName = "hertz";
+  static inline void apply(const ContactGeometry& g, const PairConstants& pc, ContactResult& r) {
+    if (g.overlap <= 0.0) return;
+    const double a = std::sqrt(g.r_eff * g.overlap);
+    r.contact_radius = a;
+    r.normal_stiffness = 2.0 * pc.e_star * a;
+    r.normal_force = (4.0 / 3.0) * pc.e_star * a * g.overlap;
+    r.friction_load = r.normal_force;
+  }
+};
+
+// ---------------------------------------------------------------- cohesion
+struct NoCohesion {
+  static constexpr const char* kName = "none";
+  static constexpr bool kActive = false;
+  static inline double range(const PairConstants&, double) { return 0.0; }
+  static inline void apply(const ContactGeometry&, const PairConstants&, ContactResult&) {}
+};
+
+// JKR theory written with the surface energy gamma as the work of adhesion, so that the pull-off
+// force is 1.5 pi gamma R* (EDEM's stated pull-out force):
+//   F = 4 E* a^3 / (3 R*) - sqrt(8 pi gamma E* a^3),  overlap = a^2 / R* - sqrt(2 pi gamma a / E*).
+// The force follows the same curve on approach and separation and vanishes beyond the gap
+// -range, where d(overlap)/da = 0 (a_c^3 = pi gamma R*^2 / (8 E*)).
+struct JkrCohesion {
+  static constexpr const char* kName = "jkr";
+  static constexpr bool kActive = true;
+  static inline double range(const PairConstants& pc, double r_eff) {
+    if (pc.surface_energy <= 0.0) return 0.0;
+    const double ac = std::cbrt(kPi * pc.surface_energy * r_eff * r_eff / (8.0 * pc.e_star));
+    return -(ac * ac / r_eff - std::sqrt(2.0 * kPi * pc.surface_energy * ac / pc.e_star));
+  }
+  // Largest root x = sqrt(a) of x^4 - k R x - overlap R = 0, k = sqrt(2 pi gamma / E*). The
+  // function is convex for x > 0, so Newton started above the root converges monotonically.
+  static inline double contact_radius(double overlap, double r_eff, double k) {
+    const double x_hi = std::cbrt(k * r_eff) + std::sqrt(std::sqrt(std::max(overlap, 0.0) * r_eff));
+    double x = x_hi;
+    for (int it = 0; it < 50; ++it) {
+      const double x3 = x * x * x;
+      const double f = x3 * x - k * r_eff * x - overlap * r_eff;
+      const double df = 4.0 * x3 - k * r_eff;
+      if (df <= 0.0) break;
+      const double step = f / df;
+      x -= step;
+      if (std::fabs(step) <= 1e-14 * x_hi) break;
+    }
+    return x * x;
+  }
+  static inline void apply(const ContactGeometry& g, const PairConstants& pc, ContactResult& r) {
+    if (pc.surface_energy <= 0.0) return;  // plain Hertz for this pair
+    const double k = std::sqrt(2.0 * kPi * pc.surface_energy / pc.e_star);
+    const double a = contact_radius(g.overlap, g.r_eff, k);
+    const double a3 = a * a * a;
+    const double repulsive = 4.0 * pc.e_star * a3 / (3.0 * g.r_eff);
+    r.contact_radius = a;
+    r.normal_stiffness = 2.0 * pc.e_star * a;
+    r.normal_force = repulsive - std::sqrt(8.0 * kPi * pc.surface_energy * pc.e_star * a3);
+    r.friction_load = repulsive;
+  }
+};
+
+// ---------------------------------------------------------------- damping
+struct NoDamping {
+  static constexpr const char* kName = "none";
+  static inline double coefficient(const PairConstants&, double, double) { return 0.0; }
+};
+
+// EDEM / LIGGGHTS: F_d = -2 sqrt(5/6) beta sqrt(S m*) v, S = Sn or St.
+struct HertzMindlinDamping {
+  static constexpr const char* kName = "hertz_mindlin";
+  static inline double coefficient(const PairConstants& pc, double stiffness, double m_eff) {
+    return pc.damping * std::sqrt(stiffness * m_eff);
+  }
+};
+
+// ---------------------------------------------------------------- tangential
+struct NoTangential {
+  static constexpr const char* kName = "none";
+  static constexpr int kHistory = 0;
+  template <class Damping>
+  static inline void apply(const ContactGeometry&, const PairConstants&, double, double*, ContactResult&) {}
+};
+
+// Mindlin no-slip: St = 8 G* a, incremental tangential displacement kept in the history and
+// rotated into the current tangent plane, Coulomb limit mu * load.
+struct MindlinTangential {
+  static constexpr const char* kName = "mindlin";
+  static constexpr int kHistory = 3;
+  template <class Damping>
+  static inline void apply(const ContactGeometry& g, const PairConstants& pc, double dt, double* h,
+                           ContactResult& r) {
+    Vec3 xi(h[0], h[1], h[2]);
+    const double xi_len = xi.norm();
+    xi -= xi.dot(g.n) * g.n;
+    const double proj_len = xi.norm();
+    if (proj_len > 0.0) xi *= xi_len / proj_len;  // rigid rotation keeps the stored magnitude
+    const Vec3 vt = g.v_rel - g.v_rel.dot(g.n) * g.n;
+    xi += vt * dt;
+    const double st = 8.0 * pc.g_star * r.contact_radius;
+    const double ct = Damping::coefficient(pc, st, g.m_eff);
+    Vec3 ft = -st * xi - ct * vt;
+    const double limit = pc.friction * std::max(r.friction_load, 0.0);
+    const double ft_len = ft.norm();
+    if (ft_len > limit) {
+      r.sliding = true;
+      ft *= (ft_len > 0.0 ? limit / ft_len : 0.0);
+      if (st > 0.0) xi = -(ft + ct * vt) / st;
+      else xi.setZero();
+    }
+    r.tangential_force = ft;
+    h[0] = xi.x();
+    h[1] = xi.y();
+    h[2] = xi.z();
+  }
+};
+
+// ---------------------------------------------------------------- rolling
+struct NoRolling {
+  static constexpr const char* kName = "none";
+  static constexpr int kHistory = 0;
+  static inline void apply(const ContactGeometry&, const PairConstants&, double, double*, ContactResult&) {}
+};
+
+// EDEM's constant directional torque: tau_i = -mu_r F_n R_i w_hat, w the relative rolling
+// angular velocity (its tangential part; twisting is not resisted).
+struct ConstantTorqueRolling {
+  static constexpr const char* kName = "constant_torque";
+  static constexpr int kHistory = 0;
+  static inline void apply(const ContactGeometry& g, const PairConstants& pc, double, double*,
+                           ContactResult& r) {
+    const Vec3 w = g.omega_rel - g.omega_rel.dot(g.n) * g.n;
+    const double w_len = w.norm();
+    if (w_len < 1e-12) return;
+    const double m = pc.rolling_friction * std::max(r.friction_load, 0.0);
+    const Vec3 dir = w / w_len;
+    r.rolling_torque_i = -m * g.radius_i * dir;
+    r.rolling_torque_j = m * g.radius_j * dir;
+  }
+};
+
+// Elastic-plastic spring-dashpot (Ai et al. 2011, type C without viscous part): an incremental
+// spring torque with k_r = 2.25 Sn mu_r^2 R*^2, capped at mu_r R* F_n.
+struct EpsdRolling {
+  static constexpr const char* kName = "epsd";
+  static constexpr int kHistory = 3;
+  static inline void apply(const ContactGeometry& g, const PairConstants& pc, double dt, double* h,
+                           ContactResult& r) {
+    Vec3 m(h[0], h[1], h[2]);
+    const double m_len = m.norm();
+    m -= m.dot(g.n) * g.n;
+    const double proj = m.norm();
+    if (proj > 0.0) m *= m_len / proj;
+    const Vec3 w = g.omega_rel - g.omega_rel.dot(g.n) * g.n;
+    const double kr = 2.25 * r.normal_stiffness * pc.rolling_friction * pc.rolling_friction * g.r_eff * g.r_eff;
+    m -= kr * w * dt;
+    const double limit = pc.rolling_friction * g.r_eff * std::max(r.friction_load, 0.0);
+    const double len = m.norm();
+    if (len > limit) m *= (len > 0.0 ? limit / len : 0.0);
+    r.rolling_torque_i = m;
+    r.rolling_torque_j = -m;
+    h[0] = m.x();
+    h[1] = m.y();
+    h[2] = m.z();
+  }
+};
+
+// ---------------------------------------------------------------- composition
+template <class NormalT, class CohesionT, class DampingT, class TangentialT, class RollingT>
+struct ContactModel {
+  using Normal = NormalT;
+  using Cohesion = CohesionT;
+  using Damping = DampingT;
+  using Tangential = TangentialT;
+  using Rolling = RollingT;
+  static constexpr int kHistory = Tangential::kHistory + Rolling::kHistory;
+  static constexpr bool kCohesive = Cohesion::kActive;
+};
+
+// One contact, all slots in the fixed order. `history` points at Model::kHistory doubles.
+template <class Model>
+inline void evaluate_contact(const ContactGeometry& g, const PairConstants& pc, double dt, double* history,
+                             ContactResult& r) {
+  Model::Normal::apply(g, pc, r);
+  Model::Cohesion::apply(g, pc, r);
+  const double vn = g.v_rel.dot(g.n);  // > 0 approaching
+  r.normal_force += Model::Damping::coefficient(pc, r.normal_stiffness, g.m_eff) * vn;
+  Model::Tangential::template apply<typename Model::Damping>(g, pc, dt, history, r);
+  Model::Rolling::apply(g, pc, dt, history + Model::Tangential::kHistory, r);
+}
+
+}  // namespace tillage::dem

@@ -1,0 +1,33 @@
+// A simulation step is a list of engines run in order (Yade style): forces, then integration.
+// Each engine owns only the state it needs, so a scene that does not list it pays nothing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dem/force_buffers.h"
+#include "dem/particles.h"
+
+namespace tillage::dem {
+
+struct StepContext {
+  Particles& particles;
+  ForceBuffers& buffers;  // zeroed before the force engines; reduced into particles after them
+  double dt;
+  double time;
+  long step;
+};
+
+class ForceEngine {
+ public:
+  virtual ~ForceEngine() = default;
+  virtual std::string name() const = 0;
+  virtual void compute(StepContext& ctx) = 0;
+  // Particles were reordered: new index k is old index order[k]. Per-particle state must follow.
+  virtual void on_permute(const std::vector<uint32_t>& /*order*/, const std::vector<uint32_t>& /*new_of_old*/) {}
+  // Particles were appended (count grows) or removed is not supported mid-run.
+  virtual void on_resize(size_t /*n*/) {}
+  virtual size_t bytes() const { return 0; }
+};
+
+}  // namespace tillage::dem

@@ -1,0 +1,198 @@
+#include "dem/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace tillage::dem {
+
+namespace {
+int thread_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+int thread_id() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+}  // namespace
+
+NeighborList::NeighborList(double skin, int history_stride) : skin_(skin), stride_(history_stride) {
+  require_positive("neighbor_skin", skin);
+}
+
+bool NeighborList::needs_rebuild(const Particles& p) const {
+  if (x_at_build_.size() != p.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  const long n = static_cast<long>(p.size());
+  int moved = 0;
+#pragma omp parallel for reduction(| : moved) schedule(static)
+  for (long i = 0; i < n; ++i) moved |= ((p.x[i] - x_at_build_[i]).squaredNorm() > limit2) ? 1 : 0;
+  return moved != 0;
+}
+
+int NeighborList::Grid::cell_of(const Vec3& x) const {
+  const int ix = std::clamp(static_cast<int>((x.x() - origin.x()) / cell), 0, nx - 1);
+  const int iy = std::clamp(static_cast<int>((x.y() - origin.y()) / cell), 0, ny - 1);
+  const int iz = std::clamp(static_cast<int>((x.z() - origin.z()) / cell), 0, nz - 1);
+  return (iz * ny + iy) * nx + ix;
+}
+
+NeighborList::Grid NeighborList::make_grid(const Particles& p) const {
+  Grid g;
+  if (p.size() == 0) return g;
+  Vec3 lo = p.x[0], hi = p.x[0];
+  double r_max = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    lo = lo.cwiseMin(p.x[i]);
+    hi = hi.cwiseMax(p.x[i]);
+    r_max = std::max(r_max, p.radius[i]);
+  }
+  g.cell = 2.0 * r_max + range_ + skin_;
+  const Vec3 ext = hi - lo;
+  // Keep the grid within a few cells per particle even for a sparse, spread-out scene.
+  const double max_cells = 4.0 * static_cast<double>(p.size()) + 64.0;
+  while (true) {
+    const double cells = std::ceil(ext.x() / g.cell + 1e-9) * std::ceil(ext.y() / g.cell + 1e-9) *
+                         std::ceil(ext.z() / g.cell + 1e-9);
+    if (cells <= max_cells) break;
+    g.cell *= 1.26;
+  }
+  g.origin = lo;
+  g.nx = std::max(1, static_cast<int>(std::ceil(ext.x() / g.cell + 1e-9)));
+  g.ny = std::max(1, static_cast<int>(std::ceil(ext.y() / g.cell + 1e-9)));
+  g.nz = std::max(1, static_cast<int>(std::ceil(ext.z() / g.cell + 1e-9)));
+  return g;
+}
+
+std::vector<uint32_t> NeighborList::spatial_order(const Particles& p) const {
+  const Grid g = make_grid(p);
+  const size_t n = p.size();
+  const size_t cells = static_cast<size_t>(g.nx) * g.ny * g.nz;
+  std::vector<uint32_t> count(cells + 1, 0), cell(n);
+  for (size_t i = 0; i < n; ++i) {
+    cell[i] = static_cast<uint32_t>(g.cell_of(p.x[i]));
+    ++count[cell[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+  std::vector<uint32_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[count[cell[i]]++] = static_cast<uint32_t>(i);
+  return order;
+}
+
+void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of_new) {
+  const size_t n = p.size();
+  const Grid g = make_grid(p);
+  const size_t cells = static_cast<size_t>(g.nx) * g.ny * g.nz;
+  cell_start_.assign(cells + 1, 0);
+  cell_index_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    cell_index_[i] = static_cast<uint32_t>(g.cell_of(p.x[i]));
+    ++cell_start_[cell_index_[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  {
+    std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (size_t i = 0; i < n; ++i) cell_items_[fill[cell_index_[i]]++] = static_cast<uint32_t>(i);
+  }
+
+  const int threads = thread_count();
+  std::vector<std::vector<uint32_t>> local(threads);
+  std::vector<uint32_t> count(n, 0);
+  const double reach = range_ + skin_;
+#pragma omp parallel
+  {
+    std::vector<uint32_t>& out = local[thread_id()];
+    out.clear();
+#pragma omp for schedule(static)
+    for (long li = 0; li < static_cast<long>(n); ++li) {
+      const uint32_t i = static_cast<uint32_t>(li);
+      const int c = static_cast<int>(cell_index_[i]);
+      const int ix = c % g.nx, iy = (c / g.nx) % g.ny, iz = c / (g.nx * g.ny);
+      const size_t before = out.size();
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int z = iz + dz;
+        if (z < 0 || z >= g.nz) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int y = iy + dy;
+          if (y < 0 || y >= g.ny) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int x = ix + dx;
+            if (x < 0 || x >= g.nx) continue;
+            const int cc = (z * g.ny + y) * g.nx + x;
+            for (uint32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
+              const uint32_t j = cell_items_[k];
+              if (j <= i) continue;
+              if (p.clump[i] >= 0 && p.clump[i] == p.clump[j]) continue;  // rigid: no internal contacts
+              const double cut = p.radius[i] + p.radius[j] + reach;
+              if ((p.x[j] - p.x[i]).squaredNorm() < cut * cut) out.push_back(j);
+            }
+          }
+        }
+      }
+      count[i] = static_cast<uint32_t>(out.size() - before);
+      // Neighbours sorted by index: deterministic order and a binary-searchable history.
+      std::sort(out.begin() + static_cast<long>(before), out.end());
+    }
+  }
+
+  std::vector<uint32_t> new_offsets(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) new_offsets[i + 1] = new_offsets[i] + count[i];
+  std::vector<uint32_t> new_neighbors(new_offsets[n]);
+  {
+    size_t pos = 0;
+    for (int t = 0; t < threads; ++t) {
+      std::copy(local[t].begin(), local[t].end(), new_neighbors.begin() + static_cast<long>(pos));
+      pos += local[t].size();
+    }
+  }
+
+  std::vector<double> new_history(static_cast<size_t>(new_offsets[n]) * stride_, 0.0);
+  if (stride_ > 0 && !neighbors_.empty()) {
+    const std::vector<uint32_t>& old_offsets = offsets_;
+    const std::vector<uint32_t>& old_neighbors = neighbors_;
+    const std::vector<double>& old_history = history_;
+    const size_t old_n = old_offsets.size() - 1;
+#pragma omp parallel for schedule(static)
+    for (long li = 0; li < static_cast<long>(n); ++li) {
+      const uint32_t i = static_cast<uint32_t>(li);
+      const uint32_t oi = old_of_new ? (*old_of_new)[i] : i;
+      for (uint32_t k = new_offsets[i]; k < new_offsets[i + 1]; ++k) {
+        const uint32_t j = new_neighbors[k];
+        const uint32_t oj = old_of_new ? (*old_of_new)[j] : j;
+        const uint32_t owner = std::min(oi, oj), other = std::max(oi, oj);
+        if (owner >= old_n) continue;
+        const auto b = old_neighbors.begin() + old_offsets[owner];
+        const auto e = old_neighbors.begin() + old_offsets[owner + 1];
+        const auto it = std::lower_bound(b, e, other);
+        if (it == e || *it != other) continue;
+        const size_t src = static_cast<size_t>(it - old_neighbors.begin()) * stride_;
+        // History vectors are antisymmetric in i <-> j: flip the sign if the owner changed.
+        const double sign = (oi == owner) ? 1.0 : -1.0;
+        for (int s = 0; s < stride_; ++s) new_history[static_cast<size_t>(k) * stride_ + s] = sign * old_history[src + s];
+      }
+    }
+  }
+  offsets_.swap(new_offsets);
+  neighbors_.swap(new_neighbors);
+  history_.swap(new_history);
+  x_at_build_ = p.x;
+  ++builds_;
+}
+
+size_t NeighborList::bytes() const {
+  return offsets_.capacity() * 4 + neighbors_.capacity() * 4 + history_.capacity() * 8 +
+         x_at_build_.capacity() * sizeof(Vec3) + (cell_start_.capacity() + cell_items_.capacity() + cell_index_.capacity()) * 4;
+}
+
+}  // namespace tillage::dem

@@ -1,0 +1,55 @@
+// Half neighbour list (each pair once, j listed under the lower index i) built from a cell grid
+// with a Verlet skin, rebuilt when any sphere has moved more than half the skin. Contact history
+// lives beside the list entries and is carried across rebuilds and spatial re-sorting.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/particles.h"
+
+namespace tillage::dem {
+
+class NeighborList {
+ public:
+  NeighborList(double skin, int history_stride);
+
+  double skin() const { return skin_; }
+  // Extra reach beyond touching (cohesive models); set before the first build.
+  void set_interaction_range(double range) { range_ = range; }
+  bool needs_rebuild(const Particles& p) const;
+  // Order that sorts particles by cell (spatial locality). Cheap; call before a rebuild.
+  std::vector<uint32_t> spatial_order(const Particles& p) const;
+  // Builds the list. old_of_new maps each current index to its index at the previous build
+  // (nullptr: unchanged order), so that contact history follows the particles.
+  void build(const Particles& p, const std::vector<uint32_t>* old_of_new);
+
+  size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  const std::vector<uint32_t>& offsets() const { return offsets_; }
+  const std::vector<uint32_t>& neighbors() const { return neighbors_; }
+  std::vector<double>& history() { return history_; }
+  int history_stride() const { return stride_; }
+  long builds() const { return builds_; }
+  size_t bytes() const;
+
+ private:
+  struct Grid {
+    Vec3 origin;
+    double cell = 1.0;
+    int nx = 1, ny = 1, nz = 1;
+    int cell_of(const Vec3& x) const;
+  };
+  Grid make_grid(const Particles& p) const;
+
+  double skin_;
+  double range_ = 0.0;
+  int stride_;
+  long builds_ = 0;
+  std::vector<uint32_t> offsets_, neighbors_;
+  std::vector<double> history_;
+  std::vector<Vec3> x_at_build_;
+  // scratch reused between builds
+  std::vector<uint32_t> cell_start_, cell_items_, cell_index_;
+};
+
+}  // namespace tillage::dem

@@ -1,0 +1,141 @@
+// Particle-particle force loop over the half neighbour list, compiled per contact model.
+#include <sstream>
+
+#include "dem/model_dispatch.h"
+
+namespace tillage::dem {
+
+namespace {
+
+template <class Model>
+class PairForceEngine final : public ForceEngine {
+ public:
+  PairForceEngine(const MaterialTable& materials, NeighborList& list) : materials_(materials), list_(list) {}
+  std::string name() const override { return "pair_force"; }
+
+  void compute(StepContext& ctx) override {
+    Particles& p = ctx.particles;
+    const std::vector<uint32_t>& offsets = list_.offsets();
+    const uint32_t* nbr = list_.neighbors().data();
+    double* hist = list_.history().data();
+    const PairConstants* table = materials_.constants().data();
+    const int nm = materials_.size();
+    const long n = static_cast<long>(list_.size());
+    const double dt = ctx.dt;
+    const Vec3* x = p.x.data();
+    const Vec3* v = p.v.data();
+    const Vec3* w = p.omega.data();
+    const double* rad = p.radius.data();
+    const double* mass = p.mass.data();
+    const uint16_t* mat = p.material.data();
+#pragma omp parallel
+    {
+      const int t = omp_thread_id();
+      Vec3* F = ctx.buffers.force(t);
+      Vec3* T = ctx.buffers.torque(t);
+#pragma omp for schedule(static)
+      for (long li = 0; li < n; ++li) {
+        const uint32_t i = static_cast<uint32_t>(li);
+        const Vec3 xi = x[i];
+        const double ri = rad[i];
+        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+        for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const uint32_t j = nbr[k];
+          double* h = hist + static_cast<size_t>(k) * Model::kHistory;
+          const Vec3 d = x[j] - xi;
+          const double dist2 = d.squaredNorm();
+          const double rsum = ri + rad[j];
+          const PairConstants& pc = table[mat[i] * nm + mat[j]];
+          double reach = rsum;
+          if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, ri * rad[j] / rsum);
+          if (dist2 >= reach * reach) {
+            for (int s = 0; s < Model::kHistory; ++s) h[s] = 0.0;
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          ContactGeometry g;
+          g.n = d / dist;
+          g.overlap = rsum - dist;
+          g.r_eff = ri * rad[j] / rsum;
+          g.m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+          g.lever_i = ri - 0.5 * g.overlap;
+          g.lever_j = rad[j] - 0.5 * g.overlap;
+          g.radius_i = ri;
+          g.radius_j = rad[j];
+          g.v_rel = v[i] - v[j] + (g.lever_i * w[i] + g.lever_j * w[j]).cross(g.n);
+          g.omega_rel = w[i] - w[j];
+          ContactResult r;
+          evaluate_contact<Model>(g, pc, dt, h, r);
+          const Vec3 f = -r.normal_force * g.n + r.tangential_force;
+          const Vec3 nxft = g.n.cross(r.tangential_force);
+          fi += f;
+          ti += g.lever_i * nxft + r.rolling_torque_i;
+          F[j] -= f;
+          T[j] += g.lever_j * nxft + r.rolling_torque_j;
+        }
+        F[i] += fi;
+        T[i] += ti;
+      }
+    }
+  }
+
+ private:
+  const MaterialTable& materials_;
+  NeighborList& list_;
+};
+
+}  // namespace
+
+void ContactModelSpec::validate() const {
+  auto check = [](const std::string& slot, const std::string& value) {
+    const auto allowed = allowed_models(slot);
+    for (const auto& a : allowed)
+      if (a == value) return;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw ConfigError("contact_model." + slot + " = '" + value + "' is not a known model; allowed: " + list);
+  };
+  check("normal", normal);
+  check("cohesion", cohesion);
+  check("damping", damping);
+  check("tangential", tangential);
+  check("rolling", rolling);
+}
+
+std::vector<std::string> allowed_models(const std::string& slot) {
+  std::vector<std::string> out;
+  if (slot == "normal") detail::names_of<detail::NormalChoice>(out);
+  else if (slot == "cohesion") detail::names_of<detail::CohesionChoice>(out);
+  else if (slot == "damping") detail::names_of<detail::DampingChoice>(out);
+  else if (slot == "tangential") detail::names_of<detail::TangentialChoice>(out);
+  else if (slot == "rolling") detail::names_of<detail::RollingChoice>(out);
+  else throw ConfigError("unknown contact model slot '" + slot + "'; slots: normal, cohesion, damping, tangential, rolling");
+  return out;
+}
+
+int ContactModelSpec::history_stride() const {
+  return detail::dispatch_model(*this, [](auto model) { return decltype(model)::kHistory; });
+}
+
+std::string ContactModelSpec::describe() const {
+  std::ostringstream s;
+  s << "normal=" << normal << " cohesion=" << cohesion << " damping=" << damping << " tangential=" << tangential
+    << " rolling=" << rolling;
+  return s.str();
+}
+
+double interaction_range(const ContactModelSpec& spec, const MaterialTable& materials, double r_max) {
+  if (!spec.cohesive()) return 0.0;
+  double range = 0.0;
+  for (const auto& pc : materials.constants()) range = std::max(range, JkrCohesion::range(pc, r_max));
+  return range;
+}
+
+std::unique_ptr<ForceEngine> make_pair_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
+                                                    NeighborList& list) {
+  return detail::dispatch_model(spec, [&](auto model) -> std::unique_ptr<ForceEngine> {
+    return std::make_unique<PairForceEngine<decltype(model)>>(materials, list);
+  });
+}
+
+}  // namespace tillage::dem

@@ -1,0 +1,92 @@
+// A DEM scene: particles, clumps, walls and the engines a scene lists, advanced by velocity
+// Verlet. Engines that a scene does not use are never created.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "dem/bonds.h"
+#include "dem/clumps.h"
+#include "dem/contact_model_spec.h"
+#include "dem/neighbor_list.h"
+#include "dem/stability_guard.h"
+#include "dem/time_step.h"
+#include "dem/walls.h"
+
+namespace tillage::dem {
+
+struct SimulationConfig {
+  ContactModelSpec model;
+  double dt = 0.0;              // s; 0: the time-step policy's default fraction of Rayleigh
+  TimeStepPolicy time_step;
+  double neighbor_skin = 0.0;   // m; 0: 0.3 x the smallest radius
+  int sort_every = 20;          // spatially re-sort particles every this many list rebuilds (0: never)
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  GuardConfig guard;
+};
+
+class Simulation {
+ public:
+  Simulation(MaterialTable materials, SimulationConfig cfg);
+
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  Clumps& clumps() { return clumps_; }
+  const Clumps& clumps() const { return clumps_; }
+  WallSet& walls() { return walls_; }
+  const WallSet& walls() const { return walls_; }
+  const MaterialTable& materials() const { return materials_; }
+  const SimulationConfig& config() const { return cfg_; }
+
+  // Bonds are an engine of their own, created only when a scene forms bonds.
+  BondEngine& enable_bonds(const BondParameters& params);
+  BondEngine* bonds() { return bonds_; }
+  size_t form_bonds();
+  // Additional force engines (tools); they run after pairs, walls and bonds.
+  void add_engine(std::unique_ptr<ForceEngine> e);
+
+  // Derives/validates the time step (throws ConfigError), builds engines and the neighbour list.
+  // Called by the first step() if not called explicitly; call again after adding particles in bulk.
+  void initialize();
+  void step();
+  void run(long steps);
+  // Runs until t_end or until `stop` returns true (checked every `every` steps).
+  void run_until(double t_end, const std::function<bool()>& stop = nullptr, int every = 100);
+
+  double time() const { return time_; }
+  long step_count() const { return step_; }
+  double dt() const { return dt_; }
+  const TimeStepReport& time_step_report() const { return ts_report_; }
+  double kinetic_energy() const { return particles_.kinetic_energy() + clumps_.kinetic_energy(); }
+  const NeighborList& neighbor_list() const { return *list_; }
+  std::vector<std::string> active_engines() const;
+  size_t bytes() const;
+
+ private:
+  void handle_resize();
+  void update_neighbors();
+  void first_half_kick_drift();
+  void second_half_kick();
+  void sync_clump_members();
+
+  MaterialTable materials_;
+  SimulationConfig cfg_;
+  Particles particles_;
+  Clumps clumps_;
+  WallSet walls_;
+  std::unique_ptr<NeighborList> list_;
+  std::unique_ptr<ForceEngine> pair_engine_, wall_engine_;
+  std::vector<std::unique_ptr<ForceEngine>> engines_;  // bonds, tools
+  BondEngine* bonds_ = nullptr;
+  ForceBuffers buffers_;
+  std::unique_ptr<StabilityGuard> guard_;
+  TimeStepReport ts_report_;
+  double dt_ = 0.0, time_ = 0.0;
+  long step_ = 0;
+  size_t n_known_ = 0;
+  long rebuilds_since_sort_ = 0;
+  bool initialized_ = false;
+};
+
+}  // namespace tillage::dem

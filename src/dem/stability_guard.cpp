@@ -1,0 +1,85 @@
+#include "dem/stability_guard.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace tillage::dem {
+
+StabilityGuard::StabilityGuard(GuardConfig cfg) : cfg_(cfg) {
+  require_range("guard.check_interval", cfg_.check_interval, 1, 1e9);
+  require_range("guard.max_overlap_fraction", cfg_.max_overlap_fraction, 1e-4, 1.0);
+  require_positive("guard.max_speed", cfg_.max_speed);
+}
+
+double StabilityGuard::max_overlap_fraction(const Particles& p, const NeighborList& list, const WallSet& walls,
+                                            size_t* where) {
+  double worst = 0.0;
+  size_t at = 0;
+  for (uint32_t i = 0; i < list.size(); ++i)
+    for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      const uint32_t j = list.neighbors()[k];
+      const double ov = p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
+      const double f = ov / std::min(p.radius[i], p.radius[j]);
+      if (f > worst) { worst = f; at = i; }
+    }
+  for (const PlaneWall& w : walls.walls())
+    for (size_t i = 0; i < p.size(); ++i) {
+      const double f = (p.radius[i] - (p.x[i] - w.point).dot(w.normal)) / p.radius[i];
+      if (f > worst) { worst = f; at = i; }
+    }
+  if (where) *where = at;
+  return worst;
+}
+
+namespace {
+std::string locate(const Particles& p, size_t i, double time, long step) {
+  std::ostringstream s;
+  s << "particle id " << p.id[i] << " at (" << p.x[i].x() << ", " << p.x[i].y() << ", " << p.x[i].z()
+    << ") m, t = " << time << " s (step " << step << ")";
+  return s.str();
+}
+}  // namespace
+
+void StabilityGuard::check(const Particles& p, const Clumps& c, const NeighborList& list, const WallSet& walls,
+                           double time, long step, double dt) const {
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite())
+      throw StabilityError("stability guard: non-finite position or velocity of " + locate(p, i, time, step) +
+                           ". The time step " + std::to_string(dt) +
+                           " s is likely too large for the stiffness: lower time_step.dt or rayleigh_fraction");
+  }
+  if (step % cfg_.check_interval != 0) return;
+  double vmax2 = 0.0;
+  size_t fastest = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.v[i].squaredNorm() > vmax2) { vmax2 = p.v[i].squaredNorm(); fastest = i; }
+  if (std::sqrt(vmax2) > cfg_.max_speed) {
+    std::ostringstream m;
+    m << "stability guard: speed " << std::sqrt(vmax2) << " m/s exceeds guard.max_speed " << cfg_.max_speed
+      << " m/s for " << locate(p, fastest, time, step)
+      << ". Energy is being created: lower time_step.dt, or raise guard.max_speed if the speed is real";
+    throw StabilityError(m.str());
+  }
+  if (cfg_.max_kinetic_energy > 0.0) {
+    const double ke = p.kinetic_energy() + c.kinetic_energy();
+    if (ke > cfg_.max_kinetic_energy) {
+      std::ostringstream m;
+      m << "stability guard: kinetic energy " << ke << " J exceeds guard.max_kinetic_energy "
+        << cfg_.max_kinetic_energy << " J at t = " << time << " s (step " << step
+        << "). Lower time_step.dt or check the restitution and tool speed";
+      throw StabilityError(m.str());
+    }
+  }
+  size_t at = 0;
+  const double ov = max_overlap_fraction(p, list, walls, &at);
+  if (ov > cfg_.max_overlap_fraction) {
+    std::ostringstream m;
+    m << "stability guard: overlap " << 100.0 * ov << " % of the radius exceeds guard.max_overlap_fraction "
+      << 100.0 * cfg_.max_overlap_fraction << " % at " << locate(p, at, time, step)
+      << ". Particles are too soft for the load or the impact is too fast: raise the shear modulus, "
+         "lower the impact speed, or lower time_step.dt";
+    throw StabilityError(m.str());
+  }
+}
+
+}  // namespace tillage::dem

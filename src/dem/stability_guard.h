@@ -1,0 +1,32 @@
+// Detects a run going bad within one check interval and stops it with a message that says what,
+// where, when and which parameter to change. Never lets a NaN through silently.
+#pragma once
+
+#include "dem/clumps.h"
+#include "dem/neighbor_list.h"
+#include "dem/walls.h"
+
+namespace tillage::dem {
+
+struct GuardConfig {
+  int check_interval = 100;          // steps between checks (NaN is checked every step: it is cheap)
+  double max_overlap_fraction = 0.2; // overlap / smaller radius
+  double max_speed = 100.0;          // m/s, any sphere
+  double max_kinetic_energy = 0.0;   // J; 0: no total-energy bound
+};
+
+class StabilityGuard {
+ public:
+  explicit StabilityGuard(GuardConfig cfg);
+  const GuardConfig& config() const { return cfg_; }
+  void check(const Particles& p, const Clumps& c, const NeighborList& list, const WallSet& walls, double time,
+             long step, double dt) const;
+  // Largest overlap / smaller radius over pairs and walls (also reported to users).
+  static double max_overlap_fraction(const Particles& p, const NeighborList& list, const WallSet& walls,
+                                     size_t* where = nullptr);
+
+ private:
+  GuardConfig cfg_;
+};
+
+}  // namespace tillage::dem

@@ -1,0 +1,133 @@
+#include "scene/runner.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+
+#include "metrics/bed_metrics.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace tillage::scene {
+
+ScenarioRunner::ScenarioRunner(Scenario s) : scenario_(std::move(s)) {
+  series_.columns = {"time_s", "kinetic_energy_J", "mean_height_m", "max_speed_m_s"};
+}
+
+void ScenarioRunner::prepare() {
+#ifdef _OPENMP
+  if (scenario_.run.threads > 0) omp_set_num_threads(scenario_.run.threads);
+#endif
+  sim_ = build_simulation(scenario_);
+  sim_->initialize();
+  record_row();
+}
+
+double ScenarioRunner::time() const { return sim_ ? sim_->time() : 0.0; }
+
+void ScenarioRunner::record_row() {
+  const dem::Particles& p = sim_->particles();
+  double z = 0.0, vmax = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    z += p.x[i].z();
+    vmax = std::max(vmax, p.v[i].norm());
+  }
+  series_.rows.push_back({sim_->time(), sim_->kinetic_energy(), z / static_cast<double>(p.size()), vmax});
+  next_output_ = sim_->time() + scenario_.run.output_interval;
+}
+
+bool ScenarioRunner::advance_to(double t) {
+  if (finished_) return false;
+  const auto start = std::chrono::steady_clock::now();
+  const double n = static_cast<double>(sim_->particles().size());
+  const double end = std::min(t, end_time());
+  while (sim_->time() < end - 0.5 * sim_->dt()) {
+    sim_->step();
+    if (sim_->time() >= next_output_ - 0.5 * sim_->dt()) record_row();
+    if (sim_->step_count() % 100 == 0 && sim_->time() > 0.05 &&
+        sim_->kinetic_energy() / n < scenario_.run.rest_kinetic_energy) {
+      rested_ = true;
+      break;
+    }
+  }
+  wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (rested_ || sim_->time() >= end_time() - 0.5 * sim_->dt()) {
+    finished_ = true;
+    record_row();
+  }
+  return !finished_;
+}
+
+std::vector<Metric> ScenarioRunner::metrics() const {
+  const dem::Particles& p = sim_->particles();
+  const BinSpec& b = scenario_.bin;
+  double r_max = 0.0, r_min = 1e9;
+  for (double r : p.radius) {
+    r_max = std::max(r_max, r);
+    r_min = std::min(r_min, r);
+  }
+  const double margin = 4.0 * r_max;
+  metrics::Box foot{dem::Vec3(margin, -0.5 * b.width + margin, 0.0),
+                    dem::Vec3(b.length - margin, 0.5 * b.width - margin, 0.0)};
+  const double surface = metrics::surface_height(p, foot, 2.0 * r_max);
+  metrics::Box core{dem::Vec3(margin, -0.5 * b.width + margin, margin),
+                    dem::Vec3(b.length - margin, 0.5 * b.width - margin, std::max(margin * 1.5, surface - margin))};
+  const double phi = metrics::packing_fraction(p, core, 0.25 * r_min);
+  return {
+      {"particles", static_cast<double>(p.size())},
+      {"steps", static_cast<double>(sim_->step_count())},
+      {"time_step_s", sim_->dt()},
+      {"sim_time_s", sim_->time()},
+      {"wall_time_s", wall_seconds_},
+      {"real_time_factor", wall_seconds_ > 0 ? sim_->time() / wall_seconds_ : 0.0},
+      {"kinetic_energy_J", sim_->kinetic_energy()},
+      {"settled", rested_ ? 1.0 : 0.0},
+      {"bed_surface_height_mm", 1000.0 * surface},
+      {"packing_fraction", phi},
+  };
+}
+
+std::vector<std::string> ScenarioRunner::active_modules() const { return sim_->active_engines(); }
+
+namespace {
+void write_atomically(const std::filesystem::path& target, const std::string& content) {
+  const std::filesystem::path tmp = target.string() + ".partial";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << content;
+    if (!out) throw std::runtime_error("write failed: " + tmp.string());
+  }
+  std::filesystem::rename(tmp, target);
+}
+}  // namespace
+
+void write_run_outputs(const std::string& dir, const ScenarioRunner& runner) {
+  std::filesystem::create_directories(dir);
+  nlohmann::ordered_json j;
+  j["scenario"] = runner.scenario().name;
+  j["kind"] = runner.scenario().kind;
+  j["profile"] = runner.scenario().profile;
+  for (const Metric& m : runner.metrics()) j["metrics"][m.key] = m.value;
+  j["active_modules"] = runner.active_modules();
+  j["time_step_check"] = runner.simulation().time_step_report().message;
+  std::ostringstream csv;
+  csv << std::setprecision(10);
+  const TimeSeries& ts = runner.timeseries();
+  for (size_t c = 0; c < ts.columns.size(); ++c) csv << (c ? "," : "") << ts.columns[c];
+  csv << "\n";
+  for (const auto& row : ts.rows) {
+    for (size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << row[c];
+    csv << "\n";
+  }
+  const std::filesystem::path d(dir);
+  write_atomically(d / "timeseries.csv", csv.str());
+  write_atomically(d / "metrics.json", j.dump(2) + "\n");  // last: its presence means a complete run
+}
+
+}  // namespace tillage::scene

@@ -1,0 +1,58 @@
+// Runs a scenario step by step. Both the headless tillage_run and the ROS soil_dem_node drive this
+// same object (the node advances it one control tick at a time on /clock), so both produce the
+// same metrics for the same scenario and profile.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene/scene_builder.h"
+
+namespace tillage::scene {
+
+struct Metric {
+  std::string key;
+  double value;
+};
+
+struct TimeSeries {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+class ScenarioRunner {
+ public:
+  explicit ScenarioRunner(Scenario s);
+  // Builds the scene (throws ConfigError on bad parameters, before any output is written).
+  void prepare();
+  // Advances the simulation to at least sim time t (or to the end). Returns false once finished.
+  bool advance_to(double t);
+  bool finished() const { return finished_; }
+  double time() const;
+  double end_time() const { return scenario_.run.settle_time; }
+  const Scenario& scenario() const { return scenario_; }
+  dem::Simulation& simulation() { return *sim_; }
+  const dem::Simulation& simulation() const { return *sim_; }
+  std::vector<Metric> metrics() const;
+  std::vector<std::string> active_modules() const;
+  const TimeSeries& timeseries() const { return series_; }
+
+ private:
+  void record_row();
+  Scenario scenario_;
+  std::unique_ptr<dem::Simulation> sim_;
+  TimeSeries series_;
+  double next_output_ = 0.0;
+  bool finished_ = false;
+  bool rested_ = false;
+  double wall_seconds_ = 0.0;
+};
+
+// Writes metrics.json and timeseries.csv into dir (created if missing). Files are written under
+// temporary names and renamed only when complete, so a failed run leaves no complete-looking file.
+void write_run_outputs(const std::string& dir, const ScenarioRunner& runner);
+
+}  // namespace tillage::scene

@@ -1,0 +1,182 @@
+#include "scene/scenario.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "dem/clumps.h"
+#include "scene/yaml_reader.h"
+
+namespace tillage::scene {
+
+using dem::ConfigError;
+
+namespace {
+
+void parse_contact_model(YamlReader r, dem::ContactModelSpec& m) {
+  m.normal = r.text("normal", m.normal);
+  m.cohesion = r.text("cohesion", m.cohesion);
+  m.damping = r.text("damping", m.damping);
+  m.tangential = r.text("tangential", m.tangential);
+  m.rolling = r.text("rolling", m.rolling);
+  r.finish();
+  try {
+    m.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(r.path() + ": " + e.what());
+  }
+}
+
+void parse_time_step(YamlReader r, dem::SimulationConfig& c) {
+  c.dt = r.number("dt", 0.0, 0.0, 1.0);
+  c.time_step.rayleigh_fraction = r.number("rayleigh_fraction", c.time_step.rayleigh_fraction, 1e-4, 2.0);
+  c.time_step.max_rayleigh_fraction = r.number("max_rayleigh_fraction", c.time_step.max_rayleigh_fraction, 1e-4, 2.0);
+  c.time_step.max_impact_speed = r.number("max_impact_speed", c.time_step.max_impact_speed, 1e-3, 1e3);
+  c.time_step.min_steps_per_contact = r.number("min_steps_per_contact", c.time_step.min_steps_per_contact, 1.0, 1e4);
+  c.time_step.allow_unsafe = r.boolean("allow_unsafe", false);
+  r.finish();
+}
+
+void parse_guard(YamlReader r, dem::GuardConfig& g) {
+  g.check_interval = r.integer("check_interval", g.check_interval, 1, 1000000);
+  g.max_overlap_fraction = r.number("max_overlap_fraction", g.max_overlap_fraction, 1e-4, 1.0);
+  g.max_speed = r.number("max_speed", g.max_speed, 1e-3, 1e5);
+  g.max_kinetic_energy = r.number("max_kinetic_energy", g.max_kinetic_energy, 0.0, 1e12);
+  r.finish();
+}
+
+void parse_particles(YamlReader r, ParticleSpec& p) {
+  p.material = r.text("material", p.material);
+  p.count = r.integer("count", p.count, 1, 50000000);
+  p.radius_mean = r.number("radius_mean", 1e-5, 1.0);
+  p.radius_std = r.number("radius_std", 0.0, 0.0, 1.0);
+  p.radius_min = r.number("radius_min", 0.0, 0.0, 1.0);
+  p.radius_max = r.number("radius_max", 0.0, 0.0, 1.0);
+  p.seed = static_cast<unsigned>(r.integer("seed", 1, 0, 2147483647));
+  if (r.has("shapes")) {
+    p.shapes.clear();
+    double total = 0.0;
+    for (YamlReader s : r.list("shapes")) {
+      ShapeShare sh;
+      sh.shape = s.choice("shape", "sphere", dem::standard_clump_shapes());
+      sh.share = s.number("share", 0.0, 1.0);
+      s.finish();
+      total += sh.share;
+      p.shapes.push_back(sh);
+    }
+    if (std::fabs(total - 1.0) > 1e-6)
+      throw ConfigError(r.path() + ".shapes: shares must add up to 1 (they add up to " + std::to_string(total) + ")");
+  } else {
+    r.raw("shapes");
+  }
+  if (p.radius_min <= 0.0) p.radius_min = std::max(1e-6, p.radius_mean - 2.0 * p.radius_std);
+  if (p.radius_max <= 0.0) p.radius_max = p.radius_mean + 2.0 * p.radius_std;
+  if (p.radius_min > p.radius_mean || p.radius_max < p.radius_mean)
+    throw ConfigError(r.path() + ": need radius_min <= radius_mean <= radius_max");
+  r.finish();
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& profile, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": malformed YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw ConfigError(source + ": a scenario file must be a YAML map");
+  Scenario s;
+  if (!profile.empty() && profile != "default") {
+    const YAML::Node profiles = root["profiles"];
+    if (!profiles.IsDefined() || !profiles[profile].IsDefined()) {
+      std::string known;
+      if (profiles.IsMap())
+        for (auto it = profiles.begin(); it != profiles.end(); ++it) known += (known.empty() ? "" : ", ") + it->first.as<std::string>();
+      throw ConfigError(source + ": profile '" + profile + "' is not defined; profiles: " + (known.empty() ? "(none)" : known));
+    }
+    if (!profiles[profile].IsMap()) throw ConfigError(source + ": profiles." + profile + " must be a map");
+    root = merge_yaml(root, profiles[profile]);
+    s.profile = profile;
+  }
+  YamlReader r(root, source);
+  r.raw("profiles");
+  s.name = r.text("scenario");
+  s.kind = r.choice("kind", "settle", {"settle"});
+  s.description = r.text("description", "");
+  for (YamlReader m : r.list("materials")) {
+    MaterialSpec ms;
+    ms.material.name = m.text("name");
+    ms.material.density = m.number("density", 1.0, 1e5);
+    ms.material.shear_modulus = m.number("shear_modulus", 1e3, 1e12);
+    ms.material.poisson = m.number("poisson", 0.0, 0.499);
+    m.finish();
+    s.materials.push_back(ms);
+  }
+  for (YamlReader m : r.list("interactions")) {
+    InteractionSpec is;
+    const std::vector<std::string> pair = [&] {
+      const YAML::Node n = m.raw("pair");
+      if (!n.IsSequence() || n.size() != 2) throw ConfigError(m.path() + ".pair: expected [material, material]");
+      return std::vector<std::string>{n[0].as<std::string>(), n[1].as<std::string>()};
+    }();
+    is.a = pair[0];
+    is.b = pair[1];
+    is.params.restitution = m.number("restitution", 0.01, 1.0);
+    is.params.friction = m.number("friction", 0.0, 10.0);
+    is.params.rolling_friction = m.number("rolling_friction", 0.0, 0.0, 1.0);
+    is.params.surface_energy = m.number("surface_energy", 0.0, 0.0, 1000.0);
+    m.finish();
+    s.interactions.push_back(is);
+  }
+  if (r.has("contact_model")) parse_contact_model(r.child("contact_model"), s.sim.model);
+  else r.raw("contact_model");
+  if (r.has("time_step")) parse_time_step(r.child("time_step"), s.sim);
+  else r.raw("time_step");
+  if (r.has("guard")) parse_guard(r.child("guard"), s.sim.guard);
+  else r.raw("guard");
+  s.sim.gravity = r.vec3("gravity", s.sim.gravity);
+  s.sim.neighbor_skin = r.number("neighbor_skin", 0.0, 0.0, 1.0);
+  {
+    YamlReader b = r.child("bin");
+    s.bin.length = b.number("length", 1e-3, 100.0);
+    s.bin.width = b.number("width", 1e-3, 100.0);
+    s.bin.depth = b.number("depth", 1e-3, 100.0);
+    s.bin.wall_material = b.text("wall_material", s.bin.wall_material);
+    b.finish();
+  }
+  parse_particles(r.child("particles"), s.particles);
+  if (r.has("run")) {
+    YamlReader run = r.child("run");
+    s.run.settle_time = run.number("settle_time", s.run.settle_time, 1e-6, 1e4);
+    s.run.rest_kinetic_energy = run.number("rest_kinetic_energy", s.run.rest_kinetic_energy, 0.0, 1e6);
+    s.run.output_interval = run.number("output_interval", s.run.output_interval, 1e-6, 1e4);
+    s.run.threads = run.integer("threads", 0, 0, 256);
+    run.finish();
+  } else {
+    r.raw("run");
+  }
+  r.finish();
+  build_material_table(s);  // refuses unknown material names and missing pairs now, not mid-run
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::string& profile) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot open scenario file '" + path + "'");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_scenario(buf.str(), profile, path);
+}
+
+dem::MaterialTable build_material_table(const Scenario& s) {
+  dem::MaterialTable t;
+  for (const auto& m : s.materials) t.add(m.material);
+  for (const auto& i : s.interactions) t.set_pair(t.index_of(i.a), t.index_of(i.b), i.params);
+  const int soil = t.index_of(s.particles.material);
+  const int wall = t.index_of(s.bin.wall_material);
+  t.pair_parameters(soil, soil);
+  t.pair_parameters(soil, wall);
+  return t;
+}
+
+}  // namespace tillage::scene

@@ -1,0 +1,73 @@
+// A scenario file (YAML, SI units, REP 103 axes) parsed into plain structs. The same loader serves
+// tillage_run, the ROS nodes (which read the file path from the parameter server) and the tests.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dem/bonds.h"
+#include "dem/simulation.h"
+
+namespace tillage::scene {
+
+struct MaterialSpec {
+  dem::Material material;
+};
+
+struct InteractionSpec {
+  std::string a, b;
+  dem::PairParameters params;
+};
+
+struct ShapeShare {
+  std::string shape = "sphere";  // dem::standard_clump_shapes()
+  double share = 1.0;            // fraction of the particle count
+};
+
+struct ParticleSpec {
+  std::string material = "soil";
+  int count = 1000;
+  double radius_mean = 0.005;  // m
+  double radius_std = 0.0;     // m; normal distribution truncated to [radius_min, radius_max]
+  double radius_min = 0.0;     // 0: mean - 2 std
+  double radius_max = 0.0;     // 0: mean + 2 std
+  std::vector<ShapeShare> shapes{{"sphere", 1.0}};
+  unsigned seed = 1;
+};
+
+struct BinSpec {
+  double length = 0.5, width = 0.25, depth = 0.3;  // m (x, y, z); origin at the floor's rear-right corner
+  std::string wall_material = "steel";
+  bool top_open = true;
+};
+
+struct RunSpec {
+  double settle_time = 2.0;           // s, upper bound on settling
+  double rest_kinetic_energy = 1e-6;  // J per particle: settled below this mean kinetic energy
+  double output_interval = 0.01;      // s between time-series rows
+  int threads = 0;                    // 0: OpenMP default
+};
+
+struct Scenario {
+  std::string name;
+  std::string kind = "settle";        // what the run does; later issues add tillage passes
+  std::string description;
+  std::string profile = "default";
+  std::vector<MaterialSpec> materials;
+  std::vector<InteractionSpec> interactions;
+  dem::SimulationConfig sim;
+  BinSpec bin;
+  ParticleSpec particles;
+  RunSpec run;
+};
+
+// Parses a scenario file; `profile` picks an entry of its `profiles:` map, merged over the base
+// before parsing ("" or "default": the base alone). Throws dem::ConfigError naming the key.
+Scenario load_scenario(const std::string& path, const std::string& profile = "");
+Scenario parse_scenario(const std::string& yaml_text, const std::string& profile = "",
+                        const std::string& source = "<string>");
+
+dem::MaterialTable build_material_table(const Scenario& s);
+
+}  // namespace tillage::scene

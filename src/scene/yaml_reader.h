@@ -1,0 +1,45 @@
+// Strict YAML access: every key a loader reads is recorded, and finish() refuses any key that was
+// not read, naming it, its path and the keys that are allowed there.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dem/types.h"
+
+namespace tillage::scene {
+
+class YamlReader {
+ public:
+  YamlReader(YAML::Node node, std::string path);
+  const std::string& path() const { return path_; }
+  bool has(const std::string& key) const;
+  double number(const std::string& key, double lo, double hi);                    // required
+  double number(const std::string& key, double fallback, double lo, double hi);   // optional
+  int integer(const std::string& key, long fallback, long lo, long hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string text(const std::string& key);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
+  dem::Vec3 vec3(const std::string& key, const dem::Vec3& fallback);
+  std::vector<double> numbers(const std::string& key);
+  YamlReader child(const std::string& key);             // required map
+  std::vector<YamlReader> list(const std::string& key);  // required sequence of maps
+  YAML::Node raw(const std::string& key);  // marks the key read; caller validates the content
+  // Throws ConfigError naming each unknown key and the allowed ones.
+  void finish() const;
+
+ private:
+  YAML::Node get(const std::string& key);
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> read_;
+};
+
+// Merges `over` onto `base` (maps recursively, everything else replaced) and returns the result.
+YAML::Node merge_yaml(const YAML::Node& base, const YAML::Node& over);
+
+}  // namespace tillage::scene

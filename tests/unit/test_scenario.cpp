@@ -1,0 +1,91 @@
+// Scenario loading: the shipped scenario parses, profiles merge, and bad input is refused with a
+// message that names the key and the allowed range.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scene/runner.h"
+
+namespace tillage::scene {
+namespace {
+
+const std::string kRoot = TILLAGE_SOURCE_DIR;
+
+const char* kMinimal = R"(
+scenario: t
+materials:
+  - {name: soil, density: 2650, shear_modulus: 1.0e6, poisson: 0.3}
+  - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
+interactions:
+  - {pair: [soil, soil], restitution: 0.3, friction: 0.6}
+  - {pair: [soil, steel], restitution: 0.3, friction: 0.5}
+bin: {length: 0.1, width: 0.1, depth: 0.1}
+particles: {count: 10, radius_mean: 0.005}
+)";
+
+std::string expect_config_error(const std::string& yaml, const std::string& profile = "") {
+  try {
+    parse_scenario(yaml, profile);
+  } catch (const dem::ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError for:\n" << yaml;
+  return "";
+}
+
+TEST(Scenario, ShippedScenarioAndProfilesParse) {
+  const Scenario base = load_scenario(kRoot + "/config/scenarios/settled_bed.yaml");
+  EXPECT_EQ(base.particles.count, 10000);
+  EXPECT_DOUBLE_EQ(base.sim.dt, 1e-4);
+  const Scenario quick = load_scenario(kRoot + "/config/scenarios/settled_bed.yaml", "quick");
+  EXPECT_EQ(quick.particles.count, 2000);
+  EXPECT_DOUBLE_EQ(quick.bin.length, 0.15);
+  EXPECT_DOUBLE_EQ(quick.particles.radius_mean, 0.005);  // untouched keys keep the base value
+}
+
+TEST(Scenario, UnknownKeyIsNamedWithTheAllowedKeys) {
+  const std::string msg = expect_config_error(std::string(kMinimal) + "colour: red\n");
+  EXPECT_NE(msg.find("colour"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("allowed keys"), std::string::npos) << msg;
+  const std::string nested = expect_config_error(std::string(kMinimal) + "run: {setle_time: 1}\n");
+  EXPECT_NE(nested.find("setle_time"), std::string::npos) << nested;
+}
+
+TEST(Scenario, OutOfRangeAndNaNAreRefusedWithTheRange) {
+  std::string y = kMinimal;
+  const std::string neg = expect_config_error(
+      y.replace(y.find("radius_mean: 0.005"), 18, "radius_mean: -0.005"));
+  EXPECT_NE(neg.find("radius_mean"), std::string::npos) << neg;
+  EXPECT_NE(neg.find("allowed [1e-05, 1]"), std::string::npos) << neg;
+  y = kMinimal;
+  const std::string nan = expect_config_error(y.replace(y.find("restitution: 0.3"), 16, "restitution: .nan"));
+  EXPECT_NE(nan.find("restitution"), std::string::npos) << nan;
+  y = kMinimal;
+  const std::string poisson = expect_config_error(y.replace(y.find("poisson: 0.3"), 12, "poisson: 0.7"));
+  EXPECT_NE(poisson.find("poisson"), std::string::npos) << poisson;
+  EXPECT_NE(poisson.find("0.499"), std::string::npos) << poisson;
+}
+
+TEST(Scenario, MalformedYamlAndUnknownNamesAreRefused) {
+  EXPECT_NE(expect_config_error("scenario: [unclosed\n").find("malformed YAML"), std::string::npos);
+  std::string y = kMinimal;
+  const std::string mat = expect_config_error(y.replace(y.find("[soil, steel]"), 13, "[soil, brass]"));
+  EXPECT_NE(mat.find("brass"), std::string::npos) << mat;
+  y = std::string(kMinimal) + "contact_model: {rolling: sticky}\n";
+  const std::string model = expect_config_error(y);
+  EXPECT_NE(model.find("constant_torque"), std::string::npos) << model;  // lists the allowed names
+  EXPECT_NE(expect_config_error(kMinimal, "fast").find("profile 'fast'"), std::string::npos);
+}
+
+TEST(Scenario, FailedRunWritesNoCompleteLookingOutput) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tillage_scenario_test_out";
+  std::filesystem::remove_all(dir);
+  std::string y = kMinimal;
+  y += "time_step: {dt: 0.01}\n";  // far above the Rayleigh limit: refused in prepare()
+  ScenarioRunner runner(parse_scenario(y));
+  EXPECT_THROW(runner.prepare(), dem::ConfigError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "metrics.json"));
+}
+
+}  // namespace
+}  // namespace tillage::scene
