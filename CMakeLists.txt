@@ -89,6 +89,9 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(UNIT_TESTS
     test_contact_normal
+    test_contact_tangential
+    test_cohesion_bonds
+    test_friction_rolling
     test_scenario
   )
   foreach(t ${UNIT_TESTS})

@@ -54,6 +54,10 @@ ClumpTemplate make_clump_template(const std::string& name, const std::vector<Vec
   Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia);
   Mat3 axes = eig.eigenvectors();
   if (axes.determinant() < 0) axes.col(2) *= -1.0;
+  // Spherical tops (cube, sphere): any frame is principal; keep the template's own so that the
+  // shape stays where the caller put it.
+  const Vec3 ev = eig.eigenvalues();
+  if (ev.maxCoeff() - ev.minCoeff() < 1e-6 * ev.maxCoeff()) axes.setIdentity();
   t.volume = vol;
   t.inertia_per_density = eig.eigenvalues();
   t.radii = radii;

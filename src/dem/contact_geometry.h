@@ -24,7 +24,7 @@ struct ContactResult {
   double contact_radius = 0.0;  // a
   double normal_stiffness = 0.0;  // Sn = dFn/d(overlap) = 2 E* a
   double normal_force = 0.0;      // scalar along -n on i; > 0 repulsive
-  double friction_load = 0.0;     // normal load the Coulomb and rolling limits use (repulsive part)
+  double friction_load = 0.0;     // load of the Coulomb and rolling limits: repulsive part + damping
   Vec3 tangential_force = Vec3::Zero();  // on i
   Vec3 rolling_torque_i = Vec3::Zero();
   Vec3 rolling_torque_j = Vec3::Zero();

@@ -113,15 +113,21 @@ struct MindlinTangential {
     const Vec3 vt = g.v_rel - g.v_rel.dot(g.n) * g.n;
     xi += vt * dt;
     const double st = 8.0 * pc.g_star * r.contact_radius;
-    const double ct = Damping::coefficient(pc, st, g.m_eff);
-    Vec3 ft = -st * xi - ct * vt;
     const double limit = pc.friction * std::max(r.friction_load, 0.0);
-    const double ft_len = ft.norm();
-    if (ft_len > limit) {
+    Vec3 ft = -st * xi;
+    const double elastic = ft.norm();
+    if (elastic > limit) {
+      // Gross sliding: the spring is held at the Coulomb limit and the dashpot does not act, so the
+      // friction force is exactly mu x load (a dashpot folded into the history would be released
+      // again as the contact stiffens, letting the force fall below the limit).
       r.sliding = true;
-      ft *= (ft_len > 0.0 ? limit / ft_len : 0.0);
-      if (st > 0.0) xi = -(ft + ct * vt) / st;
-      else xi.setZero();
+      const double scale = elastic > 0.0 ? limit / elastic : 0.0;
+      xi *= scale;
+      ft *= scale;
+    } else {
+      ft -= Damping::coefficient(pc, st, g.m_eff) * vt;
+      const double len = ft.norm();
+      if (len > limit) ft *= limit / len;
     }
     r.tangential_force = ft;
     h[0] = xi.x();
@@ -199,7 +205,11 @@ inline void evaluate_contact(const ContactGeometry& g, const PairConstants& pc, 
   Model::Normal::apply(g, pc, r);
   Model::Cohesion::apply(g, pc, r);
   const double vn = g.v_rel.dot(g.n);  // > 0 approaching
-  r.normal_force += Model::Damping::coefficient(pc, r.normal_stiffness, g.m_eff) * vn;
+  const double damping = Model::Damping::coefficient(pc, r.normal_stiffness, g.m_eff) * vn;
+  r.normal_force += damping;
+  r.friction_load += damping;  // Coulomb acts on the whole (repulsive + viscous) normal force
+  // The dashpot may pull briefly just before separation; the EDEM damping ratio is calibrated for
+  // exactly this unclamped law, so it is kept (the Coulomb and rolling limits clamp their load).
   Model::Tangential::template apply<typename Model::Damping>(g, pc, dt, history, r);
   Model::Rolling::apply(g, pc, dt, history + Model::Tangential::kHistory, r);
 }

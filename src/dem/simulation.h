@@ -56,7 +56,8 @@ class Simulation {
 
   double time() const { return time_; }
   long step_count() const { return step_; }
-  double dt() const { return dt_; }
+  // The step in use; before initialize() the configured one (0 when it is to be derived).
+  double dt() const { return initialized_ ? dt_ : cfg_.dt; }
   const TimeStepReport& time_step_report() const { return ts_report_; }
   double kinetic_energy() const { return particles_.kinetic_energy() + clumps_.kinetic_energy(); }
   const NeighborList& neighbor_list() const { return *list_; }

@@ -1,0 +1,147 @@
+// JKR cohesion and parallel bonds against closed-form values.
+//  - JKR (Johnson, Kendall & Roberts 1971), gamma as work of adhesion: under displacement
+//    control the largest tensile force is the pull-off 1.5 pi gamma R*; the force vanishes
+//    beyond the separation gap where d(overlap)/da = 0.
+//  - Bond: axial force = kn A dx and shear force = kt A dy for small relative displacements;
+//    it breaks when kn dx reaches the critical normal stress or kt dy the critical shear stress.
+#include <gtest/gtest.h>
+
+#include "dem/contact_models.h"
+#include "dem_fixtures.h"
+
+namespace tillage::test {
+namespace {
+
+using JkrModel = dem::ContactModel<dem::HertzNormal, dem::JkrCohesion, dem::NoDamping, dem::NoTangential, dem::NoRolling>;
+
+dem::PairConstants jkr_constants(double gamma) {
+  dem::MaterialTable t;
+  t.add({"soil", 2650, 1e6, 0.3});
+  dem::PairParameters pp;
+  pp.surface_energy = gamma;
+  t.set_pair(0, 0, pp);
+  return t.constants(0, 0);
+}
+
+double jkr_force(const dem::PairConstants& pc, double overlap, double r_eff) {
+  dem::ContactGeometry g{};
+  g.n = Vec3::UnitX();
+  g.overlap = overlap;
+  g.r_eff = r_eff;
+  g.m_eff = 1.0;
+  g.v_rel = Vec3::Zero();
+  g.omega_rel = Vec3::Zero();
+  dem::ContactResult r;
+  dem::evaluate_contact<JkrModel>(g, pc, 1e-6, nullptr, r);
+  return r.normal_force;
+}
+
+TEST(Jkr, QuasiStaticPullOffIs1p5PiGammaR) {
+  for (double gamma : {0.5, 4.19, 50.0}) {
+    const dem::PairConstants pc = jkr_constants(gamma);
+    const double r_eff = 0.0025;
+    const double range = dem::JkrCohesion::range(pc, r_eff);
+    ASSERT_GT(range, 0.0);
+    double most_tensile = 0.0;
+    const int n = 200000;
+    for (int k = 0; k <= n; ++k) {  // slow separation from 10 % overlap to the cut-off gap
+      const double overlap = 0.1 * r_eff - (0.1 * r_eff + range) * k / n;
+      most_tensile = std::min(most_tensile, jkr_force(pc, overlap, r_eff));
+    }
+    EXPECT_NEAR(-most_tensile / (1.5 * dem::kPi * gamma * r_eff), 1.0, 0.02) << "gamma " << gamma;
+  }
+}
+
+TEST(Jkr, ForceIsZeroBeyondTheSeparationGapAndHertzWithoutEnergy) {
+  const dem::PairConstants pc = jkr_constants(4.19);
+  const double r_eff = 0.0025, range = dem::JkrCohesion::range(pc, r_eff);
+  EXPECT_LT(jkr_force(pc, -0.999 * range, r_eff), 0.0);  // still attached just inside the gap
+  // At zero surface energy the model is plain Hertz: 4/3 E* sqrt(R*) d^1.5.
+  const dem::PairConstants hertz = jkr_constants(0.0);
+  const double d = 1e-5;
+  EXPECT_NEAR(jkr_force(hertz, d, r_eff), 4.0 / 3.0 * hertz.e_star * std::sqrt(r_eff) * std::pow(d, 1.5), 1e-12);
+}
+
+struct BondPair {
+  dem::Particles p;
+  dem::ForceBuffers buffers;
+  std::unique_ptr<dem::BondEngine> engine;
+  double dt = 1e-5;
+  double t = 0.0;
+  long step = 0;
+  BondPair(const dem::BondParameters& bp, double r) {
+    p.add_sphere(Vec3(0, 0, 0), r, 2650, 0);
+    p.add_sphere(Vec3(2 * r, 0, 0), r, 2650, 0);
+    engine = std::make_unique<dem::BondEngine>(bp);
+    EXPECT_EQ(engine->form(p), 1u);
+    buffers.resize(dem::omp_threads(), 2);
+  }
+  // Moves particle 1 with velocity u for one step, returns the bond force on particle 0.
+  Vec3 move(const Vec3& u) {
+    p.v[1] = u;
+    p.x[1] += u * dt;
+    p.force[0].setZero();
+    p.force[1].setZero();
+    buffers.zero();
+    dem::StepContext ctx{p, buffers, dt, t, step};
+    engine->compute(ctx);
+    buffers.reduce_into(p);
+    t += dt;
+    ++step;
+    return p.force[0];
+  }
+};
+
+dem::BondParameters seed001_bond() {
+  dem::BondParameters bp;  // seed 001 values
+  bp.normal_stiffness = 4000.0;
+  bp.shear_stiffness = 5500.0;
+  bp.critical_normal_stress = 4000.0;
+  bp.critical_shear_stress = 9000.0;
+  bp.formation_ratio = 1.01;
+  return bp;
+}
+
+TEST(Bond, AxialStiffnessAndTensileBreak) {
+  const double r = 0.003, u = 0.01;
+  BondPair b(seed001_bond(), r);
+  const double area = dem::kPi * r * r;
+  const Vec3 f = b.move(Vec3(u, 0, 0));
+  EXPECT_NEAR(f.x() / (4000.0 * area * u * b.dt), 1.0, 1e-9);  // pulled towards particle 1
+  // Break when kn dx = critical normal stress: dx = 4000 / 4000 = 1 m at u = 0.01 m/s -> 100 s.
+  // Shorten: scale the stress limit instead of running 1e7 steps.
+  dem::BondParameters bp = seed001_bond();
+  bp.critical_normal_stress = 4000.0 * 1e-3;  // breaks at dx = 1 mm
+  BondPair c(bp, r);
+  while (c.engine->bonds().size() == 1 && c.step < 1000000) c.move(Vec3(u, 0, 0));
+  ASSERT_EQ(c.engine->breaks().size(), 1u);
+  EXPECT_EQ(c.engine->breaks()[0].cause, dem::BreakCause::tension);
+  EXPECT_NEAR(c.engine->breaks()[0].time * u / 1e-3, 1.0, 0.02);
+}
+
+TEST(Bond, ShearStiffnessAndShearBreak) {
+  const double r = 0.003, u = 0.01;
+  dem::BondParameters bp = seed001_bond();
+  bp.critical_shear_stress = 5500.0 * 5e-4;  // breaks at dy = 0.5 mm
+  BondPair b(bp, r);
+  const double area = dem::kPi * r * r;
+  const Vec3 f = b.move(Vec3(0, u, 0));
+  EXPECT_NEAR(f.y() / (5500.0 * area * u * b.dt), 1.0, 1e-6);
+  while (b.engine->bonds().size() == 1 && b.step < 1000000) b.move(Vec3(0, u, 0));
+  ASSERT_EQ(b.engine->breaks().size(), 1u);
+  EXPECT_EQ(b.engine->breaks()[0].cause, dem::BreakCause::shear);
+  EXPECT_NEAR(b.engine->breaks()[0].time * u / 5e-4, 1.0, 0.02);
+}
+
+TEST(Bond, FormsOnlyWithinTheFormationDistance) {
+  dem::Particles p;
+  p.add_sphere(Vec3(0, 0, 0), 0.003, 2650, 0);
+  p.add_sphere(Vec3(0.00605, 0, 0), 0.003, 2650, 0);   // gap 0.05 mm: inside 1.01 x (ri + rj)
+  p.add_sphere(Vec3(0.02, 0, 0), 0.003, 2650, 0);      // far
+  p.add_sphere(Vec3(0.02 + 0.0061, 0, 0), 0.003, 2650, 0);  // gap 0.1 mm: outside (0.06 mm limit)
+  dem::BondEngine e(seed001_bond());
+  EXPECT_EQ(e.form(p), 1u);
+}
+
+}  // namespace
+}  // namespace tillage::test

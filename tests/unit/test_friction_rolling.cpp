@@ -1,0 +1,105 @@
+// Sliding and rolling friction against rigid-body mechanics.
+//  - A flat four-sphere clump on a plane tilted by theta stays put for tan(theta) < mu and slides with
+//    a = g (sin theta - mu cos theta) for tan(theta) > mu.
+//  - A sphere rolling without slip with the constant rolling torque mu_r F_n R decelerates at
+//    a = 5/7 mu_r g (I = 2/5 m R^2), so it stops after s = 7 v0^2 / (10 mu_r g).
+#include <gtest/gtest.h>
+
+#include "dem/clumps.h"
+#include "dem_fixtures.h"
+
+namespace tillage::test {
+namespace {
+
+constexpr double kG = 1e7, kNu = 0.3, kRho = 2650.0, kR = 0.005, kGrav = 9.81;
+
+// Displacement along the slope after `seconds`, gravity tilted by theta (same as tilting the plane).
+double slide(double theta_deg, double mu, double seconds, double* accel) {
+  dem::PairParameters pp;
+  pp.restitution = 0.3;
+  pp.friction = mu;
+  const double th = theta_deg * dem::kPi / 180.0;
+  dem::Simulation sim(one_material(kG, kNu, kRho, pp, true),
+                      config("hertz_mindlin", "mindlin", 2e-6, Vec3(kGrav * std::sin(th), 0, -kGrav * std::cos(th))));
+  // A flat four-sphere clump (a "sledge"): four feet keep it from tipping or rolling.
+  const dem::ClumpTemplate sledge = dem::make_clump_template(
+      "sledge", {Vec3(-2 * kR, -2 * kR, 0), Vec3(2 * kR, -2 * kR, 0), Vec3(-2 * kR, 2 * kR, 0), Vec3(2 * kR, 2 * kR, 0)},
+      {kR, kR, kR, kR});
+  dem::add_clump(sim.particles(), sim.clumps(), sledge, Vec3(0, 0, kR - 1e-6), dem::Quat::Identity(), kRho, 0);
+  dem::PlaneWall w;
+  w.material = 1;
+  sim.walls().add(w);
+  sim.initialize();
+  sim.run(static_cast<long>(0.05 / sim.dt()));  // settle the elastic contacts
+  const double x0 = sim.clumps().x[0].x();
+  const double v0 = sim.clumps().v[0].x();
+  sim.run(static_cast<long>(seconds / sim.dt()));
+  const double dx = sim.clumps().x[0].x() - x0;
+  *accel = 2.0 * (dx - v0 * seconds) / (seconds * seconds);
+  return dx;
+}
+
+TEST(Friction, ClumpSlidesExactlyAboveTheFrictionAngle) {
+  const double mu = 0.5, phi = std::atan(mu) * 180.0 / dem::kPi;
+  double a = 0.0;
+  EXPECT_LT(std::fabs(slide(phi - 1.0, mu, 0.1, &a)), 1e-5);  // only elastic creep
+  const double th = (phi + 1.0) * dem::kPi / 180.0;
+  const double dx = slide(phi + 1.0, mu, 0.1, &a);
+  EXPECT_GT(dx, 1e-4);
+  EXPECT_NEAR(a / (kGrav * (std::sin(th) - mu * std::cos(th))), 1.0, 0.05);
+}
+
+double rolling_stop_distance(const std::string& model, double mu_r, double v0) {
+  dem::PairParameters pp;
+  pp.restitution = 0.3;
+  pp.friction = 0.8;
+  pp.rolling_friction = mu_r;
+  dem::SimulationConfig c = config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -kGrav));
+  c.model.rolling = model;
+  dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), c);
+  auto& p = sim.particles();
+  p.add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
+  dem::PlaneWall w;
+  w.material = 1;
+  sim.walls().add(w);
+  sim.run(2000);  // rest on the plane
+  p.v[0] = Vec3(v0, 0, 0);
+  p.omega[0] = Vec3(0, v0 / kR, 0);
+  const double x0 = p.x[0].x();
+  for (long s = 0; s < 10000000; ++s) {
+    sim.step();
+    if (p.v[0].x() <= 1e-4 * v0) break;
+  }
+  return p.x[0].x() - x0;
+}
+
+TEST(RollingFriction, ConstantTorqueStopsAtThePredictedDistance) {
+  const double mu_r = 0.1, v0 = 0.3;
+  EXPECT_NEAR(rolling_stop_distance("constant_torque", mu_r, v0) / (7 * v0 * v0 / (10 * mu_r * kGrav)), 1.0, 0.03);
+}
+
+TEST(RollingFriction, EpsdStopsAtThePredictedDistance) {
+  const double mu_r = 0.1, v0 = 0.3;
+  EXPECT_NEAR(rolling_stop_distance("epsd", mu_r, v0) / (7 * v0 * v0 / (10 * mu_r * kGrav)), 1.0, 0.05);
+}
+
+TEST(RollingFriction, NoRollingResistanceKeepsRolling) {
+  const double v0 = 0.3;
+  dem::PairParameters pp;
+  pp.restitution = 0.3;
+  pp.friction = 0.8;
+  dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -kGrav)));
+  auto& p = sim.particles();
+  p.add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
+  dem::PlaneWall w;
+  w.material = 1;
+  sim.walls().add(w);
+  sim.run(2000);
+  p.v[0] = Vec3(v0, 0, 0);
+  p.omega[0] = Vec3(0, v0 / kR, 0);
+  sim.run(50000);  // 0.5 s
+  EXPECT_NEAR(p.v[0].x() / v0, 1.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace tillage::test
