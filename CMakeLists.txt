@@ -40,6 +40,7 @@ add_library(tillage_dem
   src/dem/bonds.cpp
   src/dem/time_step.cpp
   src/dem/stability_guard.cpp
+  src/dem/stability_cases.cpp
   src/dem/simulation.cpp
 )
 target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
@@ -63,6 +64,10 @@ add_executable(tillage_run src/tools/tillage_run.cpp)
 target_link_libraries(tillage_run tillage_scene)
 target_compile_options(tillage_run PRIVATE ${TILLAGE_WARNINGS})
 
+add_executable(tillage_stability src/tools/tillage_stability.cpp)
+target_link_libraries(tillage_stability tillage_dem)
+target_compile_options(tillage_stability PRIVATE ${TILLAGE_WARNINGS})
+
 add_executable(tillage_bench src/tools/tillage_bench.cpp)
 target_link_libraries(tillage_bench tillage_scene)
 target_compile_options(tillage_bench PRIVATE ${TILLAGE_WARNINGS})
@@ -78,7 +83,7 @@ install(TARGETS tillage_dem tillage_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS tillage_run tillage_bench soil_dem_node
+install(TARGETS tillage_run tillage_bench tillage_stability soil_dem_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY src/dem src/scene DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
@@ -92,6 +97,9 @@ if(CATKIN_ENABLE_TESTING)
     test_contact_tangential
     test_cohesion_bonds
     test_friction_rolling
+    test_clumps
+    test_time_step_guard
+    test_settled_bed
     test_scenario
   )
   foreach(t ${UNIT_TESTS})

@@ -10,12 +10,13 @@ CATKIN := $(ROSPATH) catkin_make -C $(WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 JOBS ?= 2
 OUT ?= results
 
-.PHONY: deps build demo test bench clean help
+.PHONY: deps build demo test bench stability clean help
 
 help:
 	@echo "make demo    - install deps, build, run the default scenario headless, print its metrics"
 	@echo "make test    - install deps, build, run all gtest + rostest tests and catkin_lint"
 	@echo "make bench   - throughput benchmarks (DEM core vs LIGGGHTS)"
+	@echo "make stability - regenerate docs/stability.md (stiff and extreme cases)"
 
 deps:
 	@bash tools/install_deps.sh
@@ -44,6 +45,9 @@ test: build
 
 bench: build
 	@bash bench/run_bench.sh
+
+stability: build
+	@$(DEVEL)/tillage_stability --out docs/stability.md
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(WS)/src/CMakeLists.txt $(OUT)

@@ -1,7 +1,14 @@
 #!/usr/bin/env bash
-# make bench: runs the DEM throughput benchmarks. Extended by later issues (LIGGGHTS comparison).
+# make bench: DEM throughput against LIGGGHTS on the settled-bed scene (same machine, same run),
+# at 50 000 particles and 2 threads / 2 MPI ranks, then the scaling of our core from 10 000 to
+# 200 000 particles. Results also go to bench/results/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/catkin_ws/devel/lib/tillage_sim
 mkdir -p "$root/bench/results"
-"$bin/tillage_bench" --scene settled_bed --particles 10000 --steps 500 --threads 2 | tee "$root/bench/results/settled_bed_10k.json"
+echo "== settled bed, tillage_sim vs LIGGGHTS 3.8 (2 threads vs 2 MPI ranks)"
+bash "$root/bench/liggghts/run_compare.sh" 50000 | tee "$root/bench/results/compare_50k.json"
+echo "== scaling of tillage_sim, 2 threads"
+for n in 10000 50000 200000; do
+  "$bin/tillage_bench" --scene settled_bed --particles "$n" --steps 500 --threads 2
+done | tee "$root/bench/results/scaling.json"

@@ -10,12 +10,15 @@
 #include "dem/contact_geometry.h"
 #include "dem/material.h"
 
+// The slot functions run once per contact per step; they must inline into the force loop.
+#define TILLAGE_ALWAYS_INLINE inline __attribute__((always_inline))
+
 namespace tillage::dem {
 
 // ---------------------------------------------------------------- normal
 struct HertzNormal {
   static constexpr const char* kName = "hertz";
-  static inline void apply(const ContactGeometry& g, const PairConstants& pc, ContactResult& r) {
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry& g, const PairConstants& pc, ContactResult& r) {
     if (g.overlap <= 0.0) return;
     const double a = std::sqrt(g.r_eff * g.overlap);
     r.contact_radius = a;
@@ -29,8 +32,8 @@ struct HertzNormal {
 struct NoCohesion {
   static constexpr const char* kName = "none";
   static constexpr bool kActive = false;
-  static inline double range(const PairConstants&, double) { return 0.0; }
-  static inline void apply(const ContactGeometry&, const PairConstants&, ContactResult&) {}
+  static TILLAGE_ALWAYS_INLINE double range(const PairConstants&, double) { return 0.0; }
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry&, const PairConstants&, ContactResult&) {}
 };
 
 // JKR theory written with the surface energy gamma as the work of adhesion, so that the pull-off
@@ -41,14 +44,14 @@ struct NoCohesion {
 struct JkrCohesion {
   static constexpr const char* kName = "jkr";
   static constexpr bool kActive = true;
-  static inline double range(const PairConstants& pc, double r_eff) {
+  static TILLAGE_ALWAYS_INLINE double range(const PairConstants& pc, double r_eff) {
     if (pc.surface_energy <= 0.0) return 0.0;
     const double ac = std::cbrt(kPi * pc.surface_energy * r_eff * r_eff / (8.0 * pc.e_star));
     return -(ac * ac / r_eff - std::sqrt(2.0 * kPi * pc.surface_energy * ac / pc.e_star));
   }
   // Largest root x = sqrt(a) of x^4 - k R x - overlap R = 0, k = sqrt(2 pi gamma / E*). The
   // function is convex for x > 0, so Newton started above the root converges monotonically.
-  static inline double contact_radius(double overlap, double r_eff, double k) {
+  static TILLAGE_ALWAYS_INLINE double contact_radius(double overlap, double r_eff, double k) {
     const double x_hi = std::cbrt(k * r_eff) + std::sqrt(std::sqrt(std::max(overlap, 0.0) * r_eff));
     double x = x_hi;
     for (int it = 0; it < 50; ++it) {
@@ -62,7 +65,7 @@ struct JkrCohesion {
     }
     return x * x;
   }
-  static inline void apply(const ContactGeometry& g, const PairConstants& pc, ContactResult& r) {
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry& g, const PairConstants& pc, ContactResult& r) {
     if (pc.surface_energy <= 0.0) return;  // plain Hertz for this pair
     const double k = std::sqrt(2.0 * kPi * pc.surface_energy / pc.e_star);
     const double a = contact_radius(g.overlap, g.r_eff, k);
@@ -78,13 +81,13 @@ struct JkrCohesion {
 // ---------------------------------------------------------------- damping
 struct NoDamping {
   static constexpr const char* kName = "none";
-  static inline double coefficient(const PairConstants&, double, double) { return 0.0; }
+  static TILLAGE_ALWAYS_INLINE double coefficient(const PairConstants&, double, double) { return 0.0; }
 };
 
 // EDEM / LIGGGHTS: F_d = -2 sqrt(5/6) beta sqrt(S m*) v, S = Sn or St.
 struct HertzMindlinDamping {
   static constexpr const char* kName = "hertz_mindlin";
-  static inline double coefficient(const PairConstants& pc, double stiffness, double m_eff) {
+  static TILLAGE_ALWAYS_INLINE double coefficient(const PairConstants& pc, double stiffness, double m_eff) {
     return pc.damping * std::sqrt(stiffness * m_eff);
   }
 };
@@ -94,7 +97,7 @@ struct NoTangential {
   static constexpr const char* kName = "none";
   static constexpr int kHistory = 0;
   template <class Damping>
-  static inline void apply(const ContactGeometry&, const PairConstants&, double, double*, ContactResult&) {}
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry&, const PairConstants&, double, double*, ContactResult&) {}
 };
 
 // Mindlin no-slip: St = 8 G* a, incremental tangential displacement kept in the history and
@@ -103,31 +106,33 @@ struct MindlinTangential {
   static constexpr const char* kName = "mindlin";
   static constexpr int kHistory = 3;
   template <class Damping>
-  static inline void apply(const ContactGeometry& g, const PairConstants& pc, double dt, double* h,
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry& g, const PairConstants& pc, double dt, double* h,
                            ContactResult& r) {
     Vec3 xi(h[0], h[1], h[2]);
-    const double xi_len = xi.norm();
-    xi -= xi.dot(g.n) * g.n;
-    const double proj_len = xi.norm();
-    if (proj_len > 0.0) xi *= xi_len / proj_len;  // rigid rotation keeps the stored magnitude
+    const double len2 = xi.squaredNorm();
+    if (len2 > 0.0) {
+      xi -= xi.dot(g.n) * g.n;  // rigid rotation into the new tangent plane keeps the magnitude
+      const double proj2 = xi.squaredNorm();
+      if (proj2 > 0.0) xi *= std::sqrt(len2 / proj2);
+    }
     const Vec3 vt = g.v_rel - g.v_rel.dot(g.n) * g.n;
     xi += vt * dt;
     const double st = 8.0 * pc.g_star * r.contact_radius;
     const double limit = pc.friction * std::max(r.friction_load, 0.0);
     Vec3 ft = -st * xi;
-    const double elastic = ft.norm();
-    if (elastic > limit) {
+    const double elastic2 = ft.squaredNorm();
+    if (elastic2 > limit * limit) {
       // Gross sliding: the spring is held at the Coulomb limit and the dashpot does not act, so the
       // friction force is exactly mu x load (a dashpot folded into the history would be released
       // again as the contact stiffens, letting the force fall below the limit).
       r.sliding = true;
-      const double scale = elastic > 0.0 ? limit / elastic : 0.0;
+      const double scale = limit / std::sqrt(elastic2);
       xi *= scale;
       ft *= scale;
     } else {
       ft -= Damping::coefficient(pc, st, g.m_eff) * vt;
-      const double len = ft.norm();
-      if (len > limit) ft *= limit / len;
+      const double len2f = ft.squaredNorm();
+      if (len2f > limit * limit) ft *= limit / std::sqrt(len2f);
     }
     r.tangential_force = ft;
     h[0] = xi.x();
@@ -140,7 +145,7 @@ struct MindlinTangential {
 struct NoRolling {
   static constexpr const char* kName = "none";
   static constexpr int kHistory = 0;
-  static inline void apply(const ContactGeometry&, const PairConstants&, double, double*, ContactResult&) {}
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry&, const PairConstants&, double, double*, ContactResult&) {}
 };
 
 // EDEM's constant directional torque: tau_i = -mu_r F_n R_i w_hat, w the relative rolling
@@ -148,7 +153,7 @@ struct NoRolling {
 struct ConstantTorqueRolling {
   static constexpr const char* kName = "constant_torque";
   static constexpr int kHistory = 0;
-  static inline void apply(const ContactGeometry& g, const PairConstants& pc, double, double*,
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry& g, const PairConstants& pc, double, double*,
                            ContactResult& r) {
     const Vec3 w = g.omega_rel - g.omega_rel.dot(g.n) * g.n;
     const double w_len = w.norm();
@@ -165,7 +170,7 @@ struct ConstantTorqueRolling {
 struct EpsdRolling {
   static constexpr const char* kName = "epsd";
   static constexpr int kHistory = 3;
-  static inline void apply(const ContactGeometry& g, const PairConstants& pc, double dt, double* h,
+  static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry& g, const PairConstants& pc, double dt, double* h,
                            ContactResult& r) {
     Vec3 m(h[0], h[1], h[2]);
     const double m_len = m.norm();
@@ -200,7 +205,7 @@ struct ContactModel {
 
 // One contact, all slots in the fixed order. `history` points at Model::kHistory doubles.
 template <class Model>
-inline void evaluate_contact(const ContactGeometry& g, const PairConstants& pc, double dt, double* history,
+TILLAGE_ALWAYS_INLINE void evaluate_contact(const ContactGeometry& g, const PairConstants& pc, double dt, double* history,
                              ContactResult& r) {
   Model::Normal::apply(g, pc, r);
   Model::Cohesion::apply(g, pc, r);

@@ -25,8 +25,10 @@ class ForceEngine {
   virtual void compute(StepContext& ctx) = 0;
   // Particles were reordered: new index k is old index order[k]. Per-particle state must follow.
   virtual void on_permute(const std::vector<uint32_t>& /*order*/, const std::vector<uint32_t>& /*new_of_old*/) {}
-  // Particles were appended (count grows) or removed is not supported mid-run.
+  // Particles were appended (count grows); removal mid-run is not supported.
   virtual void on_resize(size_t /*n*/) {}
+  // The neighbour list was rebuilt: until the next rebuild no sphere moves more than skin / 2.
+  virtual void on_neighbor_rebuild(const Particles& /*p*/, double /*skin*/) {}
   virtual size_t bytes() const { return 0; }
 };
 

@@ -49,7 +49,12 @@ class PairForceEngine final : public ForceEngine {
           double reach = rsum;
           if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, ri * rad[j] / rsum);
           if (dist2 >= reach * reach) {
-            for (int s = 0; s < Model::kHistory; ++s) h[s] = 0.0;
+            if constexpr (Model::kHistory > 0) {
+              bool stale = false;  // written only when a contact has just ended
+              for (int s = 0; s < Model::kHistory; ++s) stale |= (h[s] != 0.0);
+              if (stale)
+                for (int s = 0; s < Model::kHistory; ++s) h[s] = 0.0;
+            }
             continue;
           }
           const double dist = std::sqrt(dist2);

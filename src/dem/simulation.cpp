@@ -59,7 +59,13 @@ void Simulation::handle_resize() {
   if (wall_engine_) wall_engine_->on_resize(n);
   for (auto& e : engines_) e->on_resize(n);
   list_->build(particles_, nullptr);
+  notify_rebuild();
   n_known_ = n;
+}
+
+void Simulation::notify_rebuild() {
+  if (wall_engine_) wall_engine_->on_neighbor_rebuild(particles_, list_->skin());
+  for (auto& e : engines_) e->on_neighbor_rebuild(particles_, list_->skin());
 }
 
 void Simulation::update_neighbors() {
@@ -78,6 +84,7 @@ void Simulation::update_neighbors() {
   } else {
     list_->build(particles_, nullptr);
   }
+  notify_rebuild();
 }
 
 void Simulation::first_half_kick_drift() {

@@ -66,6 +66,7 @@ class Simulation {
 
  private:
   void handle_resize();
+  void notify_rebuild();
   void update_neighbors();
   void first_half_kick_drift();
   void second_half_kick();

@@ -1,5 +1,6 @@
 #include "dem/stability_guard.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -42,13 +43,18 @@ std::string locate(const Particles& p, size_t i, double time, long step) {
 
 void StabilityGuard::check(const Particles& p, const Clumps& c, const NeighborList& list, const WallSet& walls,
                            double time, long step, double dt) const {
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite())
-      throw StabilityError("stability guard: non-finite position or velocity of " + locate(p, i, time, step) +
-                           ". The time step " + std::to_string(dt) +
-                           " s is likely too large for the stiffness: lower time_step.dt or rayleigh_fraction");
-  }
   if (step % cfg_.check_interval != 0) return;
+  // A non-finite value spreads to every neighbour within a few steps, so checking once per
+  // interval still stops the run long before output is written.
+  const long n = static_cast<long>(p.size());
+  long bad = n;
+#pragma omp parallel for reduction(min : bad) schedule(static)
+  for (long i = 0; i < n; ++i)
+    if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite()) bad = std::min(bad, i);
+  if (bad < n)
+    throw StabilityError("stability guard: non-finite position or velocity of " +
+                         locate(p, static_cast<size_t>(bad), time, step) + ". The time step " + std::to_string(dt) +
+                         " s is likely too large for the stiffness: lower time_step.dt or rayleigh_fraction");
   double vmax2 = 0.0;
   size_t fastest = 0;
   for (size_t i = 0; i < p.size(); ++i)

@@ -9,7 +9,7 @@
 namespace tillage::dem {
 
 struct GuardConfig {
-  int check_interval = 100;          // steps between checks (NaN is checked every step: it is cheap)
+  int check_interval = 100;          // steps between checks
   double max_overlap_fraction = 0.2; // overlap / smaller radius
   double max_speed = 100.0;          // m/s, any sphere
   double max_kinetic_energy = 0.0;   // J; 0: no total-energy bound

@@ -25,6 +25,7 @@ class WallForceEngine final : public ForceEngine {
   void on_resize(size_t n) override {
     if constexpr (Model::kHistory > 0) history_.resize(walls_.size() * n * Model::kHistory, 0.0);
     n_ = n;
+    candidates_valid_ = false;
   }
   void on_permute(const std::vector<uint32_t>& order, const std::vector<uint32_t>&) override {
     if constexpr (Model::kHistory > 0) {
@@ -36,8 +37,30 @@ class WallForceEngine final : public ForceEngine {
             out[(w * n + k) * Model::kHistory + s] = history_[(w * n + order[k]) * Model::kHistory + s];
       history_.swap(out);
     }
+    candidates_valid_ = false;  // indices changed; the rebuild that follows refreshes them
   }
-  size_t bytes() const override { return history_.capacity() * sizeof(double); }
+  size_t bytes() const override {
+    size_t b = history_.capacity() * sizeof(double);
+    for (const auto& c : candidates_) b += c.capacity() * sizeof(uint32_t);
+    return b;
+  }
+
+  // A static wall only needs the spheres that can reach it before the next rebuild.
+  void on_neighbor_rebuild(const Particles& p, double skin) override {
+    const int nm = materials_.size();
+    const PairConstants* table = materials_.constants().data();
+    candidates_.resize(walls_.size());
+    for (size_t wi = 0; wi < walls_.size(); ++wi) {
+      const PlaneWall& wall = walls_.wall(wi);
+      candidates_[wi].clear();
+      for (size_t i = 0; i < p.size(); ++i) {
+        double reach = p.radius[i] + skin;
+        if constexpr (Model::kCohesive) reach += Model::Cohesion::range(table[p.material[i] * nm + wall.material], p.radius[i]);
+        if ((p.x[i] - wall.point).dot(wall.normal) < reach) candidates_[wi].push_back(static_cast<uint32_t>(i));
+      }
+    }
+    candidates_valid_ = true;
+  }
 
   void compute(StepContext& ctx) override {
     Particles& p = ctx.particles;
@@ -50,9 +73,12 @@ class WallForceEngine final : public ForceEngine {
       wall.point += wall.velocity * ctx.dt;
       double rx = 0.0, ry = 0.0, rz = 0.0;
       double* hist_w = history_.data() + wi * p.size() * Model::kHistory;
+      const bool use_candidates = candidates_valid_ && wall.velocity.squaredNorm() == 0.0 && wi < candidates_.size();
+      const uint32_t* cand = use_candidates ? candidates_[wi].data() : nullptr;
+      const long count = use_candidates ? static_cast<long>(candidates_[wi].size()) : n;
 #pragma omp parallel for schedule(static) reduction(+ : rx, ry, rz)
-      for (long li = 0; li < n; ++li) {
-        const size_t i = static_cast<size_t>(li);
+      for (long li = 0; li < count; ++li) {
+        const size_t i = cand ? cand[li] : static_cast<size_t>(li);
         const double dist = (p.x[i] - wall.point).dot(wall.normal);
         const PairConstants& pc = table[p.material[i] * nm + wall.material];
         double* h = hist_w + i * Model::kHistory;
@@ -90,6 +116,8 @@ class WallForceEngine final : public ForceEngine {
   const MaterialTable& materials_;
   WallSet& walls_;
   std::vector<double> history_;
+  std::vector<std::vector<uint32_t>> candidates_;
+  bool candidates_valid_ = false;
   size_t n_ = 0;
 };
 

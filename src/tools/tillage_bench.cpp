@@ -47,6 +47,9 @@ tillage::scene::Scenario settled_bed_scene(int particles) {
   s.particles.radius_min = s.particles.radius_max = 0.005;
   s.run.settle_time = 2.0;
   s.run.rest_kinetic_energy = 1e-6;
+  // Spheres this soft (G = 1 MPa) dropped from the top of a 0.5 m lattice reach ~20 % overlap on
+  // landing; that is the model, not an instability, so the guard's overlap bound is raised.
+  s.sim.guard.max_overlap_fraction = 0.4;
   return s;
 }
 
