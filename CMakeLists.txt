@@ -100,6 +100,7 @@ if(CATKIN_ENABLE_TESTING)
     test_clumps
     test_time_step_guard
     test_settled_bed
+    test_determinism
     test_scenario
   )
   foreach(t ${UNIT_TESTS})

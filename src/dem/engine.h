@@ -30,6 +30,13 @@ class ForceEngine {
   // The neighbour list was rebuilt: until the next rebuild no sphere moves more than skin / 2.
   virtual void on_neighbor_rebuild(const Particles& /*p*/, double /*skin*/) {}
   virtual size_t bytes() const { return 0; }
+  // Largest overlap / smaller radius seen by this engine since the last call (0 if it has no
+  // contacts), and the particle index where it occurred; the stability guard reads it.
+  struct OverlapRecord {
+    double fraction = 0.0;
+    size_t particle = 0;
+  };
+  virtual OverlapRecord take_max_overlap() { return {}; }
 };
 
 }  // namespace tillage::dem

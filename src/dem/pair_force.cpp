@@ -1,4 +1,5 @@
 // Particle-particle force loop over the half neighbour list, compiled per contact model.
+#include <algorithm>
 #include <sstream>
 
 #include "dem/model_dispatch.h"
@@ -28,11 +29,14 @@ class PairForceEngine final : public ForceEngine {
     const double* rad = p.radius.data();
     const double* mass = p.mass.data();
     const uint16_t* mat = p.material.data();
+    const int nt = omp_threads();
+    if (static_cast<int>(worst_.size()) != nt) worst_.assign(nt, OverlapRecord{});
 #pragma omp parallel
     {
       const int t = omp_thread_id();
       Vec3* F = ctx.buffers.force(t);
       Vec3* T = ctx.buffers.torque(t);
+      OverlapRecord worst = worst_[t];
 #pragma omp for schedule(static)
       for (long li = 0; li < n; ++li) {
         const uint32_t i = static_cast<uint32_t>(li);
@@ -61,6 +65,8 @@ class PairForceEngine final : public ForceEngine {
           ContactGeometry g;
           g.n = d / dist;
           g.overlap = rsum - dist;
+          const double fraction = g.overlap / std::min(ri, rad[j]);
+          if (fraction > worst.fraction) worst = {fraction, i};
           g.r_eff = ri * rad[j] / rsum;
           g.m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
           g.lever_i = ri - 0.5 * g.overlap;
@@ -81,12 +87,23 @@ class PairForceEngine final : public ForceEngine {
         F[i] += fi;
         T[i] += ti;
       }
+      worst_[t] = worst;
     }
+  }
+
+  OverlapRecord take_max_overlap() override {
+    OverlapRecord out;
+    for (OverlapRecord& w : worst_) {
+      if (w.fraction > out.fraction) out = w;
+      w = OverlapRecord{};
+    }
+    return out;
   }
 
  private:
   const MaterialTable& materials_;
   NeighborList& list_;
+  std::vector<OverlapRecord> worst_;  // per thread, since the last guard check
 };
 
 }  // namespace

@@ -183,7 +183,14 @@ void Simulation::step() {
   second_half_kick();
   time_ += dt_;
   ++step_;
-  guard_->check(p, clumps_, *list_, walls_, time_, step_, dt_);
+  if (step_ % cfg_.guard.check_interval == 0) {
+    ForceEngine::OverlapRecord worst = pair_engine_->take_max_overlap();
+    if (wall_engine_) {
+      const ForceEngine::OverlapRecord w = wall_engine_->take_max_overlap();
+      if (w.fraction > worst.fraction) worst = w;
+    }
+    guard_->check(p, clumps_, worst, time_, step_, dt_);
+  }
 }
 
 void Simulation::run(long steps) {

@@ -12,26 +12,6 @@ StabilityGuard::StabilityGuard(GuardConfig cfg) : cfg_(cfg) {
   require_positive("guard.max_speed", cfg_.max_speed);
 }
 
-double StabilityGuard::max_overlap_fraction(const Particles& p, const NeighborList& list, const WallSet& walls,
-                                            size_t* where) {
-  double worst = 0.0;
-  size_t at = 0;
-  for (uint32_t i = 0; i < list.size(); ++i)
-    for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-      const uint32_t j = list.neighbors()[k];
-      const double ov = p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
-      const double f = ov / std::min(p.radius[i], p.radius[j]);
-      if (f > worst) { worst = f; at = i; }
-    }
-  for (const PlaneWall& w : walls.walls())
-    for (size_t i = 0; i < p.size(); ++i) {
-      const double f = (p.radius[i] - (p.x[i] - w.point).dot(w.normal)) / p.radius[i];
-      if (f > worst) { worst = f; at = i; }
-    }
-  if (where) *where = at;
-  return worst;
-}
-
 namespace {
 std::string locate(const Particles& p, size_t i, double time, long step) {
   std::ostringstream s;
@@ -41,9 +21,8 @@ std::string locate(const Particles& p, size_t i, double time, long step) {
 }
 }  // namespace
 
-void StabilityGuard::check(const Particles& p, const Clumps& c, const NeighborList& list, const WallSet& walls,
+void StabilityGuard::check(const Particles& p, const Clumps& c, const ForceEngine::OverlapRecord& worst,
                            double time, long step, double dt) const {
-  if (step % cfg_.check_interval != 0) return;
   // A non-finite value spreads to every neighbour within a few steps, so checking once per
   // interval still stops the run long before output is written.
   const long n = static_cast<long>(p.size());
@@ -76,8 +55,8 @@ void StabilityGuard::check(const Particles& p, const Clumps& c, const NeighborLi
       throw StabilityError(m.str());
     }
   }
-  size_t at = 0;
-  const double ov = max_overlap_fraction(p, list, walls, &at);
+  const double ov = worst.fraction;
+  const size_t at = std::min(worst.particle, p.size() - 1);
   if (ov > cfg_.max_overlap_fraction) {
     std::ostringstream m;
     m << "stability guard: overlap " << 100.0 * ov << " % of the radius exceeds guard.max_overlap_fraction "

@@ -3,8 +3,7 @@
 #pragma once
 
 #include "dem/clumps.h"
-#include "dem/neighbor_list.h"
-#include "dem/walls.h"
+#include "dem/engine.h"
 
 namespace tillage::dem {
 
@@ -19,11 +18,10 @@ class StabilityGuard {
  public:
   explicit StabilityGuard(GuardConfig cfg);
   const GuardConfig& config() const { return cfg_; }
-  void check(const Particles& p, const Clumps& c, const NeighborList& list, const WallSet& walls, double time,
-             long step, double dt) const;
-  // Largest overlap / smaller radius over pairs and walls (also reported to users).
-  static double max_overlap_fraction(const Particles& p, const NeighborList& list, const WallSet& walls,
-                                     size_t* where = nullptr);
+  // `worst` is the deepest overlap the force engines saw since the last check (every step's
+  // contacts, so a transient overlap between checks is not missed).
+  void check(const Particles& p, const Clumps& c, const ForceEngine::OverlapRecord& worst, double time, long step,
+             double dt) const;
 
  private:
   GuardConfig cfg_;

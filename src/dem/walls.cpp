@@ -1,5 +1,7 @@
 #include "dem/walls.h"
 
+#include <algorithm>
+
 #include "dem/model_dispatch.h"
 
 namespace tillage::dem {
@@ -16,6 +18,10 @@ int WallSet::add(PlaneWall w) {
 
 namespace {
 
+// Contact history is kept per wall. A static wall only ever touches the spheres within reach
+// + skin at the last neighbour rebuild (none moves more than skin / 2 before the next one), so
+// it keeps a sorted candidate list with history for those alone; a moving wall (compaction
+// plate) scans every sphere and keeps history for all.
 template <class Model>
 class WallForceEngine final : public ForceEngine {
  public:
@@ -23,65 +29,109 @@ class WallForceEngine final : public ForceEngine {
   std::string name() const override { return "wall_force"; }
 
   void on_resize(size_t n) override {
-    if constexpr (Model::kHistory > 0) history_.resize(walls_.size() * n * Model::kHistory, 0.0);
     n_ = n;
-    candidates_valid_ = false;
-  }
-  void on_permute(const std::vector<uint32_t>& order, const std::vector<uint32_t>&) override {
-    if constexpr (Model::kHistory > 0) {
-      std::vector<double> out(history_.size());
-      const size_t n = order.size();
-      for (size_t w = 0; w < walls_.size(); ++w)
-        for (size_t k = 0; k < n; ++k)
-          for (int s = 0; s < Model::kHistory; ++s)
-            out[(w * n + k) * Model::kHistory + s] = history_[(w * n + order[k]) * Model::kHistory + s];
-      history_.swap(out);
-    }
-    candidates_valid_ = false;  // indices changed; the rebuild that follows refreshes them
-  }
-  size_t bytes() const override {
-    size_t b = history_.capacity() * sizeof(double);
-    for (const auto& c : candidates_) b += c.capacity() * sizeof(uint32_t);
-    return b;
+    per_wall_.resize(walls_.size());
+    for (size_t w = 0; w < walls_.size(); ++w)
+      if (moving(w) && !per_wall_[w].full) to_full(per_wall_[w], n);
+      else if (per_wall_[w].full) per_wall_[w].history.resize(n * Model::kHistory, 0.0);
   }
 
-  // A static wall only needs the spheres that can reach it before the next rebuild.
+  void on_permute(const std::vector<uint32_t>& order, const std::vector<uint32_t>& new_of_old) override {
+    for (size_t w = 0; w < per_wall_.size(); ++w) {
+      PerWall& pw = per_wall_[w];
+      if (pw.full) {
+        std::vector<double> out(pw.history.size());
+        for (size_t k = 0; k < order.size(); ++k)
+          for (int s = 0; s < Model::kHistory; ++s)
+            out[k * Model::kHistory + s] = pw.history[order[k] * Model::kHistory + s];
+        pw.history.swap(out);
+        continue;
+      }
+      // Renumber the candidates and restore their sort order, history alongside.
+      std::vector<size_t> idx(pw.candidates.size());
+      for (size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+      for (uint32_t& c : pw.candidates) c = new_of_old[c];
+      std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return pw.candidates[a] < pw.candidates[b]; });
+      std::vector<uint32_t> cand(idx.size());
+      std::vector<double> hist(pw.history.size());
+      for (size_t k = 0; k < idx.size(); ++k) {
+        cand[k] = pw.candidates[idx[k]];
+        for (int s = 0; s < Model::kHistory; ++s)
+          hist[k * Model::kHistory + s] = pw.history[idx[k] * Model::kHistory + s];
+      }
+      pw.candidates.swap(cand);
+      pw.history.swap(hist);
+    }
+  }
+
   void on_neighbor_rebuild(const Particles& p, double skin) override {
     const int nm = materials_.size();
     const PairConstants* table = materials_.constants().data();
-    candidates_.resize(walls_.size());
-    for (size_t wi = 0; wi < walls_.size(); ++wi) {
-      const PlaneWall& wall = walls_.wall(wi);
-      candidates_[wi].clear();
+    per_wall_.resize(walls_.size());
+    for (size_t w = 0; w < walls_.size(); ++w) {
+      PerWall& pw = per_wall_[w];
+      if (moving(w)) {
+        if (!pw.full) to_full(pw, p.size());
+        continue;
+      }
+      const PlaneWall& wall = walls_.wall(w);
+      std::vector<uint32_t> cand;
+      std::vector<double> hist;
+      size_t old = 0;
       for (size_t i = 0; i < p.size(); ++i) {
         double reach = p.radius[i] + skin;
         if constexpr (Model::kCohesive) reach += Model::Cohesion::range(table[p.material[i] * nm + wall.material], p.radius[i]);
-        if ((p.x[i] - wall.point).dot(wall.normal) < reach) candidates_[wi].push_back(static_cast<uint32_t>(i));
+        if ((p.x[i] - wall.point).dot(wall.normal) >= reach) continue;
+        cand.push_back(static_cast<uint32_t>(i));
+        // Carry the history over, from the full array or from the previous candidate list.
+        const double* src = nullptr;
+        if (pw.full) {
+          src = pw.history.data() + i * Model::kHistory;
+        } else {
+          while (old < pw.candidates.size() && pw.candidates[old] < i) ++old;
+          if (old < pw.candidates.size() && pw.candidates[old] == i) src = pw.history.data() + old * Model::kHistory;
+        }
+        for (int s = 0; s < Model::kHistory; ++s) hist.push_back(src ? src[s] : 0.0);
       }
+      pw.candidates.swap(cand);
+      pw.history.swap(hist);
+      pw.full = false;
     }
-    candidates_valid_ = true;
+  }
+
+  size_t bytes() const override {
+    size_t b = 0;
+    for (const auto& pw : per_wall_) b += pw.history.capacity() * sizeof(double) + pw.candidates.capacity() * sizeof(uint32_t);
+    return b;
+  }
+
+  OverlapRecord take_max_overlap() override {
+    const OverlapRecord out = worst_;
+    worst_ = OverlapRecord{};
+    return out;
   }
 
   void compute(StepContext& ctx) override {
     Particles& p = ctx.particles;
-    if (n_ != p.size()) on_resize(p.size());
-    const long n = static_cast<long>(p.size());
+    if (n_ != p.size() || per_wall_.size() != walls_.size()) on_resize(p.size());
     const int nm = materials_.size();
     const PairConstants* table = materials_.constants().data();
     for (size_t wi = 0; wi < walls_.size(); ++wi) {
       PlaneWall& wall = walls_.wall(wi);
       wall.point += wall.velocity * ctx.dt;
+      PerWall& pw = per_wall_[wi];
+      if (moving(wi) && !pw.full) to_full(pw, p.size());  // started moving mid-period
+      const bool all = pw.full;
+      const uint32_t* cand = pw.candidates.data();
+      const long count = all ? static_cast<long>(p.size()) : static_cast<long>(pw.candidates.size());
+      double* hist = pw.history.data();
       double rx = 0.0, ry = 0.0, rz = 0.0;
-      double* hist_w = history_.data() + wi * p.size() * Model::kHistory;
-      const bool use_candidates = candidates_valid_ && wall.velocity.squaredNorm() == 0.0 && wi < candidates_.size();
-      const uint32_t* cand = use_candidates ? candidates_[wi].data() : nullptr;
-      const long count = use_candidates ? static_cast<long>(candidates_[wi].size()) : n;
 #pragma omp parallel for schedule(static) reduction(+ : rx, ry, rz)
-      for (long li = 0; li < count; ++li) {
-        const size_t i = cand ? cand[li] : static_cast<size_t>(li);
+      for (long k = 0; k < count; ++k) {
+        const size_t i = all ? static_cast<size_t>(k) : cand[k];
+        double* h = hist + static_cast<size_t>(k) * Model::kHistory;
         const double dist = (p.x[i] - wall.point).dot(wall.normal);
         const PairConstants& pc = table[p.material[i] * nm + wall.material];
-        double* h = hist_w + i * Model::kHistory;
         double reach = p.radius[i];
         if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, p.radius[i]);
         if (dist >= reach) {
@@ -109,15 +159,37 @@ class WallForceEngine final : public ForceEngine {
         rz -= f.z();
       }
       walls_.reaction()[wi] = Vec3(rx, ry, rz);
+      // Overlaps are rare at walls; a serial pass over the candidates keeps the loop above simple.
+      for (long k = 0; k < count; ++k) {
+        const size_t i = all ? static_cast<size_t>(k) : cand[k];
+        const double fraction = (p.radius[i] - (p.x[i] - wall.point).dot(wall.normal)) / p.radius[i];
+        if (fraction > worst_.fraction) worst_ = {fraction, i};
+      }
     }
   }
 
  private:
+  struct PerWall {
+    bool full = true;                  // scan every sphere (moving wall, or before the first rebuild)
+    std::vector<uint32_t> candidates;  // otherwise: sorted particle indices within reach + skin
+    std::vector<double> history;       // aligned with candidates, or with all particles when full
+  };
+  bool moving(size_t w) const { return walls_.wall(w).velocity.squaredNorm() != 0.0; }
+  static void to_full(PerWall& pw, size_t n) {
+    std::vector<double> hist(n * Model::kHistory, 0.0);
+    if (!pw.full)
+      for (size_t k = 0; k < pw.candidates.size(); ++k)
+        for (int s = 0; s < Model::kHistory; ++s)
+          hist[pw.candidates[k] * Model::kHistory + s] = pw.history[k * Model::kHistory + s];
+    pw.history.swap(hist);
+    pw.candidates.clear();
+    pw.full = true;
+  }
+
   const MaterialTable& materials_;
   WallSet& walls_;
-  std::vector<double> history_;
-  std::vector<std::vector<uint32_t>> candidates_;
-  bool candidates_valid_ = false;
+  std::vector<PerWall> per_wall_;
+  OverlapRecord worst_;
   size_t n_ = 0;
 };
 

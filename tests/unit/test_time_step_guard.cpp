@@ -73,16 +73,17 @@ TEST(Guard, RunawaySpeedAndDeepOverlapStopTheRun) {
   fast.initialize();
   fast.particles().v[0] = Vec3(0, 0, 5e3);
   EXPECT_THROW(fast.run(fast.config().guard.check_interval), dem::StabilityError);
-  // A 60 % overlap pushes the spheres apart within a few steps, so check every step here.
+  // A 60 % overlap pushes the spheres apart within a few steps; the guard must still see it at
+  // its next check because the force loop records the deepest overlap of every step.
   dem::PairParameters pp;
   dem::SimulationConfig cfg = config("hertz_mindlin", "mindlin", 1e-5);
-  cfg.guard.check_interval = 1;
+  cfg.guard.max_speed = 1e6;  // let the overlap, not the ejection speed, trip the guard
   dem::Simulation deep(one_material(1e6, 0.3, 2650, pp, true), cfg);
   deep.particles().add_sphere(Vec3(0, 0, 0.1), 0.005, 2650, 0);
   deep.particles().add_sphere(Vec3(0.004, 0, 0.1), 0.005, 2650, 0);
   deep.initialize();
   try {
-    deep.run(10);
+    deep.run(cfg.guard.check_interval);
     FAIL() << "deep overlap went through";
   } catch (const dem::StabilityError& e) {
     EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
