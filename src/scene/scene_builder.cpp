@@ -29,52 +29,52 @@ std::unique_ptr<dem::Simulation> build_simulation(const Scenario& s) {
   return sim;
 }
 
-void insert_particles(dem::Simulation& sim, const Scenario& s) {
-  const ParticleSpec& ps = s.particles;
-  const int mat = sim.materials().index_of(ps.material);
-  const double density = sim.materials().material(mat).density;
-  std::mt19937_64 rng(ps.seed);
-  std::normal_distribution<double> normal(ps.radius_mean, ps.radius_std);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
+ParticleSource::ParticleSource(const Scenario& s, const dem::MaterialTable& materials)
+    : spec_(s.particles), bin_(s.bin), rng_(s.particles.seed), normal_(spec_.radius_mean, spec_.radius_std) {
+  material_ = materials.index_of(spec_.material);
+  density_ = materials.material(material_).density;
   // Shape of each particle, in exact proportions, then shuffled.
-  std::vector<int> shape_of(static_cast<size_t>(ps.count));
-  {
-    size_t k = 0;
-    for (size_t sh = 0; sh < ps.shapes.size(); ++sh) {
-      const size_t n = sh + 1 == ps.shapes.size() ? shape_of.size() - k
-                                                   : static_cast<size_t>(std::llround(ps.shapes[sh].share * ps.count));
-      for (size_t c = 0; c < n && k < shape_of.size(); ++c) shape_of[k++] = static_cast<int>(sh);
-    }
-    std::shuffle(shape_of.begin(), shape_of.end(), rng);
+  shape_of_.resize(static_cast<size_t>(spec_.count));
+  size_t k = 0;
+  for (size_t sh = 0; sh < spec_.shapes.size(); ++sh) {
+    const size_t n = sh + 1 == spec_.shapes.size() ? shape_of_.size() - k
+                                                    : static_cast<size_t>(std::llround(spec_.shapes[sh].share * spec_.count));
+    for (size_t c = 0; c < n && k < shape_of_.size(); ++c) shape_of_[k++] = static_cast<int>(sh);
   }
+  std::shuffle(shape_of_.begin(), shape_of_.end(), rng_);
   // Unit templates (base radius 1) scaled per particle.
-  std::vector<dem::ClumpTemplate> unit;
   double bound = 1.0;
-  for (const auto& sh : ps.shapes) {
-    unit.push_back(dem::standard_clump(sh.shape, 1.0));
-    bound = std::max(bound, unit.back().bounding_radius);
+  for (const auto& sh : spec_.shapes) {
+    unit_.push_back(dem::standard_clump(sh.shape, 1.0));
+    bound = std::max(bound, unit_.back().bounding_radius);
   }
-  const double spacing = 2.2 * bound * ps.radius_max;
-  const int nx = std::max(1, static_cast<int>(std::floor(s.bin.length / spacing)));
-  const int ny = std::max(1, static_cast<int>(std::floor(s.bin.width / spacing)));
-  const double x0 = 0.5 * (s.bin.length - (nx - 1) * spacing);
-  const double y0 = -0.5 * s.bin.width + 0.5 * (s.bin.width - (ny - 1) * spacing);
+  bound_ = bound;
+  spacing_ = 2.2 * bound * spec_.radius_max;
+  nx_ = std::max(1, static_cast<int>(std::floor(bin_.length / spacing_)));
+  ny_ = std::max(1, static_cast<int>(std::floor(bin_.width / spacing_)));
+}
+
+int ParticleSource::insert(dem::Simulation& sim, int count, double z_bottom) {
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const double x0 = 0.5 * (bin_.length - (nx_ - 1) * spacing_);
+  const double y0 = -0.5 * bin_.width + 0.5 * (bin_.width - (ny_ - 1) * spacing_);
   auto& p = sim.particles();
-  p.reserve(p.size() + static_cast<size_t>(ps.count));
-  for (int k = 0; k < ps.count; ++k) {
-    double r = ps.radius_mean;
-    if (ps.radius_std > 0.0) {
-      do r = normal(rng);
-      while (r < ps.radius_min || r > ps.radius_max);
+  count = std::min(count, remaining());
+  p.reserve(p.size() + static_cast<size_t>(count));
+  for (int n = 0; n < count; ++n, ++next_) {
+    double r = spec_.radius_mean;
+    if (spec_.radius_std > 0.0) {
+      do r = normal_(rng_);
+      while (r < spec_.radius_min || r > spec_.radius_max);
     }
-    const int layer = k / (nx * ny), cell = k % (nx * ny);
-    const double slack = 0.5 * (spacing - 2.0 * bound * r);
-    const dem::Vec3 pos(x0 + (cell % nx) * spacing + slack * (2 * uni(rng) - 1),
-                        y0 + (cell / nx) * spacing + slack * (2 * uni(rng) - 1),
-                        0.5 * spacing + layer * spacing);
-    const dem::ClumpTemplate& t = unit[static_cast<size_t>(shape_of[k])];
+    const int layer = n / (nx_ * ny_), cell = n % (nx_ * ny_);
+    const double slack = 0.5 * (spacing_ - 2.0 * bound_ * r);
+    const dem::Vec3 pos(x0 + (cell % nx_) * spacing_ + slack * (2 * uni(rng_) - 1),
+                        y0 + (cell / nx_) * spacing_ + slack * (2 * uni(rng_) - 1),
+                        z_bottom + 0.5 * spacing_ + layer * spacing_);
+    const dem::ClumpTemplate& t = unit_[static_cast<size_t>(shape_of_[static_cast<size_t>(next_)])];
     if (t.offsets.size() == 1) {
-      p.add_sphere(pos, r, density, mat, 0);
+      p.add_sphere(pos, r, density_, material_, 0);
     } else {
       dem::ClumpTemplate scaled = t;
       for (auto& o : scaled.offsets) o *= r;
@@ -83,12 +83,33 @@ void insert_particles(dem::Simulation& sim, const Scenario& s) {
       scaled.inertia_per_density *= std::pow(r, 5);
       scaled.bounding_radius *= r;
       // Uniform random orientation (Shoemake), from the scene's own generator.
-      const double u1 = uni(rng), u2 = 2 * dem::kPi * uni(rng), u3 = 2 * dem::kPi * uni(rng);
+      const double u1 = uni(rng_), u2 = 2 * dem::kPi * uni(rng_), u3 = 2 * dem::kPi * uni(rng_);
       const dem::Quat q(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2), std::sqrt(1 - u1) * std::cos(u2),
                         std::sqrt(u1) * std::sin(u3));
-      dem::add_clump(p, sim.clumps(), scaled, pos, q, density, mat, 0);
+      dem::add_clump(p, sim.clumps(), scaled, pos, q, density_, material_, 0);
     }
   }
+  return count;
+}
+
+void insert_particles(dem::Simulation& sim, const Scenario& s) {
+  ParticleSource source(s, sim.materials());
+  source.insert(sim, source.remaining(), 0.0);
+}
+
+bool pour(dem::Simulation& sim, const Scenario& s, int layers_per_batch) {
+  if (layers_per_batch < 1) throw dem::ConfigError("pour: layers_per_batch must be >= 1");
+  ParticleSource source(s, sim.materials());
+  bool rested = true;
+  while (source.remaining() > 0) {
+    double top = 0.0;
+    for (size_t i = 0; i < sim.particles().size(); ++i)
+      top = std::max(top, sim.particles().x[i].z() + sim.particles().radius[i]);
+    source.insert(sim, layers_per_batch * source.per_layer(), top);
+    sim.initialize();
+    rested = settle(sim, s) && rested;
+  }
+  return rested;
 }
 
 bool settle(dem::Simulation& sim, const Scenario& s, const std::function<void(double)>& progress) {

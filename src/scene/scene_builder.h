@@ -1,15 +1,45 @@
 // Turns a Scenario into a ready Simulation: materials, bin walls and the generated particle mix.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <random>
+#include <vector>
+
+#include "dem/clumps.h"
 
 #include "scene/scenario.h"
 
 namespace tillage::scene {
 
 std::unique_ptr<dem::Simulation> build_simulation(const Scenario& s);
-// Inserts the particle mix on a jittered lattice above the bin floor (deterministic per seed).
+// Hands out the scenario's particle mix (sizes, clump shapes in their shares, orientations) on a
+// jittered lattice over the bin, deterministically per seed, in as many batches as wanted.
+class ParticleSource {
+ public:
+  ParticleSource(const Scenario& s, const dem::MaterialTable& materials);
+  // Adds up to `count` particles in lattice layers starting at z_bottom; returns how many.
+  int insert(dem::Simulation& sim, int count, double z_bottom);
+  int remaining() const { return spec_.count - next_; }
+  int per_layer() const { return nx_ * ny_; }
+
+ private:
+  ParticleSpec spec_;
+  BinSpec bin_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_;
+  std::vector<int> shape_of_;
+  std::vector<dem::ClumpTemplate> unit_;
+  int material_ = 0, nx_ = 1, ny_ = 1, next_ = 0;
+  double density_ = 0.0, bound_ = 1.0, spacing_ = 0.0;
+};
+
+// Inserts the whole particle mix at once above the bin floor.
 void insert_particles(dem::Simulation& sim, const Scenario& s);
+// Pluviation: inserts layers_per_batch lattice layers just above the current bed, settles them,
+// and repeats, so no particle falls further than one batch height. Returns true if every batch
+// came to rest.
+bool pour(dem::Simulation& sim, const Scenario& s, int layers_per_batch);
 // Runs until the mean kinetic energy per particle drops below run.rest_kinetic_energy or
 // run.settle_time passes; returns true if the bed came to rest.
 bool settle(dem::Simulation& sim, const Scenario& s, const std::function<void(double)>& progress = nullptr);

@@ -47,8 +47,8 @@ tillage::scene::Scenario settled_bed_scene(int particles) {
   s.particles.radius_min = s.particles.radius_max = 0.005;
   s.run.settle_time = 2.0;
   s.run.rest_kinetic_energy = 1e-6;
-  // Spheres this soft (G = 1 MPa) dropped from the top of a 0.5 m lattice reach ~20 % overlap on
-  // landing; that is the model, not an instability, so the guard's overlap bound is raised.
+  // Spheres this soft (G = 1 MPa) landing from a 0.27 m batch, or deep in a 1.4 m bed, overlap by
+  // up to ~20 %; that is the model, not an instability, so the guard's overlap bound is raised.
   s.sim.guard.max_overlap_fraction = 0.4;
   return s;
 }
@@ -86,10 +86,12 @@ int main(int argc, char** argv) {
 #endif
   try {
     tillage::scene::Scenario s = settled_bed_scene(particles);
-    auto sim = tillage::scene::build_simulation(s);
-    sim->initialize();
+    // Pour in batches of 25 lattice layers (0.27 m) so tall beds do not land at several m/s.
+    tillage::scene::Scenario empty = s;
+    empty.particles.count = 0;
+    auto sim = tillage::scene::build_simulation(empty);
     const auto t_settle = std::chrono::steady_clock::now();
-    const bool rested = tillage::scene::settle(*sim, s);
+    const bool rested = tillage::scene::pour(*sim, s, 25);
     const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
     const long builds0 = sim->neighbor_list().builds();
     const auto t0 = std::chrono::steady_clock::now();
