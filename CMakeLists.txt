@@ -21,7 +21,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 catkin_package(
   INCLUDE_DIRS src
-  LIBRARIES tillage_dem tillage_scene
+  LIBRARIES tillage_dem tillage_doe_core tillage_scene
   CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs diagnostic_msgs tf2 tf2_ros tf2_eigen
   DEPENDS EIGEN3
 )
@@ -47,6 +47,16 @@ target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3
 target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX)
 target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
 
+add_library(tillage_doe_core
+  src/doe/design.cpp
+  src/doe/model.cpp
+  src/doe/optimize.cpp
+  src/doe/doe_io.cpp
+)
+target_include_directories(tillage_doe_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(tillage_doe_core PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_options(tillage_doe_core PRIVATE ${TILLAGE_WARNINGS})
+
 add_library(tillage_scene
   src/scene/yaml_reader.cpp
   src/scene/scenario.cpp
@@ -68,6 +78,10 @@ add_executable(tillage_stability src/tools/tillage_stability.cpp)
 target_link_libraries(tillage_stability tillage_dem)
 target_compile_options(tillage_stability PRIVATE ${TILLAGE_WARNINGS})
 
+add_executable(tillage_doe src/tools/tillage_doe.cpp)
+target_link_libraries(tillage_doe tillage_doe_core tillage_scene)
+target_compile_options(tillage_doe PRIVATE ${TILLAGE_WARNINGS})
+
 add_executable(tillage_bench src/tools/tillage_bench.cpp)
 target_link_libraries(tillage_bench tillage_scene)
 target_compile_options(tillage_bench PRIVATE ${TILLAGE_WARNINGS})
@@ -79,13 +93,13 @@ target_link_libraries(soil_dem_node tillage_scene ${catkin_LIBRARIES})
 target_compile_options(soil_dem_node PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- install
-install(TARGETS tillage_dem tillage_scene
+install(TARGETS tillage_dem tillage_doe_core tillage_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS tillage_run tillage_bench tillage_stability soil_dem_node
+install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe soil_dem_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY src/dem src/scene DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+install(DIRECTORY src/dem src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -102,13 +116,20 @@ if(CATKIN_ENABLE_TESTING)
     test_settled_bed
     test_determinism
     test_scenario
+    test_doe
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)
-    target_link_libraries(${t} tillage_scene ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(${t} tillage_scene tillage_doe_core ${GTEST_MAIN_LIBRARIES})
     target_compile_options(${t} PRIVATE ${TILLAGE_WARNINGS})
     target_compile_definitions(${t} PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
+
+  catkin_add_gtest(test_doe_cli tests/unit/test_doe_cli.cpp)
+  target_link_libraries(test_doe_cli nlohmann_json::nlohmann_json ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_doe_cli PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TILLAGE_DOE_BIN="$<TARGET_FILE:tillage_doe>")
+  add_dependencies(test_doe_cli tillage_doe tillage_run)
 
   add_rostest_gtest(test_soil_dem_node tests/ros/soil_dem_node.test tests/ros/test_soil_dem_node.cpp)
   target_include_directories(test_soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -1,0 +1,364 @@
+// tillage_doe: designed experiments over tillage_sim scenarios (replaces Design-Expert).
+//   design   --factors F.yaml --type bbd|ccd|ccf|pb12|pb20|pb24|full|fractional [--center N]
+//            [--generators ABC,ABD] [--seed S] --out runs.csv
+//   fit      --data runs.csv --factors F.yaml --response NAME [--model linear|interaction|quadratic]
+//            [--reduce ALPHA [--all-at-once]] [--json] [--effects]
+//   optimize --data runs.csv --factors F.yaml --goal NAME:max|min|target=V[:lo:hi] ... [--model M] [--json]
+//   run      --scenario S.yaml --factors F.yaml --design runs.csv --response KEY[,KEY] [--profile P]
+//            --out DIR [--jobs N]
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <algorithm>
+#include <map>
+#include <set>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "dem/types.h"
+#include "doe/doe_io.h"
+#include "doe/optimize.h"
+#include "scene/yaml_reader.h"
+
+namespace fs = std::filesystem;
+using namespace tillage;
+using dem::ConfigError;
+
+namespace {
+
+struct Args {
+  std::string command;
+  std::multimap<std::string, std::string> opts;
+  std::string get(const std::string& k, const std::string& fallback = "") const {
+    auto it = opts.find(k);
+    return it == opts.end() ? fallback : it->second;
+  }
+  std::string need(const std::string& k) const {
+    auto it = opts.find(k);
+    if (it == opts.end()) throw ConfigError(command + ": --" + k + " is required");
+    return it->second;
+  }
+  bool flag(const std::string& k) const { return opts.count(k) > 0; }
+  std::vector<std::string> all(const std::string& k) const {
+    std::vector<std::string> v;
+    for (auto [a, b] = opts.equal_range(k); a != b; ++a) v.push_back(a->second);
+    return v;
+  }
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  if (argc < 2) throw ConfigError("usage: tillage_doe design|fit|optimize|run [options] (see --help)");
+  a.command = argv[1];
+  const std::set<std::string> flags{"json", "effects", "all-at-once"};
+  for (int i = 2; i < argc; ++i) {
+    std::string k = argv[i];
+    if (k.rfind("--", 0) != 0) throw ConfigError("unexpected argument '" + k + "'");
+    k = k.substr(2);
+    if (flags.count(k)) {
+      a.opts.emplace(k, "1");
+      continue;
+    }
+    if (i + 1 >= argc) throw ConfigError("--" + k + " needs a value");
+    a.opts.emplace(k, argv[++i]);
+  }
+  return a;
+}
+
+std::vector<doe::Factor> factors_only(const std::vector<doe::FactorSpec>& specs) {
+  std::vector<doe::Factor> f;
+  for (const auto& s : specs) f.push_back(s.factor);
+  return f;
+}
+
+void coded_and_response(const doe::Table& t, const std::vector<doe::Factor>& f, const std::string& response,
+                        Eigen::MatrixXd& coded, Eigen::VectorXd& y) {
+  const int rc = t.column(response);
+  coded.resize(static_cast<Eigen::Index>(t.rows.size()), static_cast<Eigen::Index>(f.size()));
+  y.resize(static_cast<Eigen::Index>(t.rows.size()));
+  std::vector<int> cols;
+  for (const auto& x : f) cols.push_back(t.column(x.name));
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    for (size_t j = 0; j < f.size(); ++j) coded(i, j) = f[j].coded(t.rows[i][cols[j]]);
+    y(i) = t.rows[i][rc];
+  }
+}
+
+doe::Fit fit_from(const Args& a, const std::vector<doe::Factor>& f, const std::string& response) {
+  const doe::Table t = doe::read_csv(a.need("data"));
+  Eigen::MatrixXd coded;
+  Eigen::VectorXd y;
+  coded_and_response(t, f, response, coded, y);
+  std::vector<std::string> names;
+  for (const auto& x : f) names.push_back(x.name);
+  const auto terms = doe::model_terms(doe::parse_model_kind(a.get("model", "quadratic")), static_cast<int>(f.size()));
+  if (a.opts.count("reduce")) {
+    const double alpha = std::stod(a.get("reduce"));
+    return doe::remove_non_significant(coded, y, terms, names, alpha,
+                                       a.flag("all-at-once") ? doe::Elimination::all_at_once : doe::Elimination::stepwise);
+  }
+  return doe::fit_model(coded, y, terms, names);
+}
+
+void print_fit(const doe::Fit& f, const std::string& response) {
+  std::printf("response %s: %zu terms\n\n%-14s %14s %12s\n", response.c_str(), f.names.size(), "term", "coefficient",
+              "std error");
+  for (size_t t = 0; t < f.names.size(); ++t)
+    std::printf("%-14s %14.6g %12.4g\n", f.names[t].c_str(), f.coefficients(t), f.standard_errors(t));
+  std::printf("\n%-14s %12s %4s %12s %10s %10s\n", "source", "SS", "df", "MS", "F", "p");
+  auto row = [](const doe::AnovaRow& r) {
+    std::printf("%-14s %12.6g %4.0f %12.6g %10.4g %10.4g\n", r.source.c_str(), r.ss, r.df, r.ms, r.f, r.p);
+  };
+  row(f.model);
+  for (const auto& r : f.term_anova) row(r);
+  row(f.residual);
+  row(f.lack_of_fit);
+  row(f.pure_error);
+  row(f.total);
+  std::printf("\nR2 %.4f  adj R2 %.4f  pred R2 %.4f  CV %.3f %%  adeq precision %.3f  std dev %.4g  mean %.4g\n", f.r2,
+              f.r2_adj, f.r2_pred, f.cv_pct, f.adequate_precision, f.std_dev, f.mean);
+}
+
+int cmd_design(const Args& a) {
+  const auto specs = doe::load_factors(a.need("factors"));
+  const int k = static_cast<int>(specs.size());
+  const std::string type = a.need("type");
+  const int centers = std::stoi(a.get("center", "0"));
+  doe::Design d;
+  if (type == "bbd") d = doe::box_behnken(k, centers);
+  else if (type == "ccd") d = doe::central_composite(k, doe::CcdType::rotatable, centers);
+  else if (type == "ccf") d = doe::central_composite(k, doe::CcdType::face_centred, centers);
+  else if (type == "full") d = doe::full_factorial(k, centers);
+  else if (type == "fractional") {
+    std::vector<std::vector<int>> gens;
+    std::stringstream ss(a.need("generators"));
+    std::string g;
+    while (std::getline(ss, g, ',')) {
+      std::vector<int> idx;
+      for (char c : g) idx.push_back(c - 'A');
+      gens.push_back(idx);
+    }
+    d = doe::fractional_factorial(k, gens, centers);
+  } else if (type.rfind("pb", 0) == 0) {
+    d = doe::plackett_burman(std::stoi(type.substr(2)));
+    if (k > d.coded.cols())
+      throw ConfigError("design: " + std::to_string(k) + " factors do not fit a " + type + " design");
+  } else {
+    throw ConfigError("design: --type '" + type + "' unknown; allowed: bbd, ccd, ccf, full, fractional, pb12, pb20, pb24");
+  }
+  if (a.opts.count("seed")) doe::randomise(d, static_cast<unsigned>(std::stoul(a.get("seed"))));
+  doe::Table t;
+  t.columns = {"run", "std_order"};
+  for (const auto& s : specs) t.columns.push_back(s.factor.name);
+  for (Eigen::Index j = k; j < d.coded.cols(); ++j) t.columns.push_back("dummy" + std::to_string(j - k + 1));
+  for (int r = 0; r < d.rows(); ++r) {
+    const int i = d.order[r];
+    std::vector<double> row{static_cast<double>(r + 1), static_cast<double>(i + 1)};
+    for (int j = 0; j < k; ++j) row.push_back(specs[j].factor.natural(d.coded(i, j)));
+    for (Eigen::Index j = k; j < d.coded.cols(); ++j) row.push_back(d.coded(i, j));
+    t.rows.push_back(row);
+  }
+  doe::write_csv(a.need("out"), t);
+  std::printf("design: %s, %d runs (%d centre points%s) -> %s\n", d.kind.c_str(), d.rows(), d.center_points,
+              d.alpha != 1.0 ? (", alpha " + std::to_string(d.alpha)).c_str() : "", a.need("out").c_str());
+  return 0;
+}
+
+int cmd_fit(const Args& a) {
+  const auto f = factors_only(doe::load_factors(a.need("factors")));
+  const std::string response = a.need("response");
+  if (a.flag("effects")) {
+    const doe::Table t = doe::read_csv(a.need("data"));
+    Eigen::MatrixXd coded;
+    Eigen::VectorXd y;
+    coded_and_response(t, f, response, coded, y);
+    std::vector<std::string> names;
+    for (const auto& x : f) names.push_back(x.name);
+    const auto effects = doe::main_effects(coded, y, names);
+    if (a.flag("json")) {
+      nlohmann::ordered_json j;
+      for (const auto& e : effects)
+        j["effects"][e.factor] = {{"effect", e.effect}, {"coefficient", e.coefficient},
+                                  {"ss", e.sum_of_squares}, {"contribution_pct", e.contribution_pct}};
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::printf("%-12s %10s %12s %10s %14s\n", "factor", "effect", "coefficient", "SS", "contribution %");
+      for (const auto& e : effects)
+        std::printf("%-12s %10.4f %12.4f %10.4f %14.2f\n", e.factor.c_str(), e.effect, e.coefficient, e.sum_of_squares,
+                    e.contribution_pct);
+    }
+    return 0;
+  }
+  const doe::Fit fit = fit_from(a, f, response);
+  if (a.flag("json")) std::cout << doe::fit_to_json(fit, response, a.get("model", "quadratic")).dump(2) << "\n";
+  else print_fit(fit, response);
+  return 0;
+}
+
+int cmd_optimize(const Args& a) {
+  const auto f = factors_only(doe::load_factors(a.need("factors")));
+  const doe::Table t = doe::read_csv(a.need("data"));
+  std::vector<doe::Fit> fits;
+  std::vector<doe::Goal> goals;
+  std::vector<std::string> responses;
+  for (const std::string& spec : a.all("goal")) {
+    // NAME:max | NAME:min | NAME:target=V, optionally :lo:hi
+    std::vector<std::string> parts;
+    std::stringstream ss(spec);
+    std::string p;
+    while (std::getline(ss, p, ':')) parts.push_back(p);
+    if (parts.size() != 2 && parts.size() != 4)
+      throw ConfigError("--goal '" + spec + "': expected NAME:max|min|target=V[:lo:hi]");
+    const std::string name = parts[0];
+    fits.push_back(fit_from(a, f, name));
+    const auto [lo, hi] = doe::predicted_range(fits.back(), static_cast<int>(f.size()));
+    doe::Goal g;
+    g.lower = parts.size() == 4 ? std::stod(parts[2]) : lo;
+    g.upper = parts.size() == 4 ? std::stod(parts[3]) : hi;
+    if (parts[1] == "max") g.kind = doe::Goal::Kind::maximize;
+    else if (parts[1] == "min") g.kind = doe::Goal::Kind::minimize;
+    else if (parts[1].rfind("target=", 0) == 0) {
+      g.kind = doe::Goal::Kind::target;
+      g.target = std::stod(parts[1].substr(7));
+    } else {
+      throw ConfigError("--goal '" + spec + "': the goal must be max, min or target=V");
+    }
+    goals.push_back(g);
+    responses.push_back(name);
+  }
+  if (goals.empty()) throw ConfigError("optimize: give at least one --goal");
+  const doe::Optimum o = doe::optimise(fits, goals, static_cast<int>(f.size()));
+  nlohmann::ordered_json j;
+  for (size_t i = 0; i < f.size(); ++i) {
+    j["optimum"][f[i].name] = f[i].natural(o.coded(i));
+    j["optimum_coded"][f[i].name] = o.coded(i);
+  }
+  for (size_t r = 0; r < responses.size(); ++r) j["predicted"][responses[r]] = o.responses[r];
+  j["desirability"] = o.desirability;
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
+// Writes value at a dotted path (list indices as numbers) into a YAML tree.
+void set_path(YAML::Node root, const std::string& path, double value) {
+  std::vector<std::string> keys;
+  std::stringstream ss(path);
+  std::string k;
+  while (std::getline(ss, k, '.')) keys.push_back(k);
+  YAML::Node n = root;
+  for (size_t i = 0; i + 1 < keys.size(); ++i) {
+    const bool index = !keys[i].empty() && std::all_of(keys[i].begin(), keys[i].end(), ::isdigit);
+    YAML::Node next = index ? n[std::stoi(keys[i])] : n[keys[i]];
+    if (!next.IsDefined() || next.IsNull()) throw ConfigError("run: scenario has no '" + path + "' (at '" + keys[i] + "')");
+    n.reset(next);
+  }
+  n[keys.back()] = value;
+}
+
+std::string self_dir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }
+
+int cmd_run(const Args& a) {
+  const auto specs = doe::load_factors(a.need("factors"));
+  for (const auto& s : specs)
+    if (s.scenario_key.empty()) throw ConfigError("run: factor '" + s.factor.name + "' has no key: (scenario path it sets)");
+  const doe::Table design = doe::read_csv(a.need("design"));
+  std::vector<std::string> responses;
+  {
+    std::stringstream ss(a.need("response"));
+    std::string r;
+    while (std::getline(ss, r, ',')) responses.push_back(r);
+  }
+  const fs::path out = a.need("out");
+  const int jobs = std::max(1, std::stoi(a.get("jobs", "1")));
+  YAML::Node base = YAML::LoadFile(a.need("scenario"));
+  const std::string profile = a.get("profile", "");
+  if (!profile.empty()) {
+    if (!base["profiles"] || !base["profiles"][profile]) throw ConfigError("run: profile '" + profile + "' not in scenario");
+    base = scene::merge_yaml(base, base["profiles"][profile]);
+  }
+  base.remove("profiles");
+  fs::create_directories(out);
+  std::vector<int> cols;
+  for (const auto& s : specs) cols.push_back(design.column(s.factor.name));
+  const std::string runner = self_dir() + "/tillage_run";
+  // Resumable: a point whose metrics.json exists is finished and not run again.
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < design.rows.size(); ++i) {
+    const fs::path dir = out / ("point_" + std::to_string(i + 1));
+    if (fs::exists(dir / "metrics.json")) continue;
+    fs::create_directories(dir);
+    YAML::Node sc = YAML::Clone(base);
+    for (size_t f = 0; f < specs.size(); ++f) set_path(sc, specs[f].scenario_key, design.rows[i][cols[f]]);
+    std::ofstream(dir / "scenario.yaml") << sc << "\n";
+    todo.push_back(i);
+  }
+  std::printf("run: %zu points, %zu to run, %d jobs\n", design.rows.size(), todo.size(), jobs);
+  size_t next = 0, running = 0, failed = 0;
+  std::map<pid_t, size_t> active;
+  while (next < todo.size() || running > 0) {
+    while (running < static_cast<size_t>(jobs) && next < todo.size()) {
+      const size_t i = todo[next++];
+      const fs::path dir = out / ("point_" + std::to_string(i + 1));
+      const pid_t pid = fork();
+      if (pid == 0) {
+        const std::string log = (dir / "run.log").string();
+        std::freopen(log.c_str(), "w", stdout);
+        std::freopen(log.c_str(), "a", stderr);
+        execl(runner.c_str(), runner.c_str(), (dir / "scenario.yaml").c_str(), "--out", dir.c_str(), "--threads", "1",
+              "--quiet", static_cast<char*>(nullptr));
+        _exit(127);
+      }
+      active[pid] = i;
+      ++running;
+    }
+    int status = 0;
+    const pid_t done = wait(&status);
+    if (done < 0) break;
+    --running;
+    const size_t i = active[done];
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!ok) ++failed;
+    std::printf("  point %zu %s\n", i + 1, ok ? "done" : "FAILED (see its run.log)");
+  }
+  doe::Table results;
+  results.columns = {"run"};
+  for (const auto& s : specs) results.columns.push_back(s.factor.name);
+  for (const auto& r : responses) results.columns.push_back(r);
+  for (size_t i = 0; i < design.rows.size(); ++i) {
+    const fs::path m = out / ("point_" + std::to_string(i + 1)) / "metrics.json";
+    if (!fs::exists(m)) continue;
+    const auto j = nlohmann::json::parse(std::ifstream(m));
+    std::vector<double> row{static_cast<double>(i + 1)};
+    for (size_t f = 0; f < specs.size(); ++f) row.push_back(design.rows[i][cols[f]]);
+    for (const auto& r : responses) {
+      if (!j["metrics"].contains(r)) throw ConfigError("run: metric '" + r + "' not in " + m.string());
+      row.push_back(j["metrics"][r].get<double>());
+    }
+    results.rows.push_back(row);
+  }
+  doe::write_csv((out / "results.csv").string(), results);
+  std::printf("run: %zu of %zu points finished -> %s\n", results.rows.size(), design.rows.size(),
+              (out / "results.csv").c_str());
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Args a = parse(argc, argv);
+    if (a.command == "design") return cmd_design(a);
+    if (a.command == "fit") return cmd_fit(a);
+    if (a.command == "optimize") return cmd_optimize(a);
+    if (a.command == "run") return cmd_run(a);
+    throw ConfigError("unknown command '" + a.command + "'; commands: design, fit, optimize, run");
+  } catch (const std::exception& e) {
+    std::cerr << "tillage_doe: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,97 @@
+// The fixed command-line interface of tillage_doe, run as a user runs it.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+const std::string kDoe = TILLAGE_DOE_BIN;
+const std::string kFix = std::string(TILLAGE_SOURCE_DIR) + "/tests/unit/fixtures/doe/";
+
+int run(const std::string& cmd, std::string* out) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  out->clear();
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out->append(buf, n);
+  const int status = pclose(p);
+  return WEXITSTATUS(status);
+}
+
+TEST(DoeCli, FitJsonHasTheDocumentedKeysAndSeed001Values) {
+  std::string out;
+  ASSERT_EQ(run(kDoe + " fit --data " + kFix + "seed001_runs.csv --factors " + kFix +
+                    "seed001_factors.yaml --response crushing_rate_pct --model quadratic --json",
+                &out),
+            0)
+      << out;
+  const auto j = nlohmann::json::parse(out);
+  // Eq 25 of seed 001 in coded units, keyed by the factor names of the YAML in its order.
+  EXPECT_NEAR(j["coefficients"]["intercept"].get<double>(), 97.39, 0.005);
+  EXPECT_NEAR(j["coefficients"]["tilt"].get<double>(), 3.31, 0.005);
+  EXPECT_NEAR(j["coefficients"]["tilt*edge"].get<double>(), -2.42, 0.005);
+  EXPECT_NEAR(j["coefficients"]["speed^2"].get<double>(), -6.16, 0.005);
+  for (const char* row : {"model", "residual", "lack_of_fit", "pure_error", "tilt", "edge*speed"})
+    for (const char* k : {"ss", "df", "ms", "f", "p"}) EXPECT_TRUE(j["anova"][row].contains(k)) << row << "." << k;
+  EXPECT_NEAR(j["anova"]["model"]["ss"].get<double>(), 639.15, 0.005);
+  EXPECT_NEAR(j["anova"]["lack_of_fit"]["p"].get<double>(), 0.4303, 0.00005);
+  EXPECT_NEAR(j["r2"].get<double>(), 0.9965, 0.00005);
+  for (const char* k : {"r2_adj", "r2_pred", "cv_pct"}) EXPECT_TRUE(j.contains(k)) << k;
+  // Linear and interaction models have only their own terms.
+  ASSERT_EQ(run(kDoe + " fit --data " + kFix + "seed001_runs.csv --factors " + kFix +
+                    "seed001_factors.yaml --response crushing_rate_pct --model linear --json",
+                &out),
+            0);
+  const auto lin = nlohmann::json::parse(out);
+  EXPECT_EQ(lin["coefficients"].size(), 4u);
+  EXPECT_NEAR(lin["coefficients"]["tilt"].get<double>(), 3.31, 0.005);  // orthogonal design: same main effect
+}
+
+TEST(DoeCli, BadInputNamesTheProblemAndFails) {
+  std::string out;
+  EXPECT_EQ(run(kDoe + " fit --data " + kFix + "seed001_runs.csv --factors " + kFix +
+                    "seed001_factors.yaml --response yield --json",
+                &out),
+            2);
+  EXPECT_NE(out.find("column 'yield'"), std::string::npos) << out;
+  EXPECT_EQ(run(kDoe + " fit --data " + kFix + "seed001_runs.csv --factors " + kFix +
+                    "seed001_factors.yaml --response crushing_rate_pct --model cubic",
+                &out),
+            2);
+  EXPECT_NE(out.find("linear, interaction, quadratic"), std::string::npos) << out;
+}
+
+TEST(DoeCli, DesignThenRunIsResumable) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "tillage_doe_cli_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string out;
+  ASSERT_EQ(run(kDoe + " design --factors " + kFix + "bed_factors.yaml --type full --out " + (dir / "d.csv").string(), &out),
+            0)
+      << out;
+  const std::string cmd = kDoe + " run --scenario " + std::string(TILLAGE_SOURCE_DIR) +
+                          "/tests/ros/fixtures/tiny_bed.yaml --factors " + kFix + "bed_factors.yaml --design " +
+                          (dir / "d.csv").string() + " --response packing_fraction,particles --out " +
+                          (dir / "runs").string() + " --jobs 2";
+  ASSERT_EQ(run(cmd, &out), 0) << out;
+  EXPECT_NE(out.find("4 points, 4 to run"), std::string::npos) << out;
+  // Every point ran the fixture's 600 particles with the factor values written into its scenario.
+  std::ifstream csv(dir / "runs" / "results.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "run,friction,restitution,packing_fraction,particles");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_NE(line.find(",600"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 4);
+  ASSERT_EQ(run(cmd, &out), 0) << out;
+  EXPECT_NE(out.find("4 points, 0 to run"), std::string::npos) << out;
+}
+
+}  // namespace
