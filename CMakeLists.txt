@@ -42,9 +42,13 @@ add_library(tillage_dem
   src/dem/stability_guard.cpp
   src/dem/stability_cases.cpp
   src/dem/simulation.cpp
+  src/dem/mesh.cpp
+  src/dem/tool.cpp
+  src/dem/triangle_query.cpp
+  src/dem/tool_contact.cpp
 )
 target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX)
+target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX PkgConfig::BULLET)
 target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
 
 add_library(tillage_doe_core
@@ -117,6 +121,7 @@ if(CATKIN_ENABLE_TESTING)
     test_determinism
     test_scenario
     test_doe
+    test_tools
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)

@@ -22,6 +22,14 @@ BondEngine& Simulation::enable_bonds(const BondParameters& params) {
   return *bonds_;
 }
 
+ToolSet& Simulation::enable_tools(const std::string& broad_phase) {
+  if (!tools_) {
+    tools_ = std::make_unique<ToolSet>(broad_phase);
+    engines_.push_back(make_tool_force_engine(cfg_.model, materials_, *tools_));
+  }
+  return *tools_;
+}
+
 size_t Simulation::form_bonds() {
   if (!bonds_) throw ConfigError("form_bonds: bonds are not enabled in this scene");
   return bonds_->form(particles_);

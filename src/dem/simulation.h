@@ -12,6 +12,7 @@
 #include "dem/neighbor_list.h"
 #include "dem/stability_guard.h"
 #include "dem/time_step.h"
+#include "dem/tool_contact.h"
 #include "dem/walls.h"
 
 namespace tillage::dem {
@@ -43,7 +44,10 @@ class Simulation {
   BondEngine& enable_bonds(const BondParameters& params);
   BondEngine* bonds() { return bonds_; }
   size_t form_bonds();
-  // Additional force engines (tools); they run after pairs, walls and bonds.
+  // Tool links (meshes moving through the soil), an engine created only for scenes with tools.
+  ToolSet& enable_tools(const std::string& broad_phase = "bullet_bvh");
+  ToolSet* tools() { return tools_.get(); }
+  // Additional force engines; they run after pairs, walls, bonds and tools.
   void add_engine(std::unique_ptr<ForceEngine> e);
 
   // Derives/validates the time step (throws ConfigError), builds engines and the neighbour list.
@@ -81,6 +85,7 @@ class Simulation {
   std::unique_ptr<ForceEngine> pair_engine_, wall_engine_;
   std::vector<std::unique_ptr<ForceEngine>> engines_;  // bonds, tools
   BondEngine* bonds_ = nullptr;
+  std::unique_ptr<ToolSet> tools_;
   ForceBuffers buffers_;
   std::unique_ptr<StabilityGuard> guard_;
   TimeStepReport ts_report_;

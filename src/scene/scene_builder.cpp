@@ -31,6 +31,11 @@ std::unique_ptr<dem::Simulation> build_simulation(const Scenario& s) {
 
 ParticleSource::ParticleSource(const Scenario& s, const dem::MaterialTable& materials)
     : spec_(s.particles), bin_(s.bin), rng_(s.particles.seed), normal_(spec_.radius_mean, spec_.radius_std) {
+  // Unset limits truncate the normal distribution at two standard deviations.
+  if (spec_.radius_min <= 0.0) spec_.radius_min = std::max(1e-6, spec_.radius_mean - 2.0 * spec_.radius_std);
+  if (spec_.radius_max <= 0.0) spec_.radius_max = spec_.radius_mean + 2.0 * spec_.radius_std;
+  if (!(spec_.radius_min <= spec_.radius_mean && spec_.radius_mean <= spec_.radius_max))
+    throw dem::ConfigError("particles: need radius_min <= radius_mean <= radius_max");
   material_ = materials.index_of(spec_.material);
   density_ = materials.material(material_).density;
   // Shape of each particle, in exact proportions, then shuffled.

@@ -1,0 +1,135 @@
+#include "dem/tool.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tillage::dem {
+
+LinearTrajectory::LinearTrajectory(const Eigen::Isometry3d& start, const Vec3& velocity, double ramp_time)
+    : start_(start), velocity_(velocity), ramp_(ramp_time) {
+  if (!velocity.allFinite()) throw ConfigError("trajectory velocity must be finite");
+  require_range("trajectory ramp_time", ramp_time, 0.0, 1e6);
+}
+
+Pose LinearTrajectory::at(double t) const {
+  Pose p;
+  double s = 0.0, v = 1.0;
+  if (t <= 0.0) {
+    s = 0.0;
+    v = ramp_ > 0.0 ? 0.0 : 1.0;
+  } else if (ramp_ > 0.0 && t < ramp_) {
+    s = 0.5 * t * t / ramp_;
+    v = t / ramp_;
+  } else {
+    s = t - 0.5 * ramp_;
+    v = 1.0;
+  }
+  p.transform = start_;
+  p.transform.translation() += velocity_ * s;
+  p.linear_velocity = velocity_ * v;
+  return p;
+}
+
+void SampledTrajectory::add(double t, const Eigen::Isometry3d& pose) {
+  if (!times_.empty() && !(t > times_.back())) throw ConfigError("trajectory sample times must increase");
+  times_.push_back(t);
+  poses_.push_back(pose);
+}
+
+Pose SampledTrajectory::at(double t) const {
+  if (times_.empty()) throw ConfigError("sampled trajectory has no samples");
+  Pose p;
+  if (times_.size() == 1 || t <= times_.front()) {
+    p.transform = poses_.front();
+    return p;
+  }
+  if (t >= times_.back()) {
+    p.transform = poses_.back();
+    return p;
+  }
+  const size_t k = static_cast<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+  const double dt = times_[k + 1] - times_[k], s = (t - times_[k]) / dt;
+  const Quat qa(poses_[k].linear()), qb(poses_[k + 1].linear());
+  p.transform.linear() = qa.slerp(s, qb).toRotationMatrix();
+  p.transform.translation() = (1 - s) * poses_[k].translation() + s * poses_[k + 1].translation();
+  p.linear_velocity = (poses_[k + 1].translation() - poses_[k].translation()) / dt;
+  const Eigen::AngleAxisd d(qb * qa.inverse());
+  p.angular_velocity = d.axis() * d.angle() / dt;
+  return p;
+}
+
+ToolLink::ToolLink(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier)
+    : spec_(std::move(spec)), carrier_(std::move(carrier)) {
+  if (!carrier_) throw ConfigError("tool link " + spec_.name + ": needs a carrier trajectory");
+  if (spec_.mesh.size() == 0) throw ConfigError("tool link " + spec_.name + ": empty mesh");
+  if (spec_.mesh.normals.size() != spec_.mesh.size()) spec_.mesh.finalize();
+  const double n = spec_.axis.norm();
+  if (!(n > 0)) throw ConfigError("tool link " + spec_.name + ": joint axis must be non-zero");
+  spec_.axis /= n;
+  if (spec_.joint == JointKind::passive) {
+    require_positive("tool link " + spec_.name + " inertia", spec_.inertia);
+    require_range("tool link " + spec_.name + " bearing_friction", spec_.bearing_friction, 0.0, 1e9);
+  }
+  if (spec_.joint == JointKind::driven) rate_ = spec_.speed;
+  require_positive("tool link " + spec_.name + " average_window", spec_.average_window);
+}
+
+Pose ToolLink::pose(double t) const {
+  const Pose c = carrier_->at(t);
+  Pose p;
+  Eigen::Isometry3d joint = Eigen::Isometry3d::Identity();
+  joint.linear() = Eigen::AngleAxisd(angle_, spec_.axis).toRotationMatrix();
+  p.transform = c.transform * spec_.offset * joint;
+  const Vec3 origin = p.transform.translation();
+  p.linear_velocity = c.linear_velocity + c.angular_velocity.cross(origin - c.transform.translation());
+  const Vec3 axis_world = (c.transform.linear() * spec_.offset.linear()) * spec_.axis;
+  p.angular_velocity = c.angular_velocity + rate_ * axis_world;
+  return p;
+}
+
+void ToolLink::advance_joint(double dt, double soil_torque) {
+  switch (spec_.joint) {
+    case JointKind::fixed:
+      return;
+    case JointKind::driven:
+      rate_ = spec_.speed;
+      break;
+    case JointKind::passive: {
+      // Coulomb bearing: sticks while the soil torque is below the friction torque.
+      const double f = spec_.bearing_friction;
+      if (rate_ == 0.0 && std::fabs(soil_torque) <= f) break;
+      const double sign = rate_ != 0.0 ? (rate_ > 0 ? 1.0 : -1.0) : (soil_torque > 0 ? 1.0 : -1.0);
+      const double next = rate_ + dt * (soil_torque - f * sign) / spec_.inertia;
+      rate_ = (next * sign < 0.0) ? 0.0 : next;  // friction stops, never reverses, the rotation
+      break;
+    }
+  }
+  angle_ += rate_ * dt;
+}
+
+void ToolLink::set_loads(const LinkLoads& l, double t) {
+  loads_ = l;
+  history_.emplace_back(t, l);
+  while (!history_.empty() && history_.front().first < t - spec_.average_window) history_.pop_front();
+}
+
+LinkLoads ToolLink::average_loads() const {
+  LinkLoads a;
+  if (history_.empty()) return a;
+  for (const auto& [t, l] : history_) {
+    a.force += l.force;
+    a.torque += l.torque;
+    a.shaft_torque += l.shaft_torque;
+    a.shaft_power += l.shaft_power;
+    a.contacts += l.contacts;
+  }
+  const double n = static_cast<double>(history_.size());
+  a.force /= n;
+  a.torque /= n;
+  a.shaft_torque /= n;
+  a.shaft_power /= n;
+  a.contacts = static_cast<int>(std::lround(a.contacts / n));
+  return a;
+}
+
+}  // namespace tillage::dem

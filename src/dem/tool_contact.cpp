@@ -1,0 +1,251 @@
+#include "dem/tool_contact.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "dem/model_dispatch.h"
+
+namespace tillage::dem {
+
+ClosestPoint closest_point_on_triangle(const TriangleMesh& m, uint32_t tri, const Vec3& p) {
+  // Voronoi regions of the triangle (Ericson, Real-Time Collision Detection, 5.1.5).
+  const auto& t = m.triangles[tri];
+  const auto& e = m.triangle_edges[tri];
+  const Vec3 a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {a, Feature::vertex, t[0]};
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {b, Feature::vertex, t[1]};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return {a + d1 / (d1 - d3) * ab, Feature::edge, e[0]};
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {c, Feature::vertex, t[2]};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return {a + d2 / (d2 - d6) * ac, Feature::edge, e[2]};
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return {b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b), Feature::edge, e[1]};
+  const double denom = 1.0 / (va + vb + vc);
+  return {a + ab * (vb * denom) + ac * (vc * denom), Feature::face, tri};
+}
+
+size_t ToolSet::add(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier) {
+  links_.push_back(std::make_unique<ToolLink>(std::move(spec), std::move(carrier)));
+  queries_.push_back(make_triangle_query(broad_phase_, links_.back()->spec().mesh, cell_));
+  return links_.size() - 1;
+}
+
+void ToolSet::set_query_cell(double cell) {
+  require_positive("tool query cell", cell);
+  cell_ = cell;
+  for (size_t i = 0; i < links_.size(); ++i) queries_[i] = make_triangle_query(broad_phase_, links_[i]->spec().mesh, cell_);
+}
+
+namespace {
+
+template <class Model>
+class ToolForceEngine final : public ForceEngine {
+  static constexpr int kMaxContacts = 6;
+  struct Contact {
+    Vec3 point_link;  // contact point in the link frame, to carry history across features
+    double history[Model::kHistory > 0 ? Model::kHistory : 1];
+  };
+  struct Contacts {
+    int n = 0;
+    Contact c[kMaxContacts];
+  };
+
+ public:
+  ToolForceEngine(const MaterialTable& materials, ToolSet& tools) : materials_(materials), tools_(tools) {}
+  std::string name() const override { return "tool_force"; }
+
+  OverlapRecord take_max_overlap() override {
+    const OverlapRecord out = worst_;
+    worst_ = OverlapRecord{};
+    return out;
+  }
+
+  void compute(StepContext& ctx) override {
+    const auto start = std::chrono::steady_clock::now();
+    Particles& p = ctx.particles;
+    const double t = ctx.time + ctx.dt;  // positions were drifted to the end of the step
+    double r_max = 0.0;
+    for (double r : p.radius) r_max = std::max(r_max, r);
+    history_.resize(tools_.size());
+    if (tools_.record_contacts) tools_.last_contacts.clear();
+    const int nt = omp_threads();
+    for (size_t li = 0; li < tools_.size(); ++li) {
+      ToolLink& link = tools_.link(li);
+      const TriangleMesh& mesh = link.spec().mesh;
+      const TriangleQuery& query = tools_.query(li);
+      const Pose pose = link.pose(t);
+      const Eigen::Isometry3d inv = pose.transform.inverse();
+      const Vec3 origin = pose.transform.translation();
+      const PairConstants* table = materials_.constants().data();
+      const int nm = materials_.size();
+      const int tool_mat = link.spec().material;
+      double reach_extra = 0.0;
+      if constexpr (Model::kCohesive)
+        for (int a = 0; a < nm; ++a) reach_extra = std::max(reach_extra, Model::Cohesion::range(table[a * nm + tool_mat], r_max));
+      const Vec3 lo = mesh.lower() - Vec3::Constant(r_max + reach_extra);
+      const Vec3 hi = mesh.upper() + Vec3::Constant(r_max + reach_extra);
+      const auto& old = history_[li];
+      std::vector<std::vector<std::pair<uint32_t, Contacts>>> fresh(nt);
+      std::vector<Vec3> force(nt, Vec3::Zero()), torque(nt, Vec3::Zero());
+      std::vector<int> count(nt, 0);
+      std::vector<OverlapRecord> worst(nt);
+      std::vector<std::vector<ToolContactRecord>> records(nt);
+      const long n = static_cast<long>(p.size());
+#pragma omp parallel
+      {
+        const int th = omp_thread_id();
+        std::vector<uint32_t> cand;
+        std::vector<ClosestPoint> hits, acc;
+#pragma omp for schedule(static)
+        for (long ii = 0; ii < n; ++ii) {
+          const size_t i = static_cast<size_t>(ii);
+          const Vec3 xl = inv * p.x[i];
+          if ((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any()) continue;
+          const double ri = p.radius[i];
+          const PairConstants& pc = table[p.material[i] * nm + tool_mat];
+          double reach = ri;
+          if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, ri);
+          cand.clear();
+          query.query(xl - Vec3::Constant(reach), xl + Vec3::Constant(reach), cand);
+          if (cand.empty()) continue;
+          // Closest point on every nearby triangle, within reach.
+          hits.clear();
+          for (uint32_t tri : cand) {
+            const ClosestPoint cp = closest_point_on_triangle(mesh, tri, xl);
+            if ((cp.point - xl).squaredNorm() < reach * reach) hits.push_back(cp);
+          }
+          if (hits.empty()) continue;
+          // One contact per feature: faces first; an edge only if neither of its triangles has a
+          // face contact; a vertex only if none of its triangles or edges has.
+          std::sort(hits.begin(), hits.end(), [](const ClosestPoint& a, const ClosestPoint& b) {
+            return a.feature != b.feature ? a.feature < b.feature : a.id < b.id;
+          });
+          Contacts now;
+          acc.clear();
+          auto has_face = [&](uint32_t tri) {
+            for (const auto& a : acc)
+              if (a.feature == Feature::face && a.id == tri) return true;
+            return false;
+          };
+          for (const ClosestPoint& h : hits) {
+            if (now.n >= kMaxContacts) break;
+            bool keep = true;
+            if (h.feature == Feature::edge) {
+              for (uint32_t tri : mesh.edge_triangles[h.id]) keep = keep && !has_face(tri);
+              for (const auto& a : acc) keep = keep && !(a.feature == Feature::edge && a.id == h.id);
+            } else if (h.feature == Feature::vertex) {
+              for (uint32_t tri : mesh.vertex_triangles[h.id]) keep = keep && !has_face(tri);
+              for (const auto& a : acc) {
+                if (a.feature == Feature::vertex && a.id == h.id) keep = false;
+                if (a.feature == Feature::edge && (mesh.edges[a.id][0] == h.id || mesh.edges[a.id][1] == h.id)) keep = false;
+              }
+            } else {
+              for (const auto& a : acc) keep = keep && !(a.feature == Feature::face && a.id == h.id);
+            }
+            if (!keep) continue;
+            acc.push_back(h);
+            Contact& c = now.c[now.n++];
+            c.point_link = h.point;
+            for (int s = 0; s < Model::kHistory; ++s) c.history[s] = 0.0;
+          }
+          // History follows the nearest contact point of the previous step (same particle).
+          const auto prev = old.find(p.id[i]);
+          if (prev != old.end() && Model::kHistory > 0) {
+            bool used[kMaxContacts] = {false};
+            for (int k = 0; k < now.n; ++k) {
+              int best = -1;
+              double best_d = 0.5 * ri * 0.5 * ri;
+              for (int q = 0; q < prev->second.n; ++q) {
+                const double d2 = (prev->second.c[q].point_link - now.c[k].point_link).squaredNorm();
+                if (!used[q] && d2 < best_d) {
+                  best = q;
+                  best_d = d2;
+                }
+              }
+              if (best >= 0) {
+                used[best] = true;
+                for (int s = 0; s < Model::kHistory; ++s) now.c[k].history[s] = prev->second.c[best].history[s];
+              }
+            }
+          }
+          for (int k = 0; k < now.n; ++k) {
+            const Vec3 cw = pose.transform * now.c[k].point_link;
+            const Vec3 d = cw - p.x[i];
+            const double dist = d.norm();
+            if (!(dist > 0.0)) continue;
+            ContactGeometry g;
+            g.n = d / dist;
+            g.overlap = ri - dist;
+            g.r_eff = ri;
+            g.m_eff = p.mass[i];
+            g.lever_i = dist;
+            g.lever_j = 0.0;
+            g.radius_i = ri;
+            g.radius_j = 0.0;
+            const Vec3 v_tool = pose.linear_velocity + pose.angular_velocity.cross(cw - origin);
+            g.v_rel = p.v[i] + dist * p.omega[i].cross(g.n) - v_tool;
+            g.omega_rel = p.omega[i] - pose.angular_velocity;
+            ContactResult r;
+            evaluate_contact<Model>(g, pc, ctx.dt, now.c[k].history, r);
+            const Vec3 f = -r.normal_force * g.n + r.tangential_force;
+            p.force[i] += f;
+            p.torque[i] += dist * g.n.cross(r.tangential_force) + r.rolling_torque_i;
+            force[th] -= f;
+            torque[th] += (cw - origin).cross(-f) + r.rolling_torque_j;
+            ++count[th];
+            const double frac = g.overlap / ri;
+            if (frac > worst[th].fraction) worst[th] = {frac, i};
+            if (tools_.record_contacts) records[th].push_back({static_cast<uint32_t>(li), p.id[i], cw, -f});
+          }
+          if (now.n > 0) fresh[th].emplace_back(p.id[i], now);
+        }
+      }
+      // Serial, in thread order: deterministic sums and history.
+      std::unordered_map<uint32_t, Contacts> next;
+      LinkLoads loads;
+      for (int th = 0; th < nt; ++th) {
+        for (auto& [id, c] : fresh[th]) next.emplace(id, c);
+        loads.force += force[th];
+        loads.torque += torque[th];
+        loads.contacts += count[th];
+        if (worst[th].fraction > worst_.fraction) worst_ = worst[th];
+        if (tools_.record_contacts)
+          tools_.last_contacts.insert(tools_.last_contacts.end(), records[th].begin(), records[th].end());
+      }
+      history_[li].swap(next);
+      const Vec3 axis_world = pose.transform.linear() * link.spec().axis;
+      loads.shaft_torque = loads.torque.dot(axis_world);
+      loads.shaft_power = -loads.shaft_torque * link.angular_speed();
+      link.set_loads(loads, t);
+      link.advance_joint(ctx.dt, loads.shaft_torque);
+    }
+    tools_.seconds_in_tools += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+ private:
+  const MaterialTable& materials_;
+  ToolSet& tools_;
+  std::vector<std::unordered_map<uint32_t, Contacts>> history_;  // per link, keyed by particle id
+  OverlapRecord worst_;
+};
+
+}  // namespace
+
+std::unique_ptr<ForceEngine> make_tool_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
+                                                    ToolSet& tools) {
+  return detail::dispatch_model(spec, [&](auto model) -> std::unique_ptr<ForceEngine> {
+    return std::make_unique<ToolForceEngine<decltype(model)>>(materials, tools);
+  });
+}
+
+}  // namespace tillage::dem

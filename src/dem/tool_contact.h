@@ -1,0 +1,58 @@
+// Particle-tool contacts: every tool link's mesh against the spheres, with the scene's contact
+// model. A sphere touching a shared edge or vertex gets one contact, not one per triangle, and
+// the contact history follows the contact point across triangle boundaries.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/contact_model_spec.h"
+#include "dem/tool.h"
+#include "dem/triangle_query.h"
+
+namespace tillage::dem {
+
+// Where on a triangle the closest point lies.
+enum class Feature : uint8_t { face, edge, vertex };
+struct ClosestPoint {
+  Vec3 point;
+  Feature feature;
+  uint32_t id;  // triangle (face), edge or vertex id of the mesh
+};
+ClosestPoint closest_point_on_triangle(const TriangleMesh& m, uint32_t triangle, const Vec3& p);
+
+struct ToolContactRecord {  // one contact of the last step, for tests and metrics
+  uint32_t link;
+  uint32_t particle;
+  Vec3 point;   // world
+  Vec3 force;   // on the tool, world
+};
+
+class ToolSet {
+ public:
+  // broad_phase: "bullet_bvh" or "grid".
+  explicit ToolSet(std::string broad_phase = "bullet_bvh") : broad_phase_(std::move(broad_phase)) {}
+  size_t add(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier);
+  size_t size() const { return links_.size(); }
+  ToolLink& link(size_t i) { return *links_[i]; }
+  const ToolLink& link(size_t i) const { return *links_[i]; }
+  const TriangleQuery& query(size_t i) const { return *queries_[i]; }
+  const std::string& broad_phase() const { return broad_phase_; }
+  void set_query_cell(double cell);  // grid cell for the "grid" broad phase (about 2 r_max)
+  // Contacts of the last step (filled only while recording is on; costs a serial pass).
+  bool record_contacts = false;
+  std::vector<ToolContactRecord> last_contacts;
+  double seconds_in_tools = 0.0;  // wall time spent in the tool engine
+
+ private:
+  std::string broad_phase_;
+  double cell_ = 0.01;
+  std::vector<std::unique_ptr<ToolLink>> links_;
+  std::vector<std::unique_ptr<TriangleQuery>> queries_;
+};
+
+std::unique_ptr<ForceEngine> make_tool_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
+                                                    ToolSet& tools);
+
+}  // namespace tillage::dem
