@@ -46,6 +46,7 @@ add_library(tillage_dem
   src/dem/tool.cpp
   src/dem/triangle_query.cpp
   src/dem/tool_contact.cpp
+  src/dem/bed_file.cpp
 )
 target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX PkgConfig::BULLET)
@@ -66,6 +67,7 @@ add_library(tillage_scene
   src/scene/scenario.cpp
   src/scene/scene_builder.cpp
   src/scene/runner.cpp
+  src/scene/bed_preparation.cpp
   src/metrics/bed_metrics.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -122,6 +124,7 @@ if(CATKIN_ENABLE_TESTING)
     test_scenario
     test_doe
     test_tools
+    test_bed
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)

@@ -55,6 +55,7 @@ class BondEngine final : public ForceEngine {
   const std::vector<Bond>& bonds() const { return bonds_; }
   const std::vector<BondBreak>& breaks() const { return breaks_; }
   size_t formed() const { return formed_; }
+  void replace_bonds(std::vector<Bond> b) { bonds_ = std::move(b); }  // a loaded bed's bonds
   const BondParameters& parameters() const { return params_; }
   double max_stiffness(const Particles& p) const;  // largest kn A over bonds, N/m (time-step check)
 

@@ -38,11 +38,14 @@ class Simulation {
   WallSet& walls() { return walls_; }
   const WallSet& walls() const { return walls_; }
   const MaterialTable& materials() const { return materials_; }
+  // Changes one pair's parameters mid-run (e.g. frictionless compaction); engines see it at once.
+  void set_pair_parameters(int a, int b, const PairParameters& p) { materials_.set_pair(a, b, p); }
   const SimulationConfig& config() const { return cfg_; }
 
   // Bonds are an engine of their own, created only when a scene forms bonds.
   BondEngine& enable_bonds(const BondParameters& params);
   BondEngine* bonds() { return bonds_; }
+  const BondEngine* bonds() const { return bonds_; }
   size_t form_bonds();
   // Tool links (meshes moving through the soil), an engine created only for scenes with tools.
   ToolSet& enable_tools(const std::string& broad_phase = "bullet_bvh");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "metrics/bed_metrics.h"
+#include "scene/bed_preparation.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -23,8 +24,18 @@ void ScenarioRunner::prepare() {
 #ifdef _OPENMP
   if (scenario_.run.threads > 0) omp_set_num_threads(scenario_.run.threads);
 #endif
-  sim_ = build_simulation(scenario_);
-  sim_->initialize();
+  const BedSpec& bed = scenario_.bed;
+  if (bed.layers.empty() && bed.target_bulk_density == 0.0 && !bed.bonds) {
+    sim_ = build_simulation(scenario_);
+    sim_->initialize();
+  } else {
+    // Layers, compaction or bonds: the full preparation (the settle run is the preparation, so
+    // it is not cached).
+    Scenario no_particles = scenario_;
+    no_particles.particles.count = 0;
+    sim_ = build_simulation(no_particles);
+    prepare_bed(*sim_, scenario_, "");
+  }
   record_row();
 }
 

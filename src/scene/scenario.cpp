@@ -145,6 +145,52 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     b.finish();
   }
   parse_particles(r.child("particles"), s.particles);
+  if (r.has("bed")) {
+    YamlReader b = r.child("bed");
+    if (b.has("layers")) {
+      for (YamlReader l : b.list("layers")) {
+        LayerSpec ls;
+        ls.name = l.text("name");
+        ls.material = l.text("material");
+        const std::vector<double> d = l.numbers("depth");
+        if (d.size() != 2 || !(d[0] >= 0) || !(d[1] > d[0]))
+          throw ConfigError(l.path() + ".depth: expected [top, bottom] in m below the surface, 0 <= top < bottom");
+        ls.top_depth = d[0];
+        ls.bottom_depth = d[1];
+        l.finish();
+        s.bed.layers.push_back(ls);
+      }
+      if (s.bed.layers.size() > 250) throw ConfigError(b.path() + ".layers: at most 250 layers");
+    } else {
+      b.raw("layers");
+    }
+    if (b.has("compaction")) {
+      YamlReader c = b.child("compaction");
+      s.bed.target_bulk_density = c.number("target_bulk_density", 1.0, 1e5);
+      s.bed.plate_speed = c.number("plate_speed", s.bed.plate_speed, 1e-4, 10.0);
+      c.finish();
+    } else {
+      b.raw("compaction");
+    }
+    if (b.has("bonds")) {
+      YamlReader c = b.child("bonds");
+      s.bed.bonds = true;
+      s.bed.bond.normal_stiffness = c.number("normal_stiffness", 0.0, 1e16);
+      s.bed.bond.shear_stiffness = c.number("shear_stiffness", 0.0, 1e16);
+      s.bed.bond.critical_normal_stress = c.number("critical_normal_stress", 0.0, 1e12);
+      s.bed.bond.critical_shear_stress = c.number("critical_shear_stress", 0.0, 1e12);
+      s.bed.bond.disc_radius = c.number("disc_radius", 0.0, 0.0, 1.0);
+      s.bed.bond.formation_ratio = c.number("formation_ratio", 1.0, 0.5, 3.0);
+      c.finish();
+    } else {
+      b.raw("bonds");
+    }
+    s.bed.cache = b.boolean("cache", true);
+    s.bed.layers_per_batch = b.integer("layers_per_batch", 25, 1, 100000);
+    b.finish();
+  } else {
+    r.raw("bed");
+  }
   if (r.has("run")) {
     YamlReader run = r.child("run");
     s.run.settle_time = run.number("settle_time", s.run.settle_time, 1e-6, 1e4);
@@ -176,6 +222,12 @@ dem::MaterialTable build_material_table(const Scenario& s) {
   const int wall = t.index_of(s.bin.wall_material);
   t.pair_parameters(soil, soil);
   t.pair_parameters(soil, wall);
+  for (const auto& l : s.bed.layers) {
+    const int m = t.index_of(l.material);
+    t.pair_parameters(m, m);
+    t.pair_parameters(m, soil);
+    t.pair_parameters(m, wall);
+  }
   return t;
 }
 

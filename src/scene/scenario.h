@@ -42,6 +42,23 @@ struct BinSpec {
   bool top_open = true;
 };
 
+struct LayerSpec {
+  std::string name;
+  std::string material;          // the layer's particles take this material after settling
+  double top_depth = 0.0;        // m below the bed surface
+  double bottom_depth = 0.0;
+};
+
+struct BedSpec {
+  std::vector<LayerSpec> layers;        // tags 1, 2, ... in this order (0: no layer)
+  double target_bulk_density = 0.0;     // kg/m3; 0: no compaction
+  double plate_speed = 0.05;            // m/s, compaction plate
+  bool bonds = false;                   // form bonds once the bed is prepared
+  dem::BondParameters bond;
+  bool cache = true;                    // reuse a prepared bed with the same parameters
+  int layers_per_batch = 25;            // pluviation batch height, lattice layers
+};
+
 struct RunSpec {
   double settle_time = 2.0;           // s, upper bound on settling
   double rest_kinetic_energy = 1e-6;  // J per particle: settled below this mean kinetic energy
@@ -59,6 +76,7 @@ struct Scenario {
   dem::SimulationConfig sim;
   BinSpec bin;
   ParticleSpec particles;
+  BedSpec bed;
   RunSpec run;
 };
 

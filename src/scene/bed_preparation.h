@@ -1,0 +1,29 @@
+// Bed preparation: pluviation in batches, settling, layer tags and layer materials by depth,
+// optional compaction by a plate to a target bulk density, optional bond formation; the result
+// is cached as a bed file keyed by every parameter it depends on.
+#pragma once
+
+#include <string>
+
+#include "scene/scenario.h"
+
+namespace tillage::scene {
+
+struct BedReport {
+  bool from_cache = false;
+  std::string cache_file;
+  bool settled = false;
+  double surface_height = 0.0;   // m, after preparation
+  double bulk_density = 0.0;     // kg/m3, particle mass / (bin area x surface height)
+  double plate_bulk_density = 0.0;  // kg/m3 under the compaction plate when it stopped (0: none)
+  size_t bonds = 0;
+};
+
+// Key of everything the prepared bed depends on (materials, interactions, model, time step,
+// bin, particle mix, bed spec); hex string.
+std::string bed_cache_key(const Scenario& s);
+// Prepares the bed in `sim` (which must have its walls but no particles). With s.bed.cache and a
+// non-empty cache_dir, loads <cache_dir>/bed_<key>.tsbed when present, and writes it otherwise.
+BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string& cache_dir);
+
+}  // namespace tillage::scene

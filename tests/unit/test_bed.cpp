@@ -1,0 +1,183 @@
+// Prepared beds: layers by depth, bonds, the versioned bed file (bit-for-bit round trip,
+// refusal of corrupted, truncated, foreign files) and the preparation cache.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "dem/bed_file.h"
+#include "scene/bed_preparation.h"
+#include "scene/scene_builder.h"
+
+namespace tillage::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kBed = R"(
+scenario: layered_bed
+materials:
+  - {name: soil, density: 2650, shear_modulus: 1.0e6, poisson: 0.3}
+  - {name: pan, density: 2650, shear_modulus: 5.0e6, poisson: 0.3}
+  - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
+interactions:
+  - {pair: [soil, soil], restitution: 0.3, friction: 0.6}
+  - {pair: [pan, pan], restitution: 0.3, friction: 0.7}
+  - {pair: [soil, pan], restitution: 0.3, friction: 0.65}
+  - {pair: [soil, steel], restitution: 0.3, friction: 0.5}
+  - {pair: [pan, steel], restitution: 0.3, friction: 0.5}
+time_step: {dt: 5.0e-5, max_impact_speed: 2.0}
+bin: {length: 0.1, width: 0.06, depth: 0.2}
+particles: {count: 800, radius_mean: 0.003, radius_std: 0.0003, seed: 11}
+bed:
+  layers:
+    - {name: topsoil, material: soil, depth: [0.0, 0.02]}
+    - {name: plough_pan, material: pan, depth: [0.02, 0.2]}
+  bonds: {normal_stiffness: 4.0e6, shear_stiffness: 5.5e6, critical_normal_stress: 4.0e5,
+          critical_shear_stress: 9.0e5, formation_ratio: 1.05}
+run: {settle_time: 1.0, rest_kinetic_energy: 1.0e-8}
+)";
+
+std::unique_ptr<dem::Simulation> empty_scene(const Scenario& s) {
+  Scenario e = s;
+  e.particles.count = 0;
+  return build_simulation(e);
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(static_cast<const void*>(a.data()), static_cast<const void*>(b.data()),
+                                             a.size() * sizeof(T)) == 0;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+class BedTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("tillage_bed_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(BedTest, LayersByDepthBondsAndCacheReuse) {
+  const Scenario s = parse_scenario(kBed);
+  auto a = empty_scene(s);
+  const BedReport first = prepare_bed(*a, s, dir_.string());
+  EXPECT_FALSE(first.from_cache);
+  EXPECT_TRUE(first.settled);
+  EXPECT_GT(first.bonds, 800u);  // a settled bed has several touching neighbours per particle
+  ASSERT_TRUE(fs::exists(first.cache_file));
+  // Every particle's tag and material follow its depth below the surface.
+  const dem::Particles& p = a->particles();
+  const int soil = a->materials().index_of("soil"), pan = a->materials().index_of("pan");
+  int tagged[3] = {0, 0, 0};
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double depth = first.surface_height - p.x0[i].z();
+    const int expect = depth < 0.0 ? 0 : (depth < 0.02 ? 1 : 2);
+    EXPECT_EQ(p.layer[i], expect) << "depth " << depth;
+    if (expect == 1) {
+      EXPECT_EQ(p.material[i], soil);
+    } else if (expect == 2) {
+      EXPECT_EQ(p.material[i], pan);
+    }
+    ++tagged[p.layer[i]];
+  }
+  EXPECT_GT(tagged[1], 100);
+  EXPECT_GT(tagged[2], 100);
+  // Same parameters: the cached bed comes back bit for bit instead of being settled again.
+  auto b = empty_scene(s);
+  const BedReport second = prepare_bed(*b, s, dir_.string());
+  EXPECT_TRUE(second.from_cache);
+  EXPECT_TRUE(same_bits(a->particles().x, b->particles().x));
+  EXPECT_TRUE(same_bits(a->particles().layer, b->particles().layer));
+  EXPECT_TRUE(same_bits(a->particles().x0, b->particles().x0));
+  EXPECT_TRUE(same_bits(a->particles().id, b->particles().id));
+  EXPECT_EQ(a->bonds()->bonds().size(), b->bonds()->bonds().size());
+  // Another parameter, another key.
+  Scenario other = s;
+  other.particles.seed = 12;
+  EXPECT_NE(bed_cache_key(other), bed_cache_key(s));
+}
+
+TEST_F(BedTest, FileRoundTripsBitForBitAndBadFilesAreRefused) {
+  Scenario s = parse_scenario(kBed);
+  s.bed.bonds = false;
+  s.particles.count = 300;
+  auto a = empty_scene(s);
+  prepare_bed(*a, s, "");
+  const fs::path f1 = dir_ / "a.tsbed", f2 = dir_ / "b.tsbed";
+  dem::save_bed(*a, f1.string());
+  auto b = empty_scene(s);
+  dem::load_bed(*b, f1.string());
+  dem::save_bed(*b, f2.string());
+  EXPECT_TRUE(slurp(f1) == slurp(f2));  // load + save reproduces every byte
+  EXPECT_TRUE(same_bits(a->particles().x0, b->particles().x0));
+  EXPECT_TRUE(same_bits(a->particles().layer, b->particles().layer));
+
+  auto expect_refused = [&](const fs::path& f, const std::string& why) {
+    auto c = empty_scene(s);
+    try {
+      dem::load_bed(*c, f.string());
+      ADD_FAILURE() << "accepted " << f;
+    } catch (const dem::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  std::string bytes = slurp(f1);
+  bytes[bytes.size() / 2] ^= 0x40;
+  std::ofstream(dir_ / "corrupt.tsbed", std::ios::binary) << bytes;
+  expect_refused(dir_ / "corrupt.tsbed", "checksum");
+  std::ofstream(dir_ / "short.tsbed", std::ios::binary) << slurp(f1).substr(0, 200);
+  expect_refused(dir_ / "short.tsbed", "truncated");
+  std::string v2 = slurp(f1);
+  v2[8] = 2;  // format version 2
+  std::ofstream(dir_ / "v2.tsbed", std::ios::binary) << v2;
+  expect_refused(dir_ / "v2.tsbed", "format version 2");
+  // Same file, scene with another friction: the materials hash differs.
+  Scenario changed = s;
+  changed.interactions[0].params.friction = 0.61;
+  auto c = empty_scene(changed);
+  EXPECT_THROW(dem::load_bed(*c, f1.string()), dem::ConfigError);
+}
+
+TEST_F(BedTest, UnreachableCompactionIsRefusedWithTheLimit) {
+  Scenario s = parse_scenario(kBed);
+  s.bed.bonds = false;
+  s.bed.target_bulk_density = 1800.0;  // 0.68 of 2650: above random close packing
+  auto a = empty_scene(s);
+  try {
+    prepare_bed(*a, s, "");
+    FAIL() << "accepted an impossible density";
+  } catch (const dem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("target_bulk_density"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1696"), std::string::npos) << e.what();  // 0.64 x 2650
+  }
+}
+
+TEST_F(BedTest, CompactionReachesTheTargetBulkDensity) {
+  Scenario s = parse_scenario(kBed);
+  s.bed.bonds = false;
+  s.bed.layers.clear();
+  s.particles.count = 400;
+  auto poured = empty_scene(s);
+  const double rho0 = prepare_bed(*poured, s, "").bulk_density;
+  s.bed.target_bulk_density = 1.04 * rho0;
+  s.bed.plate_speed = 0.01;
+  auto a = empty_scene(s);
+  const BedReport r = prepare_bed(*a, s, "");
+  EXPECT_GE(r.plate_bulk_density, s.bed.target_bulk_density);
+  EXPECT_GT(r.bulk_density, 1.01 * rho0);  // denser than poured after the plate lifts
+}
+
+}  // namespace
+}  // namespace tillage::scene
