@@ -125,6 +125,7 @@ if(CATKIN_ENABLE_TESTING)
     test_doe
     test_tools
     test_bed
+    test_periodic
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)

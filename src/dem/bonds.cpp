@@ -23,14 +23,16 @@ size_t BondEngine::form(const Particles& p) {
   for (double r : p.radius) r_max = std::max(r_max, r);
   // A neighbour list with a skin covering the formation gap finds all candidate pairs.
   const double gap = std::max(1e-12, (params_.formation_ratio - 1.0) * 2.0 * r_max);
-  NeighborList list(gap + 1e-9, 0);
+  NeighborList list(gap + 1e-9, 0, periodic_);
   list.build(p, nullptr);
   size_t made = 0;
   for (uint32_t i = 0; i < list.size(); ++i) {
     for (uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
       const uint32_t j = list.neighbors()[k];
       const double lim = params_.formation_ratio * (p.radius[i] + p.radius[j]);
-      if ((p.x[j] - p.x[i]).squaredNorm() >= lim * lim) continue;
+      Vec3 d = p.x[j] - p.x[i];
+      d.y() = periodic_.wrap(d.y());
+      if (d.squaredNorm() >= lim * lim) continue;
       Bond b;
       b.i = i;
       b.j = j;
@@ -56,7 +58,8 @@ void BondEngine::compute(StepContext& ctx) {
 #pragma omp for schedule(static)
     for (long bi = 0; bi < nb; ++bi) {
       Bond& b = bonds_[bi];
-      const Vec3 d = p.x[b.j] - p.x[b.i];
+      Vec3 d = p.x[b.j] - p.x[b.i];
+      d.y() = periodic_.wrap(d.y());
       const double dist = d.norm();
       const Vec3 n = d / dist;
       const double li = p.radius[b.i], lj = p.radius[b.j];
@@ -107,8 +110,10 @@ void BondEngine::compute(StepContext& ctx) {
   for (size_t bi = 0; bi < bonds_.size(); ++bi) {
     if (broken[bi]) {
       const Bond& b = bonds_[bi];
+      Vec3 d = p.x[b.j] - p.x[b.i];
+      d.y() = periodic_.wrap(d.y());
       breaks_.push_back({p.id[b.i], p.id[b.j], ctx.time, broken[bi] == 1 ? BreakCause::tension : BreakCause::shear,
-                         0.5 * (p.x[b.i] + p.x[b.j])});
+                         p.x[b.i] + 0.5 * d});
     } else {
       bonds_[keep++] = bonds_[bi];
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dem/engine.h"
+#include "dem/neighbor_list.h"
 
 namespace tillage::dem {
 
@@ -58,9 +59,11 @@ class BondEngine final : public ForceEngine {
   void replace_bonds(std::vector<Bond> b) { bonds_ = std::move(b); }  // a loaded bed's bonds
   const BondParameters& parameters() const { return params_; }
   double max_stiffness(const Particles& p) const;  // largest kn A over bonds, N/m (time-step check)
+  void set_periodic(const PeriodicY& p) { periodic_ = p; }
 
  private:
   BondParameters params_;
+  PeriodicY periodic_;
   std::vector<Bond> bonds_;
   std::vector<BondBreak> breaks_;
   size_t formed_ = 0;

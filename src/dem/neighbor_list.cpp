@@ -26,8 +26,10 @@ int thread_id() {
 }
 }  // namespace
 
-NeighborList::NeighborList(double skin, int history_stride) : skin_(skin), stride_(history_stride) {
+NeighborList::NeighborList(double skin, int history_stride, PeriodicY periodic)
+    : skin_(skin), periodic_(periodic), stride_(history_stride) {
   require_positive("neighbor_skin", skin);
+  if (periodic_.enabled) require_positive("periodic width", periodic_.width);
 }
 
 bool NeighborList::needs_rebuild(const Particles& p) const {
@@ -36,13 +38,17 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   const long n = static_cast<long>(p.size());
   int moved = 0;
 #pragma omp parallel for reduction(| : moved) schedule(static)
-  for (long i = 0; i < n; ++i) moved |= ((p.x[i] - x_at_build_[i]).squaredNorm() > limit2) ? 1 : 0;
+  for (long i = 0; i < n; ++i) {
+    Vec3 d = p.x[i] - x_at_build_[i];
+    d.y() = periodic_.wrap(d.y());  // a wrap across the boundary is not a displacement
+    moved |= (d.squaredNorm() > limit2) ? 1 : 0;
+  }
   return moved != 0;
 }
 
 int NeighborList::Grid::cell_of(const Vec3& x) const {
   const int ix = std::clamp(static_cast<int>((x.x() - origin.x()) / cell), 0, nx - 1);
-  const int iy = std::clamp(static_cast<int>((x.y() - origin.y()) / cell), 0, ny - 1);
+  const int iy = std::clamp(static_cast<int>(std::floor((x.y() - origin.y()) / cell_y)), 0, ny - 1);
   const int iz = std::clamp(static_cast<int>((x.z() - origin.z()) / cell), 0, nz - 1);
   return (iz * ny + iy) * nx + ix;
 }
@@ -70,6 +76,17 @@ NeighborList::Grid NeighborList::make_grid(const Particles& p) const {
   g.origin = lo;
   g.nx = std::max(1, static_cast<int>(std::ceil(ext.x() / g.cell + 1e-9)));
   g.ny = std::max(1, static_cast<int>(std::ceil(ext.y() / g.cell + 1e-9)));
+  if (periodic_.enabled) {
+    // The y cells tile the period exactly, so neighbouring cells wrap around.
+    g.ny = static_cast<int>(std::floor(periodic_.width / g.cell));
+    if (g.ny < 3)
+      throw ConfigError("periodic width " + std::to_string(periodic_.width) + " m is less than 3 neighbour cells of " +
+                        std::to_string(g.cell) + " m: widen the bin or use walls");
+    g.origin.y() = periodic_.lo;
+    g.cell_y = periodic_.width / g.ny;
+  } else {
+    g.cell_y = g.cell;
+  }
   g.nz = std::max(1, static_cast<int>(std::ceil(ext.z() / g.cell + 1e-9)));
   return g;
 }
@@ -124,8 +141,9 @@ void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of
         const int z = iz + dz;
         if (z < 0 || z >= g.nz) continue;
         for (int dy = -1; dy <= 1; ++dy) {
-          const int y = iy + dy;
-          if (y < 0 || y >= g.ny) continue;
+          int y = iy + dy;
+          if (periodic_.enabled) y = (y + g.ny) % g.ny;
+          else if (y < 0 || y >= g.ny) continue;
           for (int dx = -1; dx <= 1; ++dx) {
             const int x = ix + dx;
             if (x < 0 || x >= g.nx) continue;
@@ -135,7 +153,9 @@ void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of
               if (j <= i) continue;
               if (p.clump[i] >= 0 && p.clump[i] == p.clump[j]) continue;  // rigid: no internal contacts
               const double cut = p.radius[i] + p.radius[j] + reach;
-              if ((p.x[j] - p.x[i]).squaredNorm() < cut * cut) out.push_back(j);
+              Vec3 d = p.x[j] - p.x[i];
+              d.y() = periodic_.wrap(d.y());
+              if (d.squaredNorm() < cut * cut) out.push_back(j);
             }
           }
         }

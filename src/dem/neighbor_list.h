@@ -3,6 +3,7 @@
 // lives beside the list entries and is carried across rebuilds and spatial re-sorting.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -10,9 +11,18 @@
 
 namespace tillage::dem {
 
+// Lateral (y) periodicity: particles live in [lo, lo + width); distances use the nearest image.
+struct PeriodicY {
+  bool enabled = false;
+  double lo = 0.0, width = 0.0;
+  // Nearest-image correction of a y difference.
+  double wrap(double dy) const { return enabled ? dy - width * std::nearbyint(dy / width) : dy; }
+};
+
 class NeighborList {
  public:
-  NeighborList(double skin, int history_stride);
+  NeighborList(double skin, int history_stride, PeriodicY periodic = {});
+  const PeriodicY& periodic() const { return periodic_; }
 
   double skin() const { return skin_; }
   // Extra reach beyond touching (cohesive models); set before the first build.
@@ -36,12 +46,14 @@ class NeighborList {
   struct Grid {
     Vec3 origin;
     double cell = 1.0;
+    double cell_y = 1.0;  // = cell, or the period / ny when y is periodic
     int nx = 1, ny = 1, nz = 1;
     int cell_of(const Vec3& x) const;
   };
   Grid make_grid(const Particles& p) const;
 
   double skin_;
+  PeriodicY periodic_;
   double range_ = 0.0;
   int stride_;
   long builds_ = 0;

@@ -15,7 +15,14 @@ class PairForceEngine final : public ForceEngine {
   std::string name() const override { return "pair_force"; }
 
   void compute(StepContext& ctx) override {
+    if (list_.periodic().enabled) run<true>(ctx);
+    else run<false>(ctx);
+  }
+
+  template <bool Periodic>
+  void run(StepContext& ctx) {
     Particles& p = ctx.particles;
+    const double width = list_.periodic().width, inv_width = Periodic ? 1.0 / width : 0.0;
     const std::vector<uint32_t>& offsets = list_.offsets();
     const uint32_t* nbr = list_.neighbors().data();
     double* hist = list_.history().data();
@@ -46,7 +53,8 @@ class PairForceEngine final : public ForceEngine {
         for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
           const uint32_t j = nbr[k];
           double* h = hist + static_cast<size_t>(k) * Model::kHistory;
-          const Vec3 d = x[j] - xi;
+          Vec3 d = x[j] - xi;
+          if constexpr (Periodic) d.y() -= width * std::nearbyint(d.y() * inv_width);
           const double dist2 = d.squaredNorm();
           const double rsum = ri + rad[j];
           const PairConstants& pc = table[mat[i] * nm + mat[j]];

@@ -8,6 +8,7 @@ namespace tillage::dem {
 Simulation::Simulation(MaterialTable materials, SimulationConfig cfg)
     : materials_(std::move(materials)), cfg_(std::move(cfg)) {
   cfg_.model.validate();
+  if (cfg_.periodic_y.enabled) require_positive("periodic_y width", cfg_.periodic_y.width);
   if (!cfg_.gravity.allFinite()) throw ConfigError("gravity must be finite");
   require_range("neighbor_skin", cfg_.neighbor_skin, 0.0, 1.0);
   guard_ = std::make_unique<StabilityGuard>(cfg_.guard);
@@ -16,6 +17,7 @@ Simulation::Simulation(MaterialTable materials, SimulationConfig cfg)
 BondEngine& Simulation::enable_bonds(const BondParameters& params) {
   if (!bonds_) {
     auto e = std::make_unique<BondEngine>(params);
+    e->set_periodic(cfg_.periodic_y);
     bonds_ = e.get();
     engines_.push_back(std::move(e));
   }
@@ -25,7 +27,7 @@ BondEngine& Simulation::enable_bonds(const BondParameters& params) {
 ToolSet& Simulation::enable_tools(const std::string& broad_phase) {
   if (!tools_) {
     tools_ = std::make_unique<ToolSet>(broad_phase);
-    engines_.push_back(make_tool_force_engine(cfg_.model, materials_, *tools_));
+    engines_.push_back(make_tool_force_engine(cfg_.model, materials_, *tools_, cfg_.periodic_y));
   }
   return *tools_;
 }
@@ -52,7 +54,7 @@ void Simulation::initialize() {
   }
   if (!list_) {
     const double skin = cfg_.neighbor_skin > 0.0 ? cfg_.neighbor_skin : 0.3 * r_min;
-    list_ = std::make_unique<NeighborList>(skin, cfg_.model.history_stride());
+    list_ = std::make_unique<NeighborList>(skin, cfg_.model.history_stride(), cfg_.periodic_y);
     pair_engine_ = make_pair_force_engine(cfg_.model, materials_, *list_);
   }
   list_->set_interaction_range(interaction_range(cfg_.model, materials_, r_max));
@@ -108,9 +110,16 @@ void Simulation::first_half_kick_drift() {
   }
   Clumps& c = clumps_;
   const long nc = static_cast<long>(c.size());
+  const PeriodicY per = cfg_.periodic_y;
+  if (per.enabled) {
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+      if (p.clump[i] < 0) p.x[i].y() -= per.width * std::floor((p.x[i].y() - per.lo) / per.width);
+  }
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < nc; ++k) {
     c.x[k] += dt_ * c.v[k];
+    if (per.enabled) c.x[k].y() -= per.width * std::floor((c.x[k].y() - per.lo) / per.width);
     // Rotate by the mid-step angular velocity (exact exponential map for that velocity).
     const double w = c.omega[k].norm();
     if (w > 0.0) c.q[k] = (Quat(Eigen::AngleAxisd(w * dt_, c.omega[k] / w)) * c.q[k]).normalized();

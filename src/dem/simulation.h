@@ -25,6 +25,7 @@ struct SimulationConfig {
   int sort_every = 20;          // spatially re-sort particles every this many list rebuilds (0: never)
   Vec3 gravity = Vec3(0, 0, -9.81);
   GuardConfig guard;
+  PeriodicY periodic_y;         // lateral periodicity (a strip or one disc unit of a wide machine)
 };
 
 class Simulation {
@@ -48,7 +49,7 @@ class Simulation {
   const BondEngine* bonds() const { return bonds_; }
   size_t form_bonds();
   // Tool links (meshes moving through the soil), an engine created only for scenes with tools.
-  ToolSet& enable_tools(const std::string& broad_phase = "bullet_bvh");
+  ToolSet& enable_tools(const std::string& broad_phase = "grid");
   ToolSet* tools() { return tools_.get(); }
   // Additional force engines; they run after pairs, walls, bonds and tools.
   void add_engine(std::unique_ptr<ForceEngine> e);

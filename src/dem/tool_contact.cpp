@@ -61,7 +61,8 @@ class ToolForceEngine final : public ForceEngine {
   };
 
  public:
-  ToolForceEngine(const MaterialTable& materials, ToolSet& tools) : materials_(materials), tools_(tools) {}
+  ToolForceEngine(const MaterialTable& materials, ToolSet& tools, PeriodicY periodic)
+      : materials_(materials), tools_(tools), periodic_(periodic) {}
   std::string name() const override { return "tool_force"; }
 
   OverlapRecord take_max_overlap() override {
@@ -109,8 +110,16 @@ class ToolForceEngine final : public ForceEngine {
 #pragma omp for schedule(static)
         for (long ii = 0; ii < n; ++ii) {
           const size_t i = static_cast<size_t>(ii);
-          const Vec3 xl = inv * p.x[i];
-          if ((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any()) continue;
+          // With lateral periodicity a sphere near the boundary may touch the tool through its
+          // image one period away; use the first image inside the tool's box.
+          Vec3 xi = p.x[i], xl = inv * xi;
+          bool inside = !((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any());
+          for (int s = 0; s < 2 && !inside && periodic_.enabled; ++s) {
+            xi = p.x[i] + Vec3(0, s == 0 ? periodic_.width : -periodic_.width, 0);
+            xl = inv * xi;
+            inside = !((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any());
+          }
+          if (!inside) continue;
           const double ri = p.radius[i];
           const PairConstants& pc = table[p.material[i] * nm + tool_mat];
           double reach = ri;
@@ -180,7 +189,7 @@ class ToolForceEngine final : public ForceEngine {
           }
           for (int k = 0; k < now.n; ++k) {
             const Vec3 cw = pose.transform * now.c[k].point_link;
-            const Vec3 d = cw - p.x[i];
+            const Vec3 d = cw - xi;
             const double dist = d.norm();
             if (!(dist > 0.0)) continue;
             ContactGeometry g;
@@ -235,6 +244,7 @@ class ToolForceEngine final : public ForceEngine {
  private:
   const MaterialTable& materials_;
   ToolSet& tools_;
+  PeriodicY periodic_;
   std::vector<std::unordered_map<uint32_t, Contacts>> history_;  // per link, keyed by particle id
   OverlapRecord worst_;
 };
@@ -242,9 +252,9 @@ class ToolForceEngine final : public ForceEngine {
 }  // namespace
 
 std::unique_ptr<ForceEngine> make_tool_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
-                                                    ToolSet& tools) {
+                                                    ToolSet& tools, const PeriodicY& periodic) {
   return detail::dispatch_model(spec, [&](auto model) -> std::unique_ptr<ForceEngine> {
-    return std::make_unique<ToolForceEngine<decltype(model)>>(materials, tools);
+    return std::make_unique<ToolForceEngine<decltype(model)>>(materials, tools, periodic);
   });
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dem/contact_model_spec.h"
+#include "dem/neighbor_list.h"
 #include "dem/tool.h"
 #include "dem/triangle_query.h"
 
@@ -32,7 +33,9 @@ struct ToolContactRecord {  // one contact of the last step, for tests and metri
 class ToolSet {
  public:
   // broad_phase: "bullet_bvh" or "grid".
-  explicit ToolSet(std::string broad_phase = "bullet_bvh") : broad_phase_(std::move(broad_phase)) {}
+  // Default: our grid, measured 13 % faster than Bullet's BVH in tool time on the tool-pass
+  // bench (a 12-triangle blade); re-measure with the implement meshes.
+  explicit ToolSet(std::string broad_phase = "grid") : broad_phase_(std::move(broad_phase)) {}
   size_t add(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier);
   size_t size() const { return links_.size(); }
   ToolLink& link(size_t i) { return *links_[i]; }
@@ -53,6 +56,6 @@ class ToolSet {
 };
 
 std::unique_ptr<ForceEngine> make_tool_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
-                                                    ToolSet& tools);
+                                                    ToolSet& tools, const PeriodicY& periodic = {});
 
 }  // namespace tillage::dem

@@ -142,6 +142,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     s.bin.width = b.number("width", 1e-3, 100.0);
     s.bin.depth = b.number("depth", 1e-3, 100.0);
     s.bin.wall_material = b.text("wall_material", s.bin.wall_material);
+    s.bin.periodic_y = b.boolean("periodic_y", false);
     b.finish();
   }
   parse_particles(r.child("particles"), s.particles);

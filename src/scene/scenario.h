@@ -40,6 +40,7 @@ struct BinSpec {
   double length = 0.5, width = 0.25, depth = 0.3;  // m (x, y, z); origin at the floor's rear-right corner
   std::string wall_material = "steel";
   bool top_open = true;
+  bool periodic_y = false;  // lateral periodicity instead of side walls
 };
 
 struct LayerSpec {

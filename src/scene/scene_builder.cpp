@@ -9,7 +9,9 @@
 namespace tillage::scene {
 
 std::unique_ptr<dem::Simulation> build_simulation(const Scenario& s) {
-  auto sim = std::make_unique<dem::Simulation>(build_material_table(s), s.sim);
+  dem::SimulationConfig cfg = s.sim;
+  if (s.bin.periodic_y) cfg.periodic_y = {true, -0.5 * s.bin.width, s.bin.width};
+  auto sim = std::make_unique<dem::Simulation>(build_material_table(s), cfg);
   const int wall = sim->materials().index_of(s.bin.wall_material);
   const double L = s.bin.length, W = s.bin.width;
   auto add = [&](const std::string& name, const dem::Vec3& p, const dem::Vec3& n) {
@@ -23,8 +25,10 @@ std::unique_ptr<dem::Simulation> build_simulation(const Scenario& s) {
   add("floor", dem::Vec3(0, 0, 0), dem::Vec3::UnitZ());
   add("rear", dem::Vec3(0, 0, 0), dem::Vec3::UnitX());
   add("front", dem::Vec3(L, 0, 0), -dem::Vec3::UnitX());
-  add("right", dem::Vec3(0, -0.5 * W, 0), dem::Vec3::UnitY());
-  add("left", dem::Vec3(0, 0.5 * W, 0), -dem::Vec3::UnitY());
+  if (!s.bin.periodic_y) {  // a periodic strip has no side walls
+    add("right", dem::Vec3(0, -0.5 * W, 0), dem::Vec3::UnitY());
+    add("left", dem::Vec3(0, 0.5 * W, 0), -dem::Vec3::UnitY());
+  }
   insert_particles(*sim, s);
   return sim;
 }

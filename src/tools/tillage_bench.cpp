@@ -11,7 +11,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
+#include <algorithm>
+#include <vector>
 
+#include "dem/bed_file.h"
 #include "scene/runner.h"
 
 #ifdef _OPENMP
@@ -53,10 +57,41 @@ tillage::scene::Scenario settled_bed_scene(int particles) {
   return s;
 }
 
+// Scene "tool_pass": the settled-bed material in a 0.8 x 0.4 m bin (50 000 spheres make a bed
+// about 0.14 m deep); a flat blade 0.3 m wide, 10 mm thick, 100 mm into the bed, pulled at 1.6 m/s.
+struct ToolPassResult {
+  double wall_s, tool_s, particle_steps_per_second;
+  long contacts;
+};
+
+ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad_phase, double surface, long steps) {
+  using namespace tillage;
+  dem::ToolSet& tools = sim.enable_tools(broad_phase);
+  tools.set_query_cell(0.012);
+  dem::ToolLinkSpec blade;
+  blade.name = "blade";
+  blade.mesh = dem::make_box(dem::Vec3(0.01, 0.3, 0.15));
+  blade.material = sim.materials().index_of("steel");
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  start.translation() = dem::Vec3(-0.006, 0.0, surface - 0.1 + 0.075);  // bottom edge 100 mm deep
+  tools.add(blade, std::make_shared<dem::LinearTrajectory>(start, dem::Vec3(1.6, 0, 0), 0.0));
+  sim.initialize();
+  sim.run(200);  // blade enters the bed (untimed)
+  tools.seconds_in_tools = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  long contacts = 0;
+  for (long k = 0; k < steps; ++k) {
+    sim.step();
+    contacts += tools.link(0).loads().contacts;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {wall, tools.seconds_in_tools, static_cast<double>(sim.particles().size()) * steps / wall, contacts / steps};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scene_name = "settled_bed";
+  std::string scene_name = "settled_bed", broad_phase = "both", lammps_data;
   int particles = 50000, threads = 0;
   long steps = 1000;
   for (int i = 1; i < argc; ++i) {
@@ -69,13 +104,15 @@ int main(int argc, char** argv) {
     else if (a == "--steps") steps = std::stol(argv[++i]);
     else if (a == "--threads") threads = std::stoi(argv[++i]);
     else if (a == "--scene") scene_name = argv[++i];
+    else if (a == "--broad-phase") broad_phase = argv[++i];
+    else if (a == "--write-lammps-data") lammps_data = argv[++i];
     else {
       std::cerr << "tillage_bench: unknown option " << a << "\n";
       return 2;
     }
   }
-  if (scene_name != "settled_bed") {
-    std::cerr << "tillage_bench: unknown scene '" << scene_name << "'; scenes: settled_bed\n";
+  if (scene_name != "settled_bed" && scene_name != "tool_pass") {
+    std::cerr << "tillage_bench: unknown scene '" << scene_name << "'; scenes: settled_bed, tool_pass\n";
     return 2;
   }
 #ifdef _OPENMP
@@ -86,6 +123,10 @@ int main(int argc, char** argv) {
 #endif
   try {
     tillage::scene::Scenario s = settled_bed_scene(particles);
+    if (scene_name == "tool_pass") {
+      s.bin.length = 0.8;
+      s.bin.width = 0.4;
+    }
     // Pour in batches of 25 lattice layers (0.27 m) so tall beds do not land at several m/s.
     tillage::scene::Scenario empty = s;
     empty.particles.count = 0;
@@ -93,6 +134,59 @@ int main(int argc, char** argv) {
     const auto t_settle = std::chrono::steady_clock::now();
     const bool rested = tillage::scene::pour(*sim, s, 25);
     const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
+    if (scene_name == "tool_pass") {
+      // Both broad phases on the same settled bed (saved once, loaded for each).
+      const std::string bed = "/tmp/tillage_bench_tool_pass_" + std::to_string(::getpid()) + ".tsbed";
+      tillage::dem::save_bed(*sim, bed);
+      double r_max = 0.0;
+      for (double r : sim->particles().radius) r_max = std::max(r_max, r);
+      double top = 0.0;
+      {
+        std::vector<double> z;
+        for (size_t i = 0; i < sim->particles().size(); ++i) z.push_back(sim->particles().x[i].z() + r_max);
+        std::sort(z.begin(), z.end());
+        top = z[static_cast<size_t>(0.98 * (z.size() - 1))];
+      }
+      nlohmann::ordered_json j;
+      j["scene"] = scene_name;
+      j["particles"] = sim->particles().size();
+      j["steps"] = steps;
+      j["threads"] = threads;
+      j["bed_surface_m"] = top;
+      std::vector<std::string> phases =
+          broad_phase == "both" ? std::vector<std::string>{"bullet_bvh", "grid"} : std::vector<std::string>{broad_phase};
+      for (const auto& bp : phases) {
+        tillage::scene::Scenario e = s;
+        e.particles.count = 0;
+        auto run = tillage::scene::build_simulation(e);
+        tillage::dem::load_bed(*run, bed);
+        const ToolPassResult r = tool_pass(*run, bp, top, steps);
+        j[bp] = {{"wall_s", r.wall_s},
+                 {"tool_s", r.tool_s},
+                 {"tool_share_pct", 100.0 * r.tool_s / r.wall_s},
+                 {"particle_steps_per_second", r.particle_steps_per_second},
+                 {"mean_tool_contacts", r.contacts}};
+      }
+      std::remove(bed.c_str());
+      j["peak_rss_bytes"] = peak_rss_bytes();
+      std::cout << j.dump() << std::endl;
+      return 0;
+    }
+    if (!lammps_data.empty()) {
+      // The settled bed as a LAMMPS/LIGGGHTS data file (atom_style granular: id type diameter
+      // density x y z), so the peer code times exactly the same configuration.
+      std::ofstream f(lammps_data);
+      f.precision(17);
+      const auto& p = sim->particles();
+      double zmax = 0.0;
+      for (size_t i = 0; i < p.size(); ++i) zmax = std::max(zmax, p.x[i].z() + p.radius[i]);
+      f << "tillage_bench settled bed\n\n" << p.size() << " atoms\n1 atom types\n\n"
+        << "0 " << s.bin.length << " xlo xhi\n" << -0.5 * s.bin.width << " " << 0.5 * s.bin.width << " ylo yhi\n"
+        << "0 " << zmax + 0.05 << " zlo zhi\n\nAtoms\n\n";
+      for (size_t i = 0; i < p.size(); ++i)
+        f << i + 1 << " 1 " << 2 * p.radius[i] << " " << p.mass[i] / (4.0 / 3.0 * tillage::dem::kPi * std::pow(p.radius[i], 3))
+          << " " << p.x[i].x() << " " << p.x[i].y() << " " << p.x[i].z() << "\n";
+    }
     const long builds0 = sim->neighbor_list().builds();
     const auto t0 = std::chrono::steady_clock::now();
     sim->run(steps);
