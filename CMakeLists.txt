@@ -21,7 +21,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 catkin_package(
   INCLUDE_DIRS src
-  LIBRARIES tillage_dem tillage_doe_core tillage_scene
+  LIBRARIES tillage_dem tillage_machine tillage_doe_core tillage_scene
   CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs diagnostic_msgs tf2 tf2_ros tf2_eigen
   DEPENDS EIGEN3
 )
@@ -52,6 +52,13 @@ target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3
 target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX PkgConfig::BULLET)
 target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
 
+add_library(tillage_machine
+  src/machine/urdf_collision.cpp
+)
+target_include_directories(tillage_machine PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tillage_machine PUBLIC tillage_dem PkgConfig::URDFDOM)
+target_compile_options(tillage_machine PRIVATE ${TILLAGE_WARNINGS})
+
 add_library(tillage_doe_core
   src/doe/design.cpp
   src/doe/model.cpp
@@ -71,8 +78,7 @@ add_library(tillage_scene
   src/metrics/bed_metrics.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_scene PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json
-  PkgConfig::BULLET PkgConfig::URDFDOM)
+target_link_libraries(tillage_scene PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(tillage_scene PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- command-line tools (ROS-free)
@@ -99,13 +105,13 @@ target_link_libraries(soil_dem_node tillage_scene ${catkin_LIBRARIES})
 target_compile_options(soil_dem_node PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- install
-install(TARGETS tillage_dem tillage_doe_core tillage_scene
+install(TARGETS tillage_dem tillage_machine tillage_doe_core tillage_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe soil_dem_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY src/dem src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+install(DIRECTORY src/dem src/machine src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -126,10 +132,11 @@ if(CATKIN_ENABLE_TESTING)
     test_tools
     test_bed
     test_periodic
+    test_urdf_collision
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)
-    target_link_libraries(${t} tillage_scene tillage_doe_core ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(${t} tillage_scene tillage_doe_core tillage_machine ${GTEST_MAIN_LIBRARIES})
     target_compile_options(${t} PRIVATE ${TILLAGE_WARNINGS})
     target_compile_definitions(${t} PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()

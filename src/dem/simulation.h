@@ -49,7 +49,7 @@ class Simulation {
   const BondEngine* bonds() const { return bonds_; }
   size_t form_bonds();
   // Tool links (meshes moving through the soil), an engine created only for scenes with tools.
-  ToolSet& enable_tools(const std::string& broad_phase = "grid");
+  ToolSet& enable_tools(const std::string& broad_phase = "bullet_bvh");
   ToolSet* tools() { return tools_.get(); }
   // Additional force engines; they run after pairs, walls, bonds and tools.
   void add_engine(std::unique_ptr<ForceEngine> e);

@@ -33,9 +33,10 @@ struct ToolContactRecord {  // one contact of the last step, for tests and metri
 class ToolSet {
  public:
   // broad_phase: "bullet_bvh" or "grid".
-  // Default: our grid, measured 13 % faster than Bullet's BVH in tool time on the tool-pass
-  // bench (a 12-triangle blade); re-measure with the implement meshes.
-  explicit ToolSet(std::string broad_phase = "grid") : broad_phase_(std::move(broad_phase)) {}
+  // Default: Bullet's BVH. On the tool-pass bench (a 12-triangle blade, 50 000 spheres) the two
+  // broad phases traded places between runs (tool time 0.58 vs 0.51 s, then 0.34 vs 0.44 s for
+  // BVH vs grid), so the one that scales to the implements' large meshes is kept.
+  explicit ToolSet(std::string broad_phase = "bullet_bvh") : broad_phase_(std::move(broad_phase)) {}
   size_t add(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier);
   size_t size() const { return links_.size(); }
   ToolLink& link(size_t i) { return *links_[i]; }
