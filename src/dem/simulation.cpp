@@ -97,7 +97,7 @@ void Simulation::update_neighbors() {
   notify_rebuild();
 }
 
-void Simulation::first_half_kick_drift() {
+void Simulation::half_kick_free_spheres(bool then_drift) {
   Particles& p = particles_;
   const long n = static_cast<long>(p.size());
   const double h = 0.5 * dt_;
@@ -106,8 +106,14 @@ void Simulation::first_half_kick_drift() {
     if (p.clump[i] >= 0) continue;
     p.v[i] += h * p.inv_mass[i] * p.force[i];
     p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
-    p.x[i] += dt_ * p.v[i];
+    if (then_drift) p.x[i] += dt_ * p.v[i];
   }
+}
+
+void Simulation::first_half_kick_drift() {
+  half_kick_free_spheres(true);
+  Particles& p = particles_;
+  const long n = static_cast<long>(p.size());
   Clumps& c = clumps_;
   const long nc = static_cast<long>(c.size());
   const PeriodicY per = cfg_.periodic_y;
@@ -148,15 +154,8 @@ void Simulation::sync_clump_members() {
 }
 
 void Simulation::second_half_kick() {
+  half_kick_free_spheres(false);
   Particles& p = particles_;
-  const long n = static_cast<long>(p.size());
-  const double h = 0.5 * dt_;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (p.clump[i] >= 0) continue;
-    p.v[i] += h * p.inv_mass[i] * p.force[i];
-    p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
-  }
   Clumps& c = clumps_;
   const long nc = static_cast<long>(c.size());
   // Clumps are integrated as leapfrog: one full kick per step with the force at the new positions

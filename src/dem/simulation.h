@@ -76,6 +76,7 @@ class Simulation {
   void handle_resize();
   void notify_rebuild();
   void update_neighbors();
+  void half_kick_free_spheres(bool then_drift);
   void first_half_kick_drift();
   void second_half_kick();
   void sync_clump_members();

@@ -89,13 +89,23 @@ void coded_and_response(const doe::Table& t, const std::vector<doe::Factor>& f, 
   }
 }
 
-doe::Fit fit_from(const Args& a, const std::vector<doe::Factor>& f, const std::string& response) {
-  const doe::Table t = doe::read_csv(a.need("data"));
+// The runs of --data in coded units with one response, and the factor names.
+struct Data {
   Eigen::MatrixXd coded;
   Eigen::VectorXd y;
-  coded_and_response(t, f, response, coded, y);
   std::vector<std::string> names;
-  for (const auto& x : f) names.push_back(x.name);
+};
+
+Data load_data(const Args& a, const std::vector<doe::Factor>& f, const std::string& response) {
+  Data d;
+  coded_and_response(doe::read_csv(a.need("data")), f, response, d.coded, d.y);
+  for (const auto& x : f) d.names.push_back(x.name);
+  return d;
+}
+
+doe::Fit fit_from(const Args& a, const std::vector<doe::Factor>& f, const std::string& response) {
+  const Data d = load_data(a, f, response);
+  const auto& [coded, y, names] = d;
   const auto terms = doe::model_terms(doe::parse_model_kind(a.get("model", "quadratic")), static_cast<int>(f.size()));
   if (a.opts.count("reduce")) {
     const double alpha = std::stod(a.get("reduce"));
@@ -173,13 +183,8 @@ int cmd_fit(const Args& a) {
   const auto f = factors_only(doe::load_factors(a.need("factors")));
   const std::string response = a.need("response");
   if (a.flag("effects")) {
-    const doe::Table t = doe::read_csv(a.need("data"));
-    Eigen::MatrixXd coded;
-    Eigen::VectorXd y;
-    coded_and_response(t, f, response, coded, y);
-    std::vector<std::string> names;
-    for (const auto& x : f) names.push_back(x.name);
-    const auto effects = doe::main_effects(coded, y, names);
+    const Data d = load_data(a, f, response);
+    const auto effects = doe::main_effects(d.coded, d.y, d.names);
     if (a.flag("json")) {
       nlohmann::ordered_json j;
       for (const auto& e : effects)
