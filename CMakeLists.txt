@@ -76,6 +76,7 @@ add_library(tillage_scene
   src/scene/runner.cpp
   src/scene/bed_preparation.cpp
   src/metrics/bed_metrics.cpp
+  src/metrics/repose.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tillage_scene PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json)
@@ -133,6 +134,7 @@ if(CATKIN_ENABLE_TESTING)
     test_bed
     test_periodic
     test_urdf_collision
+    test_repose_metric
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)

@@ -1,0 +1,24 @@
+// Angle of repose of a heap, measured as seed 000 measures it: the slope of the heap surface
+// along several azimuths (the paper uses 3), fitted by least squares over the flank and averaged.
+#pragma once
+
+#include <vector>
+
+#include "dem/particles.h"
+
+namespace tillage::metrics {
+
+struct ReposeMeasurement {
+  double angle_deg = 0.0;             // mean over azimuths
+  std::vector<double> per_azimuth_deg;
+  double heap_height = 0.0;           // m above the base
+  double heap_radius = 0.0;           // m, where the surface meets the base
+};
+
+// axis: the heap's vertical axis (x, y); base_z: the plate. The surface at each radius is the
+// highest sphere top within a sector of +-15 deg around each azimuth; the flank is fitted between
+// 25 % and 75 % of the heap radius (clear of the rounded top and the spread foot).
+ReposeMeasurement measure_repose(const dem::Particles& p, const dem::Vec3& axis_point, double base_z, int azimuths = 3,
+                                 double bin_width = 0.0);
+
+}  // namespace tillage::metrics

@@ -1,0 +1,57 @@
+// The angle-of-repose measurement on synthetic heaps whose angle is known by construction.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "metrics/repose.h"
+
+namespace tillage::metrics {
+namespace {
+
+// A cone of equal spheres filling z <= (R - r) tan(angle): a hexagonal-ish packing on a jittered
+// grid, so the surface is as rough as a real heap's.
+dem::Particles cone_heap(double angle_deg, double radius, double r, unsigned seed, double tilt_azimuth_deg = -1) {
+  dem::Particles p;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.2 * r, 0.2 * r);
+  const double t = std::tan(angle_deg * dem::kPi / 180.0);
+  for (double x = -radius; x <= radius; x += 2 * r)
+    for (double y = -radius; y <= radius; y += 2 * r) {
+      double rho = std::hypot(x, y);
+      double local = t;
+      if (tilt_azimuth_deg >= 0 && std::atan2(y, x) > 0) local = std::tan((angle_deg + 10) * dem::kPi / 180.0);
+      const double top = (radius - rho) * local;
+      for (double z = r; z + r <= top + 1e-12; z += 2 * r)
+        p.add_sphere(dem::Vec3(x + jitter(rng), y + jitter(rng), z), r, 2650, 0);
+    }
+  return p;
+}
+
+TEST(ReposeMetric, RecoversTheConeAngle) {
+  for (double angle : {25.0, 39.0, 50.0}) {
+    const dem::Particles p = cone_heap(angle, 0.15, 0.002, 7);
+    const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, 3);
+    EXPECT_NEAR(m.angle_deg, angle, 1.5) << angle;
+    EXPECT_EQ(m.per_azimuth_deg.size(), 3u);
+    EXPECT_NEAR(m.heap_radius, 0.15, 0.01);
+  }
+}
+
+TEST(ReposeMetric, AveragesTheAzimuths) {
+  // Half the heap is 10 deg steeper: azimuth 0 (on the boundary), 120 (steep), 240 (shallow).
+  const dem::Particles p = cone_heap(35.0, 0.15, 0.002, 3, 0.0);
+  const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, 3);
+  EXPECT_NEAR(m.per_azimuth_deg[1], 45.0, 2.0);
+  EXPECT_NEAR(m.per_azimuth_deg[2], 35.0, 2.0);
+  double mean = (m.per_azimuth_deg[0] + m.per_azimuth_deg[1] + m.per_azimuth_deg[2]) / 3.0;
+  EXPECT_NEAR(m.angle_deg, mean, 1e-12);
+}
+
+TEST(ReposeMetric, TooSmallAHeapIsRefused) {
+  dem::Particles p;
+  p.add_sphere(dem::Vec3::Zero(), 0.002, 2650, 0);
+  EXPECT_THROW(measure_repose(p, dem::Vec3::Zero(), -0.002, 3), dem::ConfigError);
+}
+
+}  // namespace
+}  // namespace tillage::metrics
