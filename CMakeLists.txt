@@ -54,6 +54,7 @@ target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
 
 add_library(tillage_machine
   src/machine/urdf_collision.cpp
+  src/machine/hitch.cpp
 )
 target_include_directories(tillage_machine PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tillage_machine PUBLIC tillage_dem PkgConfig::URDFDOM)
@@ -135,6 +136,7 @@ if(CATKIN_ENABLE_TESTING)
     test_periodic
     test_urdf_collision
     test_repose_metric
+    test_hitch
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)
