@@ -55,6 +55,7 @@ target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
 add_library(tillage_machine
   src/machine/urdf_collision.cpp
   src/machine/hitch.cpp
+  src/machine/tractor.cpp
 )
 target_include_directories(tillage_machine PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tillage_machine PUBLIC tillage_dem PkgConfig::URDFDOM)
@@ -137,6 +138,7 @@ if(CATKIN_ENABLE_TESTING)
     test_urdf_collision
     test_repose_metric
     test_hitch
+    test_tractor
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)
