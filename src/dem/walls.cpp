@@ -32,8 +32,10 @@ class WallForceEngine final : public ForceEngine {
     n_ = n;
     per_wall_.resize(walls_.size());
     for (size_t w = 0; w < walls_.size(); ++w)
-      if (moving(w) && !per_wall_[w].full) to_full(per_wall_[w], n);
-      else if (per_wall_[w].full) per_wall_[w].history.resize(n * Model::kHistory, 0.0);
+      if (moving(w) && !per_wall_[w].full)
+        to_full(per_wall_[w], n);
+      else if (per_wall_[w].full)
+        per_wall_[w].history.resize(n * Model::kHistory, 0.0);
   }
 
   void on_permute(const std::vector<uint32_t>& order, const std::vector<uint32_t>& new_of_old) override {
@@ -80,7 +82,8 @@ class WallForceEngine final : public ForceEngine {
       size_t old = 0;
       for (size_t i = 0; i < p.size(); ++i) {
         double reach = p.radius[i] + skin;
-        if constexpr (Model::kCohesive) reach += Model::Cohesion::range(table[p.material[i] * nm + wall.material], p.radius[i]);
+        if constexpr (Model::kCohesive)
+          reach += Model::Cohesion::range(table[p.material[i] * nm + wall.material], p.radius[i]);
         if ((p.x[i] - wall.point).dot(wall.normal) >= reach) continue;
         cand.push_back(static_cast<uint32_t>(i));
         // Carry the history over, from the full array or from the previous candidate list.
@@ -101,7 +104,8 @@ class WallForceEngine final : public ForceEngine {
 
   size_t bytes() const override {
     size_t b = 0;
-    for (const auto& pw : per_wall_) b += pw.history.capacity() * sizeof(double) + pw.candidates.capacity() * sizeof(uint32_t);
+    for (const auto& pw : per_wall_)
+      b += pw.history.capacity() * sizeof(double) + pw.candidates.capacity() * sizeof(uint32_t);
     return b;
   }
 
@@ -126,45 +130,47 @@ class WallForceEngine final : public ForceEngine {
       const long count = all ? static_cast<long>(p.size()) : static_cast<long>(pw.candidates.size());
       double* hist = pw.history.data();
       double rx = 0.0, ry = 0.0, rz = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rx, ry, rz)
-      for (long k = 0; k < count; ++k) {
-        const size_t i = all ? static_cast<size_t>(k) : cand[k];
-        double* h = hist + static_cast<size_t>(k) * Model::kHistory;
-        const double dist = (p.x[i] - wall.point).dot(wall.normal);
-        const PairConstants& pc = table[p.material[i] * nm + wall.material];
-        double reach = p.radius[i];
-        if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, p.radius[i]);
-        if (dist >= reach) {
-          for (int s = 0; s < Model::kHistory; ++s) h[s] = 0.0;
-          continue;
+      std::vector<OverlapRecord> worst(static_cast<size_t>(omp_threads()));
+#pragma omp parallel
+      {
+        OverlapRecord& mine = worst[static_cast<size_t>(omp_thread_id())];
+#pragma omp for schedule(static) reduction(+ : rx, ry, rz)
+        for (long k = 0; k < count; ++k) {
+          const size_t i = all ? static_cast<size_t>(k) : cand[k];
+          double* h = hist + static_cast<size_t>(k) * Model::kHistory;
+          const double dist = (p.x[i] - wall.point).dot(wall.normal);
+          const PairConstants& pc = table[p.material[i] * nm + wall.material];
+          double reach = p.radius[i];
+          if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, p.radius[i]);
+          if (dist >= reach) {
+            for (int s = 0; s < Model::kHistory; ++s) h[s] = 0.0;
+            continue;
+          }
+          ContactGeometry g;
+          g.n = -wall.normal;
+          g.overlap = p.radius[i] - dist;
+          if (g.overlap / p.radius[i] > mine.fraction) mine = {g.overlap / p.radius[i], i};
+          g.r_eff = p.radius[i];
+          g.m_eff = p.mass[i];
+          g.lever_i = dist;
+          g.lever_j = 0.0;
+          g.radius_i = p.radius[i];
+          g.radius_j = 0.0;
+          g.v_rel = p.v[i] - wall.velocity + g.lever_i * p.omega[i].cross(g.n);
+          g.omega_rel = p.omega[i];
+          ContactResult r;
+          evaluate_contact<Model>(g, pc, ctx.dt, h, r);
+          const Vec3 f = -r.normal_force * g.n + r.tangential_force;
+          p.force[i] += f;
+          p.torque[i] += g.lever_i * g.n.cross(r.tangential_force) + r.rolling_torque_i;
+          rx -= f.x();
+          ry -= f.y();
+          rz -= f.z();
         }
-        ContactGeometry g;
-        g.n = -wall.normal;
-        g.overlap = p.radius[i] - dist;
-        g.r_eff = p.radius[i];
-        g.m_eff = p.mass[i];
-        g.lever_i = dist;
-        g.lever_j = 0.0;
-        g.radius_i = p.radius[i];
-        g.radius_j = 0.0;
-        g.v_rel = p.v[i] - wall.velocity + g.lever_i * p.omega[i].cross(g.n);
-        g.omega_rel = p.omega[i];
-        ContactResult r;
-        evaluate_contact<Model>(g, pc, ctx.dt, h, r);
-        const Vec3 f = -r.normal_force * g.n + r.tangential_force;
-        p.force[i] += f;
-        p.torque[i] += g.lever_i * g.n.cross(r.tangential_force) + r.rolling_torque_i;
-        rx -= f.x();
-        ry -= f.y();
-        rz -= f.z();
       }
       walls_.reaction()[wi] = Vec3(rx, ry, rz);
-      // Overlaps are rare at walls; a serial pass over the candidates keeps the loop above simple.
-      for (long k = 0; k < count; ++k) {
-        const size_t i = all ? static_cast<size_t>(k) : cand[k];
-        const double fraction = (p.radius[i] - (p.x[i] - wall.point).dot(wall.normal)) / p.radius[i];
-        if (fraction > worst_.fraction) worst_ = {fraction, i};
-      }
+      for (const OverlapRecord& w : worst)  // thread order: deterministic
+        if (w.fraction > worst_.fraction) worst_ = w;
     }
   }
 

@@ -42,8 +42,9 @@ int main(int argc, char** argv) {
       ros::spinOnce();
       if (!more) break;
     }
-    tillage::scene::write_run_outputs(out, runner);
-    metrics_pub.publish(tillage::nodes::to_diagnostics(runner.scenario().name, runner.metrics(),
+    const auto metrics = runner.metrics();
+    tillage::scene::write_run_outputs(out, runner, metrics);
+    metrics_pub.publish(tillage::nodes::to_diagnostics(runner.scenario().name, metrics,
                                                        runner.active_modules(), clock.clock));
     ROS_INFO("soil_dem_node: finished at t = %g s; outputs in %s", runner.time(), out.c_str());
     // Stay up briefly so latched metrics reach late subscribers, then exit on our own.

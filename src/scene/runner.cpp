@@ -118,13 +118,13 @@ void write_atomically(const std::filesystem::path& target, const std::string& co
 }
 }  // namespace
 
-void write_run_outputs(const std::string& dir, const ScenarioRunner& runner) {
+void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, const std::vector<Metric>& metrics) {
   std::filesystem::create_directories(dir);
   nlohmann::ordered_json j;
   j["scenario"] = runner.scenario().name;
   j["kind"] = runner.scenario().kind;
   j["profile"] = runner.scenario().profile;
-  for (const Metric& m : runner.metrics()) j["metrics"][m.key] = m.value;
+  for (const Metric& m : metrics) j["metrics"][m.key] = m.value;
   j["active_modules"] = runner.active_modules();
   j["time_step_check"] = runner.simulation().time_step_report().message;
   std::ostringstream csv;

@@ -53,6 +53,7 @@ class ScenarioRunner {
 
 // Writes metrics.json and timeseries.csv into dir (created if missing). Files are written under
 // temporary names and renamed only when complete, so a failed run leaves no complete-looking file.
-void write_run_outputs(const std::string& dir, const ScenarioRunner& runner);
+// `metrics` is runner.metrics(), computed once by the caller (it samples the bed, not free).
+void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, const std::vector<Metric>& metrics);
 
 }  // namespace tillage::scene

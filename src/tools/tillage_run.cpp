@@ -62,9 +62,10 @@ int main(int argc, char** argv) {
                   100.0 * runner.time() / end, end, rtf, (end - runner.time()) / std::max(rtf, 1e-12));
       std::fflush(stdout);
     }
-    tillage::scene::write_run_outputs(out, runner);
+    const auto metrics = runner.metrics();
+    tillage::scene::write_run_outputs(out, runner, metrics);
     if (!quiet) {
-      for (const auto& m : runner.metrics()) std::printf("  %-24s %.6g\n", m.key.c_str(), m.value);
+      for (const auto& m : metrics) std::printf("  %-24s %.6g\n", m.key.c_str(), m.value);
       std::cout << "tillage_run: outputs in " << out << "/metrics.json and " << out << "/timeseries.csv\n";
     }
     return 0;
