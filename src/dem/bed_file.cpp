@@ -49,19 +49,21 @@ class Reader {
     return v;
   }
   template <class T>
-  void get_vector(std::vector<T>& v, uint64_t expected) {
+  void get_vector(std::vector<T>& v) {  // length as stored
     const uint64_t n = get<uint64_t>();
-    if (n != expected)
-      throw ConfigError("bed file " + path_ + ": inconsistent array length " + std::to_string(n) + ", header says " +
-                        std::to_string(expected));
     need(n * sizeof(T));
     v.resize(n);
     // Plain-old-data element types (Eigen fixed vectors, quaternions, Bond) as written by put_vector.
     std::memcpy(static_cast<void*>(v.data()), data_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
-  uint64_t get_length() { return get<uint64_t>(); }
-  size_t pos() const { return pos_; }
+  template <class T>
+  void get_vector(std::vector<T>& v, uint64_t expected) {
+    get_vector(v);
+    if (v.size() != expected)
+      throw ConfigError("bed file " + path_ + ": inconsistent array length " + std::to_string(v.size()) +
+                        ", header says " + std::to_string(expected));
+  }
 
  private:
   void need(size_t n) const {
@@ -187,12 +189,7 @@ void load_bed(Simulation& sim, const std::string& path) {
   r.get_vector(c.members, members);
   r.get_vector(c.member_offset, members);
   std::vector<Bond> bonds;
-  {
-    // Bond count is not in the header; read its length field first.
-    Reader peek = r;
-    const uint64_t nb = peek.get_length();
-    r.get_vector(bonds, nb);
-  }
+  r.get_vector(bonds);  // the bond count is not in the header
   for (int m : p.material)
     if (m >= sim.materials().size()) throw ConfigError("bed file " + path + ": material index out of range");
   if (!bonds.empty() && !sim.bonds())

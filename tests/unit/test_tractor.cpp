@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "hitch_fixtures.h"
 #include "machine/tractor.h"
 
 namespace tillage::machine {
@@ -22,18 +23,7 @@ TEST(Tractor, UnitsRampAndPto) {
 // Draft control against a linear soil: draft = k x (depth of the lower pin below z0). The
 // controller settles where the draft equals its set point: depth = F_set / k.
 TEST(Tractor, DraftControlSettlesAtTheSetPointDepth) {
-  HitchGeometry g;
-  g.lower_link_pivot = {0.0, 0.0};
-  g.top_link_pivot = {0.0, 0.6};
-  g.rockshaft = {0.5, 0.8};
-  g.lower_link_length = 1.0;
-  g.top_link_length = 1.0;
-  g.mast_height = 0.6;
-  g.lift_arm_length = 0.5;
-  g.lift_rod_length = std::sqrt(0.53);
-  g.lift_rod_attach = 0.5;
-  g.rockshaft_min = -1.6;
-  g.rockshaft_max = -0.4;
+  const HitchGeometry g = parallelogram_hitch();
   const double z0 = -0.5, k = 20000.0, set = 4000.0;  // expected depth 0.2 m: pin at z = -0.7
   DepthControl c;
   c.mode = DepthMode::draft;
