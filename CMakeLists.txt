@@ -21,7 +21,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 catkin_package(
   INCLUDE_DIRS src
-  LIBRARIES tillage_dem tillage_machine tillage_doe_core tillage_scene
+  LIBRARIES tillage_yaml tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
   CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs diagnostic_msgs tf2 tf2_ros tf2_eigen
   DEPENDS EIGEN3
 )
@@ -52,14 +52,38 @@ target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3
 target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX PkgConfig::BULLET)
 target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
 
+# Strict YAML access shared by every loader (scenarios, implements, tractor).
+add_library(tillage_yaml src/scene/yaml_reader.cpp)
+target_include_directories(tillage_yaml PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(tillage_yaml PUBLIC tillage_dem yaml-cpp)
+target_compile_options(tillage_yaml PRIVATE ${TILLAGE_WARNINGS})
+
 add_library(tillage_machine
   src/machine/urdf_collision.cpp
   src/machine/hitch.cpp
   src/machine/tractor.cpp
+  src/machine/tractor_config.cpp
+  src/machine/implement_pose.cpp
+  src/machine/urdf_check.cpp
 )
 target_include_directories(tillage_machine PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_machine PUBLIC tillage_dem PkgConfig::URDFDOM)
+target_link_libraries(tillage_machine PUBLIC tillage_dem tillage_yaml PkgConfig::URDFDOM)
 target_compile_options(tillage_machine PRIVATE ${TILLAGE_WARNINGS})
+
+# Implement and tractor descriptions (URDF + STL) generated from design parameters.
+add_library(tillage_implements
+  src/implements/shapes.cpp
+  src/implements/urdf_writer.cpp
+  src/implements/description.cpp
+  src/implements/in_situ_plough.cpp
+  src/implements/subsoiler_roller.cpp
+  src/implements/strip_tiller.cpp
+  src/implements/disc_cultivator.cpp
+  src/implements/tractor_description.cpp
+)
+target_include_directories(tillage_implements PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tillage_implements PUBLIC tillage_machine tillage_yaml)
+target_compile_options(tillage_implements PRIVATE ${TILLAGE_WARNINGS})
 
 add_library(tillage_doe_core
   src/doe/design.cpp
@@ -72,7 +96,6 @@ target_link_libraries(tillage_doe_core PUBLIC tillage_dem yaml-cpp nlohmann_json
 target_compile_options(tillage_doe_core PRIVATE ${TILLAGE_WARNINGS})
 
 add_library(tillage_scene
-  src/scene/yaml_reader.cpp
   src/scene/scenario.cpp
   src/scene/scene_builder.cpp
   src/scene/runner.cpp
@@ -81,7 +104,7 @@ add_library(tillage_scene
   src/metrics/repose.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_scene PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_yaml nlohmann_json::nlohmann_json)
 target_compile_options(tillage_scene PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- command-line tools (ROS-free)
@@ -97,6 +120,10 @@ add_executable(tillage_doe src/tools/tillage_doe.cpp)
 target_link_libraries(tillage_doe tillage_doe_core tillage_scene)
 target_compile_options(tillage_doe PRIVATE ${TILLAGE_WARNINGS})
 
+add_executable(tillage_implement_gen src/tools/tillage_implement_gen.cpp)
+target_link_libraries(tillage_implement_gen tillage_implements)
+target_compile_options(tillage_implement_gen PRIVATE ${TILLAGE_WARNINGS})
+
 add_executable(tillage_bench src/tools/tillage_bench.cpp)
 target_link_libraries(tillage_bench tillage_scene)
 target_compile_options(tillage_bench PRIVATE ${TILLAGE_WARNINGS})
@@ -108,13 +135,13 @@ target_link_libraries(soil_dem_node tillage_scene ${catkin_LIBRARIES})
 target_compile_options(soil_dem_node PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- install
-install(TARGETS tillage_dem tillage_machine tillage_doe_core tillage_scene
+install(TARGETS tillage_yaml tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe soil_dem_node
+install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe tillage_implement_gen soil_dem_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY src/dem src/machine src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+install(DIRECTORY src/dem src/machine src/implements src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -139,10 +166,12 @@ if(CATKIN_ENABLE_TESTING)
     test_repose_metric
     test_hitch
     test_tractor
+    test_implements
+    test_tractor_hitch
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)
-    target_link_libraries(${t} tillage_scene tillage_doe_core tillage_machine ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(${t} tillage_scene tillage_doe_core tillage_implements ${GTEST_MAIN_LIBRARIES})
     target_compile_options(${t} PRIVATE ${TILLAGE_WARNINGS})
     target_compile_definitions(${t} PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()

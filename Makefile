@@ -10,13 +10,14 @@ CATKIN := $(ROSPATH) catkin_make -C $(WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 JOBS ?= 2
 OUT ?= results
 
-.PHONY: deps build demo test bench stability clean help
+.PHONY: deps build demo test bench stability descriptions clean help
 
 help:
 	@echo "make demo    - install deps, build, run the default scenario headless, print its metrics"
 	@echo "make test    - install deps, build, run all gtest + rostest tests and catkin_lint"
 	@echo "make bench   - throughput benchmarks (DEM core vs LIGGGHTS)"
 	@echo "make stability - regenerate docs/stability.md (stiff and extreme cases)"
+	@echo "make descriptions - regenerate urdf/ (tractor and implement URDF + STL) from config/"
 
 deps:
 	@bash tools/install_deps.sh
@@ -48,6 +49,10 @@ bench: build
 
 stability: build
 	@$(DEVEL)/tillage_stability --out docs/stability.md
+
+descriptions: build
+	@find urdf -name '*.urdf' -delete; rm -rf urdf/meshes
+	@$(DEVEL)/tillage_implement_gen config/machine/tractor.yaml config/implements/*.yaml --out urdf
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(WS)/src/CMakeLists.txt $(OUT)

@@ -295,8 +295,8 @@ TriangleMesh make_spherical_cap_disc(double d, double h, double t, int seg, int 
       }
   for (int k = 0; k < seg; ++k) {  // rim band
     const uint32_t a0 = idx(0, rings, k), a1 = idx(0, rings, k + 1), b0 = idx(1, rings, k), b1 = idx(1, rings, k + 1);
-    m.triangles.push_back({a0, a1, b1});
-    m.triangles.push_back({a0, b1, b0});
+    m.triangles.push_back({a0, b1, a1});  // outward: radial
+    m.triangles.push_back({a0, b0, b1});
   }
   m.finalize();
   return m;

@@ -1,0 +1,18 @@
+# Disc potato cultivator, seed 003 (Yi et al., 2020), at the optimum adjusting angle and depth.
+kind: disc_cultivator
+hitch: {lower_pin_spread: 0.825, mast_height: 0.610}
+steel_density: 7850.0
+disc_cultivator:
+  units: 5
+  ridge_spacing: 0.8           # 700-900 mm
+  disc_diameter: 0.46
+  disc_thickness: 0.004        # 0.008 D
+  disc_concavity: 0.04
+  adjusting_angle_deg: 52.0    # 20-60 deg
+  shaft_angle_deg: 120.0       # the two disc shafts of a unit
+  working_depth: 0.13          # 60-150 mm
+  disc_offset: 0.22
+  mouldboard_gap: 0.02
+  depth_wheel_diameter: 0.35
+  tine_depth: 0.08
+  mesh_segments: 48

@@ -1,0 +1,79 @@
+// An implement (or tractor) description: the URDF document and the STL meshes it names,
+// generated from a parameter YAML (config/implements/*.yaml) and written into urdf/.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "implements/urdf_writer.h"
+
+namespace tillage::scene {
+class YamlReader;
+}
+
+namespace tillage::implements {
+
+struct MeshFile {
+  std::string file;  // relative to the urdf/ folder: meshes/<robot>/<part>.stl
+  TriangleMesh mesh;
+};
+
+struct Description {
+  UrdfRobot robot;
+  std::vector<MeshFile> meshes;
+};
+
+// ISO 730 category II three-point hitch points on the implement.
+struct HitchPoints {
+  double lower_pin_spread = 0.825;  // between the lower hitch points' shoulders (m)
+  double mast_height = 0.610;       // lower hitch points to the upper one (m)
+};
+
+// Builds links from parts, computing each link's mass and inertia from its meshes.
+class DescriptionBuilder {
+ public:
+  DescriptionBuilder(std::string robot, double steel_density);
+  struct Part {
+    std::string name;            // file stem
+    TriangleMesh mesh;           // link frame
+    double sheet_thickness = 0;  // 0: a closed solid; > 0: an open sheet of this plate thickness
+    std::optional<MassProperties> mass{};  // overrides the mesh's (a hollow shaft meshed solid)
+  };
+  void add_link(const std::string& link, std::vector<Part> parts);
+  void add_frame(const std::string& link);  // massless frame (hitch points, depth reference)
+  void add_joint(UrdfJoint j) { d_.robot.joints.push_back(std::move(j)); }
+  void fixed(const std::string& parent, const std::string& child, const Vec3& xyz, const Vec3& rpy = Vec3::Zero());
+  // The common implement head: root link implement_hitch with the pins, and the depth reference.
+  void hitch_head(const HitchPoints& h);
+  void comment(const std::string& line) { d_.robot.comment_lines.push_back(line); }
+  Description finish() { return std::move(d_); }
+
+ private:
+  Description d_;
+  double density_;
+};
+
+HitchPoints read_hitch_points(scene::YamlReader& r);
+// A tube along y centred at the origin (hollow rotor shafts).
+MassProperties tube_mass(double outer_radius, double inner_radius, double length, double density);
+// A subsoiler shank in its own frame: origin at the point's tip, x forward, rising `height`.
+TriangleMesh subsoiler_shank(double height, double thickness, double point_length, double lift);
+
+// Reads the YAML (its `kind:` key chooses the generator) and generates the description.
+// Throws ConfigError naming the key and its allowed range for a parameter out of range.
+Description generate_description(const std::string& yaml_path);
+// Writes <urdf_dir>/<robot>.urdf and its meshes; files are written to temporaries and renamed, so
+// a failure leaves no half-written description.
+void write_description(const Description& d, const std::string& urdf_dir);
+
+// Generators (each reads its own section; tests call them with edited parameters).
+Description generate_in_situ_plough(scene::YamlReader& r);
+Description generate_subsoiler_roller(scene::YamlReader& r);
+Description generate_strip_tiller(scene::YamlReader& r);
+Description generate_disc_cultivator(scene::YamlReader& r);
+Description generate_tractor(scene::YamlReader& r);
+
+double deg(double degrees);  // to radians
+
+}  // namespace tillage::implements
