@@ -65,6 +65,7 @@ add_library(tillage_machine
   src/machine/tractor_config.cpp
   src/machine/implement_pose.cpp
   src/machine/urdf_check.cpp
+  src/machine/machine_kinematics.cpp
 )
 target_include_directories(tillage_machine PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tillage_machine PUBLIC tillage_dem tillage_yaml PkgConfig::URDFDOM)
@@ -104,7 +105,7 @@ add_library(tillage_scene
   src/metrics/repose.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_yaml nlohmann_json::nlohmann_json)
+target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_yaml nlohmann_json::nlohmann_json)
 target_compile_options(tillage_scene PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- command-line tools (ROS-free)
@@ -129,17 +130,28 @@ target_link_libraries(tillage_bench tillage_scene)
 target_compile_options(tillage_bench PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- ROS nodes (only these link roscpp)
-add_executable(soil_dem_node src/nodes/soil_dem_node.cpp src/nodes/ros_conversions.cpp)
+# Message conversions at the edge (tf2_eigen style), shared by the nodes.
+add_library(tillage_ros_conversions src/nodes/ros_conversions.cpp)
+target_include_directories(tillage_ros_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(tillage_ros_conversions PUBLIC tillage_scene ${catkin_LIBRARIES})
+target_compile_options(tillage_ros_conversions PRIVATE ${TILLAGE_WARNINGS})
+
+add_executable(soil_dem_node src/nodes/soil_dem_node.cpp)
 target_include_directories(soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(soil_dem_node tillage_scene ${catkin_LIBRARIES})
+target_link_libraries(soil_dem_node tillage_ros_conversions)
 target_compile_options(soil_dem_node PRIVATE ${TILLAGE_WARNINGS})
 
+add_executable(tractor_hitch_node src/nodes/tractor_hitch_node.cpp)
+target_include_directories(tractor_hitch_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(tractor_hitch_node tillage_ros_conversions)
+target_compile_options(tractor_hitch_node PRIVATE ${TILLAGE_WARNINGS})
+
 # ---------------------------------------------------------------- install
-install(TARGETS tillage_yaml tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
+install(TARGETS tillage_ros_conversions tillage_yaml tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe tillage_implement_gen soil_dem_node
+install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe tillage_implement_gen soil_dem_node tractor_hitch_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY src/dem src/machine src/implements src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
@@ -186,4 +198,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_soil_dem_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   add_dependencies(test_soil_dem_node soil_dem_node)
+
+  add_rostest_gtest(test_tractor_hitch_node tests/ros/tractor_hitch_node.test tests/ros/test_tractor_hitch_node.cpp)
+  target_include_directories(test_tractor_hitch_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_tractor_hitch_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(test_tractor_hitch_node tractor_hitch_node)
 endif()

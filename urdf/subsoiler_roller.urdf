@@ -5,6 +5,8 @@
 -->
 <robot name="subsoiler_roller">
   <link name="implement_hitch">
+  </link>
+  <link name="implement_mast">
     <inertial>
       <origin xyz="0.000000 0.000000 0.270237" rpy="0 0 0"/>
       <mass value="34.368457"/>
@@ -108,6 +110,11 @@
   </link>
   <link name="depth_reference">
   </link>
+  <joint name="implement_mast_joint" type="fixed">
+    <parent link="implement_hitch"/>
+    <child link="implement_mast"/>
+    <origin xyz="0.000000 0.000000 0.000000" rpy="0.000000 0.000000 0.000000"/>
+  </joint>
   <joint name="implement_lower_pin_left_joint" type="fixed">
     <parent link="implement_hitch"/>
     <child link="implement_lower_pin_left"/>

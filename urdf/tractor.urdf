@@ -5,6 +5,8 @@
 -->
 <robot name="tractor">
   <link name="base_link">
+  </link>
+  <link name="chassis">
     <inertial>
       <origin xyz="0.659162 0.000000 1.463772" rpy="0 0 0"/>
       <mass value="3200.000000"/>
@@ -170,6 +172,11 @@
       <geometry><mesh filename="package://tillage_sim/urdf/meshes/tractor/pto_shaft.stl"/></geometry>
     </collision>
   </link>
+  <joint name="chassis_joint" type="fixed">
+    <parent link="base_link"/>
+    <child link="chassis"/>
+    <origin xyz="0.000000 0.000000 0.000000" rpy="0.000000 0.000000 0.000000"/>
+  </joint>
   <joint name="rear_wheel_left_joint" type="continuous">
     <parent link="base_link"/>
     <child link="rear_wheel_left"/>

@@ -53,7 +53,10 @@ void DescriptionBuilder::hitch_head(const HitchPoints& h) {
   std::vector<Part> mast;
   mast.push_back({"mast", box_at(Vec3(0.04, 0.16, h.mast_height), pose_xyz_rpy(Vec3(0, 0, 0.5 * h.mast_height), Vec3::Zero()))});
   mast.push_back({"cross_shaft", cylinder_at(0.014, h.lower_pin_spread, 24, Eigen::Isometry3d::Identity())});
-  add_link("implement_hitch", std::move(mast));
+  // KDL (robot_state_publisher) cannot give a root link an inertia: the root is a bare frame.
+  add_frame("implement_hitch");
+  add_link("implement_mast", std::move(mast));
+  fixed("implement_hitch", "implement_mast", Vec3::Zero());
   for (const char* f : {"implement_lower_pin_left", "implement_lower_pin_right", "implement_top_pin"}) add_frame(f);
   fixed("implement_hitch", "implement_lower_pin_left", Vec3(0, 0.5 * h.lower_pin_spread, 0));
   fixed("implement_hitch", "implement_lower_pin_right", Vec3(0, -0.5 * h.lower_pin_spread, 0));

@@ -50,7 +50,9 @@ Description generate_tractor(scene::YamlReader& r) {
   const double scale = t.mass / chassis_mass.mass;
   chassis_mass.mass *= scale;
   chassis_mass.inertia *= scale;
-  b.add_link("base_link", {{"chassis", chassis, 0.0, chassis_mass}});
+  b.add_frame("base_link");  // a bare root frame: KDL cannot give the root link an inertia
+  b.add_link("chassis", {{"chassis", chassis, 0.0, chassis_mass}});
+  b.fixed("base_link", "chassis", Vec3::Zero());
 
   const auto wheel = [&](const std::string& name, double x, double y, double radius, double width) {
     const double rubber = 1100.0;  // kg/m^3 of a tyre's solid equivalent: a cylinder of the tyre's size

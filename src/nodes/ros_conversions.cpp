@@ -1,5 +1,7 @@
 #include "nodes/ros_conversions.h"
 
+#include <tf2_eigen/tf2_eigen.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -15,6 +17,24 @@ ros::Time to_ros_time(double seconds) {
     t.nsec -= 1000000000u;
   }
   return t;
+}
+
+geometry_msgs::TransformStamped to_transform(const Eigen::Isometry3d& t, const std::string& parent,
+                                             const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped m = tf2::eigenToTransform(t);
+  m.header.stamp = stamp;
+  m.header.frame_id = parent;
+  m.child_frame_id = child;
+  return m;
+}
+
+sensor_msgs::JointState to_joint_state(const machine::JointSample& j, const ros::Time& stamp) {
+  sensor_msgs::JointState m;
+  m.header.stamp = stamp;
+  m.name = j.names;
+  m.position = j.positions;
+  m.velocity = j.velocities;
+  return m;
 }
 
 diagnostic_msgs::DiagnosticArray to_diagnostics(const std::string& name, const std::vector<scene::Metric>& metrics,

@@ -2,16 +2,22 @@
 #pragma once
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <ros/time.h>
+#include <sensor_msgs/JointState.h>
 
 #include <string>
 #include <vector>
 
+#include "machine/machine_kinematics.h"
 #include "scene/runner.h"
 
 namespace tillage::nodes {
 
 ros::Time to_ros_time(double seconds);
+geometry_msgs::TransformStamped to_transform(const Eigen::Isometry3d& t, const std::string& parent,
+                                             const std::string& child, const ros::Time& stamp);
+sensor_msgs::JointState to_joint_state(const machine::JointSample& j, const ros::Time& stamp);
 diagnostic_msgs::DiagnosticArray to_diagnostics(const std::string& name, const std::vector<scene::Metric>& metrics,
                                                 const std::vector<std::string>& modules, const ros::Time& stamp);
 

@@ -1,5 +1,6 @@
 #include "scene/scenario.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -201,6 +202,13 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     run.finish();
   } else {
     r.raw("run");
+  }
+  if (r.has("machine")) {
+    YamlReader m = r.child("machine");
+    s.machine = machine::read_machine_spec(m, std::filesystem::path(source).parent_path().string());
+    m.finish();
+  } else {
+    r.raw("machine");
   }
   r.finish();
   build_material_table(s);  // refuses unknown material names and missing pairs now, not mid-run

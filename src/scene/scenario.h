@@ -3,11 +3,13 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dem/bonds.h"
 #include "dem/simulation.h"
+#include "machine/machine_kinematics.h"
 
 namespace tillage::scene {
 
@@ -79,6 +81,7 @@ struct Scenario {
   ParticleSpec particles;
   BedSpec bed;
   RunSpec run;
+  std::optional<machine::MachineSpec> machine;  // tractor, hitch and implement; absent for bin-only scenes
 };
 
 // Parses a scenario file; `profile` picks an entry of its `profiles:` map, merged over the base

@@ -7,8 +7,10 @@
 
 #include "hitch_fixtures.h"
 #include "machine/implement_pose.h"
+#include "machine/machine_kinematics.h"
 #include "machine/tractor_config.h"
 #include "machine/urdf_check.h"
+#include "scene/yaml_reader.h"
 
 namespace tillage::machine {
 namespace {
@@ -72,6 +74,71 @@ TEST(TractorHitch, DepthInverseRoundTripsForEveryImplement) {
       rockshaft_for_point_height(g, ref, -1.0);
     } catch (const dem::ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("unreachable"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tillage::machine
+
+namespace tillage::machine {
+namespace {
+
+MachineSpec plough_spec(DepthMode mode) {
+  MachineSpec m;
+  m.tractor_file = kRoot + "/config/machine/tractor.yaml";
+  m.implement_file = kRoot + "/urdf/in_situ_plough.urdf";
+  m.speed = kmh_to_ms(5.75);
+  m.ramp_time = 0.5;
+  m.depth.mode = mode;
+  m.depth.working_depth = 0.2;
+  m.depth.draft_set_point = 2000.0;
+  m.depth.draft_gain = 1e-4;
+  return m;
+}
+
+TEST(MachineKinematics, TravelsAtTheSetSpeedWithTheImplementAtDepth) {
+  MachineKinematics k = MachineKinematics::load(plough_spec(DepthMode::position));
+  k.advance(2.0);
+  const MachineState s = k.state();
+  EXPECT_NEAR(s.depth, 0.2, 1e-9);
+  EXPECT_NEAR(s.velocity, 5.75 / 3.6, 1e-12);
+  EXPECT_NEAR(s.distance, 5.75 / 3.6 * (2.0 - 0.25), 1e-12);  // linear ramp: half the ramp time lost
+  // Wheels roll without slip: angle x radius = distance (modulo a turn).
+  for (size_t i = 0; i < s.tractor_joints.names.size(); ++i)
+    if (s.tractor_joints.names[i] == "rear_wheel_left_joint") {
+      EXPECT_NEAR(s.tractor_joints.velocities[i] * 0.75, s.velocity, 1e-12);
+    }
+}
+
+TEST(MachineKinematics, DraftControlRaisesTheImplementWhenTheDraftIsTooHigh) {
+  MachineKinematics k = MachineKinematics::load(plough_spec(DepthMode::draft));
+  const double q0 = k.rockshaft();
+  for (int i = 1; i <= 100; ++i) k.advance(0.01 * i, 4000.0);  // 2000 N over the set point for 1 s
+  // gain 1e-4 rad/(s N) x 2000 N = 0.2 rad/s for 1 s.
+  EXPECT_NEAR(k.rockshaft() - q0, 0.2, 1e-9);
+  EXPECT_LT(k.state().depth, 0.2 - 0.05);
+  MachineKinematics p = MachineKinematics::load(plough_spec(DepthMode::position));
+  p.advance(1.0, 4000.0);
+  EXPECT_NEAR(p.state().depth, 0.2, 1e-9);  // position control ignores the draft
+}
+
+TEST(MachineKinematics, BadMachineSectionsAreRefusedNamingTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"speed_kmh: -3", "speed_kmh"},
+      {"speed_kmh: 5\ndepth_control: {mode: hover, working_depth: 0.2}", "position, draft, float"},
+      {"speed_kmh: 5\ndepth_control: {working_depth: 0.2}\ndrives: [{joint: rotor_joint, gear_ratio: 2}]", "pto_rpm"},
+      {"speed_kmh: 5\ndepth_control: {working_depth: 0.2}\nwheels: 4", "wheels"}};
+  for (const auto& [extra, must_say] : cases) {
+    YAML::Node n = YAML::Load("tractor: t.yaml\nimplement: i.urdf\n" + extra);
+    if (!n["depth_control"]) n["depth_control"]["working_depth"] = 0.2;
+    try {
+      scene::YamlReader r(n, "machine");
+      read_machine_spec(r, "/");
+      r.finish();
+      ADD_FAILURE() << extra << " accepted";
+    } catch (const dem::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(must_say), std::string::npos) << e.what();
     }
   }
 }

@@ -1,0 +1,116 @@
+#include "machine/machine_kinematics.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "machine/urdf_check.h"
+#include "scene/yaml_reader.h"
+
+namespace tillage::machine {
+
+using dem::ConfigError;
+using dem::Vec3;
+
+MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir) {
+  MachineSpec m;
+  const auto resolve = [&](const std::string& f) {
+    const std::filesystem::path p(f);
+    return (p.is_absolute() ? p : std::filesystem::path(base_dir) / p).lexically_normal().string();
+  };
+  m.tractor_file = resolve(r.text("tractor"));
+  m.implement_file = resolve(r.text("implement"));
+  m.speed = kmh_to_ms(r.number("speed_kmh", 0.0, 20.0));
+  m.ramp_time = r.number("ramp_time", 0.0, 0.0, 10.0);
+  const std::vector<double> start = r.has("start") ? r.numbers("start") : (r.raw("start"), std::vector<double>{0, 0, 0});
+  if (start.size() != 3) throw ConfigError(r.path() + ".start: expected [x, y, z] of base_link in map (m)");
+  m.start = Vec3(start[0], start[1], start[2]);
+  scene::YamlReader d = r.child("depth_control");
+  m.depth.mode = parse_depth_mode(d.choice("mode", "position", {"position", "draft", "float"}));
+  m.depth.working_depth = d.number("working_depth", -0.5, 0.6);
+  m.depth.draft_set_point = d.number("draft_set_point", 0.0, 0.0, 1e6);
+  m.depth.draft_gain = d.number("draft_gain", 0.0, 0.0, 1.0);
+  m.depth.max_rate = d.number("max_rate", 0.5, 1e-6, 5.0);
+  d.finish();
+  m.pto_rpm = r.number("pto_rpm", 0.0, 0.0, 1200.0);
+  if (r.has("drives")) {
+    for (auto& dr : r.list("drives")) {
+      DriveSpec s;
+      s.joint = dr.text("joint");
+      s.gear_ratio = dr.number("gear_ratio", 0.1, 20.0);
+      dr.finish();
+      m.drives.push_back(s);
+    }
+  } else {
+    r.raw("drives");
+  }
+  if (!m.drives.empty() && !(m.pto_rpm > 0))
+    throw ConfigError(r.path() + ": drives need pto_rpm > 0 (allowed (0, 1200] r/min)");
+  return m;
+}
+
+MachineKinematics::MachineKinematics(MachineSpec spec, TractorGeometry tractor, const Vec3& reference)
+    : spec_(std::move(spec)), tractor_(std::move(tractor)), reference_(reference) {
+  tractor_.validate();
+  motion_.speed = spec_.speed;
+  motion_.ramp_time = spec_.ramp_time;
+  motion_.validate();
+  spec_.depth.validate();
+  // Every mode starts with the implement at its working depth below the ground under the wheels.
+  rockshaft_ = rockshaft_for_point_height(tractor_.hitch, reference_, -spec_.depth.working_depth);
+}
+
+MachineKinematics MachineKinematics::load(const MachineSpec& spec) {
+  const Vec3 ref = link_pose_at_zero(spec.implement_file, "depth_reference").translation();
+  check_urdf(spec.implement_file, true);
+  return MachineKinematics(spec, load_tractor_geometry(spec.tractor_file), ref);
+}
+
+void MachineKinematics::advance(double t, double draft) {
+  if (t < time_) throw ConfigError("MachineKinematics::advance: time went backwards");
+  const double dt = t - time_;
+  if (spec_.depth.mode == DepthMode::draft) rockshaft_ = spec_.depth.update(tractor_.hitch, rockshaft_, draft, dt);
+  time_ = t;
+}
+
+MachineState MachineKinematics::state_at(double t) const {
+  MachineState s;
+  s.time = t;
+  s.distance = motion_.distance(t);
+  s.velocity = motion_.velocity(t);
+  s.base_in_map.translation() = spec_.start + Vec3(s.distance, 0, 0);
+  s.hitch = solve_hitch(tractor_.hitch, rockshaft_);
+  s.implement_in_base = implement_pose(s.hitch);
+  s.depth = -(s.implement_in_base * reference_).z();
+  const HitchGeometry& g = tractor_.hitch;
+  const auto angle = [](const Point2& from, const Point2& to) { return std::atan2(to.z - from.z, to.x - from.x); };
+  const double rod = angle(s.hitch.lift_arm_end, s.hitch.lift_rod_attach) - s.hitch.rockshaft;
+  const double top = angle(g.top_link_pivot, s.hitch.top_pin);
+  const double pto = 2 * dem::kPi * spec_.pto_rpm / 60.0;
+  JointSample& j = s.tractor_joints;
+  const auto add = [](JointSample& js, const std::string& n, double p, double v) {
+    js.names.push_back(n);
+    js.positions.push_back(p);
+    js.velocities.push_back(v);
+  };
+  // The hitch holds still between controller updates; its joint velocities are reported as 0.
+  add(j, "rockshaft_joint", s.hitch.rockshaft, 0.0);
+  for (const char* side : {"left", "right"}) {
+    add(j, std::string("lift_rod_") + side + "_joint", rod, 0.0);
+    add(j, std::string("lower_link_") + side + "_joint", s.hitch.lower_link_angle, 0.0);
+  }
+  add(j, "top_link_joint", top, 0.0);
+  add(j, "pto_joint", std::fmod(pto * t, 2 * dem::kPi), pto);
+  for (const char* side : {"left", "right"}) {
+    add(j, std::string("rear_wheel_") + side + "_joint", std::fmod(s.distance / tractor_.rear_wheel_radius, 2 * dem::kPi),
+        s.velocity / tractor_.rear_wheel_radius);
+    add(j, std::string("front_wheel_") + side + "_joint", std::fmod(s.distance / tractor_.front_wheel_radius, 2 * dem::kPi),
+        s.velocity / tractor_.front_wheel_radius);
+  }
+  for (const auto& d : spec_.drives) {
+    const double w = pto / d.gear_ratio;
+    add(s.implement_joints, d.joint, std::fmod(w * t, 2 * dem::kPi), w);
+  }
+  return s;
+}
+
+}  // namespace tillage::machine

@@ -1,0 +1,76 @@
+// Tractor + hitch + implement as functions of simulated time: the `machine:` section of a
+// scenario, and the kinematics tractor_hitch_node publishes (poses and joint states). ROS-free.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "machine/implement_pose.h"
+#include "machine/tractor.h"
+#include "machine/tractor_config.h"
+
+namespace tillage::scene {
+class YamlReader;
+}
+
+namespace tillage::machine {
+
+struct DriveSpec {
+  std::string joint;        // an implement joint turned by the PTO
+  double gear_ratio = 1.0;  // rotor speed = PTO speed / gear_ratio
+};
+
+struct MachineSpec {
+  std::string tractor_file;    // resolved path of the tractor YAML
+  std::string implement_file;  // resolved path of the implement URDF
+  double speed = 0.0;          // m/s (the YAML gives speed_kmh)
+  double ramp_time = 0.0;      // s
+  dem::Vec3 start = dem::Vec3::Zero();  // base_link at t = 0 in map (on the ground, z = surface height)
+  DepthControl depth;          // working_depth is the depth reference's depth below the surface
+  double pto_rpm = 0.0;        // 0: PTO off
+  std::vector<DriveSpec> drives;
+};
+
+// Reads the scenario's `machine:` section; relative file names are taken from `base_dir`.
+MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir);
+
+struct JointSample {
+  std::vector<std::string> names;
+  std::vector<double> positions, velocities;
+};
+
+struct MachineState {
+  double time = 0.0;
+  Eigen::Isometry3d base_in_map = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d implement_in_base = Eigen::Isometry3d::Identity();  // implement_hitch in base_link
+  HitchState hitch;
+  double distance = 0.0, velocity = 0.0;
+  double depth = 0.0;  // of the depth reference below the surface
+  JointSample tractor_joints, implement_joints;
+};
+
+class MachineKinematics {
+ public:
+  // depth_reference: the implement's depth reference in its implement_hitch frame.
+  MachineKinematics(MachineSpec spec, TractorGeometry tractor, const dem::Vec3& depth_reference);
+  // Loads the tractor YAML and reads the depth reference from the implement URDF.
+  static MachineKinematics load(const MachineSpec& spec);
+
+  // Advances the depth controller to time t with the draft measured since the last call (N);
+  // position and float modes ignore the draft. Times must not decrease.
+  void advance(double t, double measured_draft = 0.0);
+  MachineState state() const { return state_at(time_); }
+  double rockshaft() const { return rockshaft_; }
+  const MachineSpec& spec() const { return spec_; }
+
+ private:
+  MachineState state_at(double t) const;
+  MachineSpec spec_;
+  TractorGeometry tractor_;
+  dem::Vec3 reference_;
+  TractorMotion motion_;
+  double rockshaft_ = 0.0;
+  double time_ = 0.0;
+};
+
+}  // namespace tillage::machine

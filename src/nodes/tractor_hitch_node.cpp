@@ -1,0 +1,112 @@
+// tractor_hitch_node: the tractor's travel, the hitch and its depth control on simulated time.
+// Publishes TF map -> base_link -> implement_hitch, the tractor's joint states (for its
+// robot_state_publisher) and the implement's driven joints; reads the draft for draft control.
+//   ~scenario (path)  ~profile  ~control_period (s)
+//   ~publish_clock (bool): standalone, own /clock advanced at ~real_time_factor; otherwise follow
+//   /clock and publish, at each tick t, the pose for t + control_period: the soil node steps the DEM
+//   to that time only once the pose has arrived (lockstep, independent of scheduling).
+#include <geometry_msgs/WrenchStamped.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <cmath>
+
+#include "nodes/ros_conversions.h"
+#include "scene/scenario.h"
+
+namespace {
+
+class TractorHitchNode {
+ public:
+  TractorHitchNode(tillage::machine::MachineKinematics k, double period, ros::NodeHandle& nh)
+      : kin_(std::move(k)), period_(period) {
+    tractor_joints_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    implement_joints_ = nh.advertise<sensor_msgs::JointState>("implement/joint_states", 10);
+    draft_sub_ = nh.subscribe("implement/draft", 10, &TractorHitchNode::on_draft, this);
+  }
+  // Advances the controller to time t and publishes the state for t.
+  void publish_at(double t) {
+    if (t < kin_.state().time) return;
+    kin_.advance(t, draft_);
+    const auto s = kin_.state();
+    const ros::Time stamp = tillage::nodes::to_ros_time(t);
+    tf_.sendTransform(tillage::nodes::to_transform(s.base_in_map, "map", "base_link", stamp));
+    tf_.sendTransform(tillage::nodes::to_transform(s.implement_in_base, "base_link", "implement_hitch", stamp));
+    tractor_joints_.publish(tillage::nodes::to_joint_state(s.tractor_joints, stamp));
+    if (!s.implement_joints.names.empty()) implement_joints_.publish(tillage::nodes::to_joint_state(s.implement_joints, stamp));
+  }
+  void on_clock(const rosgraph_msgs::Clock& c) {
+    const double t = c.clock.toSec();
+    if (!started_) {
+      publish_at(t);
+      started_ = true;
+    }
+    publish_at(t + period_);
+  }
+  double period() const { return period_; }
+
+ private:
+  // The soil's force on the implement is backwards; the draft is its magnitude along travel.
+  void on_draft(const geometry_msgs::WrenchStamped& w) { draft_ = -w.wrench.force.x; }
+  tillage::machine::MachineKinematics kin_;
+  double period_;
+  double draft_ = 0.0;
+  bool started_ = false;
+  tf2_ros::TransformBroadcaster tf_;
+  ros::Publisher tractor_joints_, implement_joints_;
+  ros::Subscriber draft_sub_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "tractor_hitch_node");
+  ros::NodeHandle nh, pnh("~");
+  std::string scenario_path, profile;
+  double period = 0.01, rtf = 1.0, duration = 0.0;
+  bool own_clock = false;
+  if (!pnh.getParam("scenario", scenario_path)) {
+    ROS_FATAL("tractor_hitch_node: parameter ~scenario (path of the scenario YAML) is required");
+    return 2;
+  }
+  pnh.param<std::string>("profile", profile, "");
+  pnh.param("control_period", period, 0.01);
+  pnh.param("publish_clock", own_clock, false);
+  pnh.param("real_time_factor", rtf, 1.0);
+  pnh.param("duration", duration, 0.0);
+  if (!(period > 0) || !(rtf > 0) || !(duration >= 0)) {
+    ROS_FATAL("tractor_hitch_node: ~control_period (%g) and ~real_time_factor (%g) must be > 0, ~duration (%g) >= 0",
+              period, rtf, duration);
+    return 2;
+  }
+  try {
+    const tillage::scene::Scenario sc = tillage::scene::load_scenario(scenario_path, profile);
+    if (!sc.machine) throw tillage::dem::ConfigError(scenario_path + ": no machine: section (tractor, implement, speed_kmh, depth_control)");
+    TractorHitchNode node(tillage::machine::MachineKinematics::load(*sc.machine), period, nh);
+    ROS_INFO("tractor_hitch_node: %s, %.3f m/s, depth %.3f m (%s)", sc.machine->implement_file.c_str(), sc.machine->speed,
+             sc.machine->depth.working_depth, own_clock ? "own clock" : "following /clock");
+    if (own_clock) {
+      ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+      ros::WallDuration(0.5).sleep();  // let subscribers connect before time starts
+      for (long k = 0; ros::ok() && (duration <= 0 || k * period <= duration + 1e-12); ++k) {
+        rosgraph_msgs::Clock c;
+        c.clock = tillage::nodes::to_ros_time(k * period);
+        clock_pub.publish(c);
+        node.publish_at(k * period);
+        ros::spinOnce();
+        ros::WallDuration(period / rtf).sleep();
+      }
+    } else {
+      ros::Subscriber clock_sub = nh.subscribe("/clock", 100, &TractorHitchNode::on_clock, &node);
+      ros::spin();
+    }
+  } catch (const tillage::dem::ConfigError& e) {
+    ROS_FATAL("tractor_hitch_node: configuration error: %s", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    ROS_FATAL("tractor_hitch_node: %s", e.what());
+    return 1;
+  }
+  return 0;
+}
