@@ -101,8 +101,10 @@ add_library(tillage_scene
   src/scene/scene_builder.cpp
   src/scene/runner.cpp
   src/scene/bed_preparation.cpp
+  src/scene/tillage_pass.cpp
   src/metrics/bed_metrics.cpp
   src/metrics/repose.cpp
+  src/metrics/tillage_metrics.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_yaml nlohmann_json::nlohmann_json)
@@ -180,6 +182,8 @@ if(CATKIN_ENABLE_TESTING)
     test_tractor
     test_implements
     test_tractor_hitch
+    test_tillage_metrics
+    test_tillage_pass
   )
   foreach(t ${UNIT_TESTS})
     catkin_add_gtest(${t} tests/unit/${t}.cpp)

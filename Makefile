@@ -31,9 +31,9 @@ build: deps
 
 demo: build
 	@rm -rf $(OUT)/demo
-	@$(DEVEL)/tillage_run config/scenarios/settled_bed.yaml --profile quick --out $(OUT)/demo
-	@echo "demo: the default scenario is the settled-bed pour (quick profile) until the in-situ plough pass lands"
-	@echo "demo: outputs in $(CURDIR)/$(OUT)/demo (metrics.json, timeseries.csv)"
+	@$(DEVEL)/tillage_run config/scenarios/in_situ_plough.yaml --profile quick --out $(OUT)/demo --bed-cache $(OUT)/bed_cache
+	@echo "demo: seed 000's in-situ inversion plough at its optimum (200 mm, 5.75 km/h), quick profile"
+	@echo "demo: outputs in $(CURDIR)/$(OUT)/demo (metrics.json, timeseries.csv); prepared beds cached in $(CURDIR)/$(OUT)/bed_cache"
 
 test: build
 	@rm -rf $(WS)/build/test_results

@@ -47,9 +47,9 @@
   </link>
   <link name="plough_body">
     <inertial>
-      <origin xyz="-0.477859 0.018853 0.196804" rpy="0 0 0"/>
+      <origin xyz="-0.477859 0.029659 0.196804" rpy="0 0 0"/>
       <mass value="22.556623"/>
-      <inertia ixx="0.911892" ixy="0.329204" ixz="0.121899" iyy="1.500903" iyz="0.149877" izz="1.464577"/>
+      <inertia ixx="0.830871" ixy="0.292116" ixz="0.121899" iyy="1.500903" iyz="0.124724" izz="1.383556"/>
     </inertial>
     <visual>
       <geometry><mesh filename="package://tillage_sim/urdf/meshes/in_situ_plough/share.stl"/></geometry>

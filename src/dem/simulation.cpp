@@ -27,7 +27,7 @@ BondEngine& Simulation::enable_bonds(const BondParameters& params) {
 ToolSet& Simulation::enable_tools(const std::string& broad_phase) {
   if (!tools_) {
     tools_ = std::make_unique<ToolSet>(broad_phase);
-    engines_.push_back(make_tool_force_engine(cfg_.model, materials_, *tools_, cfg_.periodic_y));
+    add_engine(make_tool_force_engine(cfg_.model, materials_, *tools_, cfg_.periodic_y));
   }
   return *tools_;
 }
@@ -205,6 +205,11 @@ void Simulation::step() {
       const ForceEngine::OverlapRecord w = wall_engine_->take_max_overlap();
       if (w.fraction > worst.fraction) worst = w;
     }
+    for (auto& e : engines_) {  // tools and any added engine that records overlaps
+      const ForceEngine::OverlapRecord w = e->take_max_overlap();
+      if (w.fraction > worst.fraction) worst = w;
+    }
+    max_overlap_seen_ = std::max(max_overlap_seen_, worst.fraction);
     guard_->check(p, clumps_, worst, time_, step_, dt_);
   }
 }

@@ -51,6 +51,10 @@ class Simulation {
   // Tool links (meshes moving through the soil), an engine created only for scenes with tools.
   ToolSet& enable_tools(const std::string& broad_phase = "bullet_bvh");
   ToolSet* tools() { return tools_.get(); }
+  const ToolSet* tools() const { return tools_.get(); }
+  // Deepest overlap / smaller radius the guard has seen since reset_max_overlap() (checked steps).
+  double max_overlap_seen() const { return max_overlap_seen_; }
+  void reset_max_overlap() { max_overlap_seen_ = 0.0; }
   // Additional force engines; they run after pairs, walls, bonds and tools.
   void add_engine(std::unique_ptr<ForceEngine> e);
 
@@ -91,6 +95,7 @@ class Simulation {
   std::vector<std::unique_ptr<ForceEngine>> engines_;  // bonds, tools
   BondEngine* bonds_ = nullptr;
   std::unique_ptr<ToolSet> tools_;
+  double max_overlap_seen_ = 0.0;
   ForceBuffers buffers_;
   std::unique_ptr<StabilityGuard> guard_;
   TimeStepReport ts_report_;

@@ -79,8 +79,10 @@ Description generate_in_situ_plough(scene::YamlReader& r) {
         return Vec3(c0 + guide(s) + Eigen::AngleAxisd(turn(s), Vec3::UnitX()) * ((2 * u - 1) * g0));
       },
       columns, stations);
-  // Standard: the shank rises from the right of the share's rear, clear of the slice's path.
-  TriangleMesh shank = box_at(Vec3(0.06, 0.025, 0.6), pose_xyz_rpy(Vec3(x_rear, -0.5 * d - 0.02, 0.3), Vec3::Zero()));
+  // Standard: the shank rises from the share's rear right corner, just inside the cut strip, so it
+  // rubs the slice's edge (which the guide curve then carries away to +y) instead of cutting
+  // undisturbed soil beside the furrow.
+  TriangleMesh shank = box_at(Vec3(0.06, 0.025, 0.6), pose_xyz_rpy(Vec3(x_rear, -0.5 * d + 0.0145, 0.3), Vec3::Zero()));
 
   b.add_link("implement_frame",
              {{"beam", box_at(Vec3(1.2, 0.1, 0.1), pose_xyz_rpy(Vec3(-0.6, 0, 0.1), Vec3::Zero()))}});

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "machine/urdf_check.h"
+#include "machine/urdf_collision.h"
 #include "scene/yaml_reader.h"
 
 namespace tillage::machine {
@@ -24,6 +25,7 @@ MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir)
   const std::vector<double> start = r.has("start") ? r.numbers("start") : (r.raw("start"), std::vector<double>{0, 0, 0});
   if (start.size() != 3) throw ConfigError(r.path() + ".start: expected [x, y, z] of base_link in map (m)");
   m.start = Vec3(start[0], start[1], start[2]);
+  m.start_given = r.has("start") && !r.boolean("auto_start_x", true);
   scene::YamlReader d = r.child("depth_control");
   m.depth.mode = parse_depth_mode(d.choice("mode", "position", {"position", "draft", "float"}));
   m.depth.working_depth = d.number("working_depth", -0.5, 0.6);
@@ -43,9 +45,27 @@ MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir)
   } else {
     r.raw("drives");
   }
+  m.tool_material = r.text("tool_material", "steel");
+  m.bearing_friction = r.number("bearing_friction", 0.5, 0.0, 1e4);
   if (!m.drives.empty() && !(m.pto_rpm > 0))
     throw ConfigError(r.path() + ": drives need pto_rpm > 0 (allowed (0, 1200] r/min)");
   return m;
+}
+
+std::string package_root_of(const std::string& urdf_path) {
+  return std::filesystem::path(urdf_path).parent_path().parent_path().string();
+}
+
+MachineSpec resolve_start(MachineSpec spec) {
+  if (spec.start_given) return spec;
+  const auto links = load_urdf_collisions(spec.implement_file, "tillage_sim", package_root_of(spec.implement_file));
+  const MachineState s0 = MachineKinematics::load(spec).state_at(0.0);
+  double front = -1e9;
+  for (const auto& l : links)
+    for (const Vec3& v : l.mesh.vertices) front = std::max(front, (s0.base_in_map * s0.implement_in_base * l.pose_in_root * v).x());
+  spec.start.x() -= front + 0.01;
+  spec.start_given = true;
+  return spec;
 }
 
 MachineKinematics::MachineKinematics(MachineSpec spec, TractorGeometry tractor, const Vec3& reference)
@@ -111,6 +131,15 @@ MachineState MachineKinematics::state_at(double t) const {
     add(s.implement_joints, d.joint, std::fmod(w * t, 2 * dem::kPi), w);
   }
   return s;
+}
+
+dem::Pose HitchTrajectory::at(double t) const {
+  const MachineState s = k_->state_at(std::max(0.0, t - t0_));
+  dem::Pose p;
+  p.transform = world_from_map_ * s.base_in_map * s.implement_in_base;
+  // The hitch holds still on the tractor between controller ticks: the twist is the travel.
+  p.linear_velocity = world_from_map_.linear() * Vec3(s.velocity, 0, 0);
+  return p;
 }
 
 }  // namespace tillage::machine

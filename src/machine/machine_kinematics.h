@@ -2,9 +2,11 @@
 // scenario, and the kinematics tractor_hitch_node publishes (poses and joint states). ROS-free.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "dem/tool.h"
 #include "machine/implement_pose.h"
 #include "machine/tractor.h"
 #include "machine/tractor_config.h"
@@ -26,13 +28,23 @@ struct MachineSpec {
   double speed = 0.0;          // m/s (the YAML gives speed_kmh)
   double ramp_time = 0.0;      // s
   dem::Vec3 start = dem::Vec3::Zero();  // base_link at t = 0 in map (on the ground, z = surface height)
+  bool start_given = false;             // else the runner starts the implement just behind the bin
   DepthControl depth;          // working_depth is the depth reference's depth below the surface
   double pto_rpm = 0.0;        // 0: PTO off
   std::vector<DriveSpec> drives;
+  std::string tool_material = "steel";  // material of every tool link
+  double bearing_friction = 0.5;        // N m, Coulomb torque of each passive bearing
 };
 
 // Reads the scenario's `machine:` section; relative file names are taken from `base_dir`.
 MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir);
+
+// Unless the start was given in full (auto_start_x: false), moves start.x so that the implement's
+// foremost collision point is 10 mm behind map x = 0 (the bin's rear wall) at t = 0. The soil and
+// the tractor nodes both call this, so they agree on where the machine is.
+MachineSpec resolve_start(MachineSpec spec);
+// package://tillage_sim/ of an implement URDF: the folder above the URDF's own.
+std::string package_root_of(const std::string& urdf_path);
 
 struct JointSample {
   std::vector<std::string> names;
@@ -60,17 +72,32 @@ class MachineKinematics {
   // position and float modes ignore the draft. Times must not decrease.
   void advance(double t, double measured_draft = 0.0);
   MachineState state() const { return state_at(time_); }
+  // The state at time t with the rockshaft where the controller last left it.
+  MachineState state_at(double t) const;
   double rockshaft() const { return rockshaft_; }
   const MachineSpec& spec() const { return spec_; }
 
  private:
-  MachineState state_at(double t) const;
   MachineSpec spec_;
   TractorGeometry tractor_;
   dem::Vec3 reference_;
   TractorMotion motion_;
   double rockshaft_ = 0.0;
   double time_ = 0.0;
+};
+
+// The implement_hitch frame in the DEM world as a tool carrier: world_from_map places the map
+// (z = 0 on the soil surface) in the bin, and machine time is world time minus start_time.
+class HitchTrajectory final : public dem::Trajectory {
+ public:
+  HitchTrajectory(std::shared_ptr<const MachineKinematics> k, const Eigen::Isometry3d& world_from_map, double start_time)
+      : k_(std::move(k)), world_from_map_(world_from_map), t0_(start_time) {}
+  dem::Pose at(double t) const override;
+
+ private:
+  std::shared_ptr<const MachineKinematics> k_;
+  Eigen::Isometry3d world_from_map_;
+  double t0_;
 };
 
 }  // namespace tillage::machine

@@ -84,6 +84,29 @@ std::vector<LinkCollision> load_urdf_collisions(const std::string& urdf_path, co
       lc.mesh.append(m);
     }
     lc.mesh.finalize();
+    for (auto l = link; l->parent_joint; l = l->getParent()) {
+      const auto& j = *l->parent_joint;
+      lc.pose_in_root = to_eigen(j.parent_to_joint_origin_transform) * lc.pose_in_root;
+      if (j.type == urdf::Joint::FIXED) continue;
+      if (l != link)
+        throw ConfigError("URDF '" + urdf_path + "', link " + link->name + ": sits on the moving joint " + j.name +
+                          " of another link; only a link's own joint may move");
+      if (j.type != urdf::Joint::CONTINUOUS && j.type != urdf::Joint::REVOLUTE)
+        throw ConfigError("URDF '" + urdf_path + "', joint " + j.name + ": only fixed, continuous and revolute joints carry tools");
+      lc.joint = j.type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute";
+      lc.joint_name = j.name;
+      lc.axis = Vec3(j.axis.x, j.axis.y, j.axis.z).normalized();
+    }
+    if (link->inertial) {
+      const auto& in = *link->inertial;
+      Eigen::Matrix3d ic;
+      ic << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      const Eigen::Isometry3d o = to_eigen(in.origin);
+      ic = o.linear() * ic * o.linear().transpose();
+      const Vec3 c = o.translation();
+      const Eigen::Matrix3d about_origin = ic + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+      lc.axis_inertia = lc.axis.dot(about_origin * lc.axis);
+    }
     out.push_back(std::move(lc));
   }
   if (out.empty()) throw ConfigError("URDF '" + urdf_path + "' has no link with collision geometry");

@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   try {
     const tillage::scene::Scenario sc = tillage::scene::load_scenario(scenario_path, profile);
     if (!sc.machine) throw tillage::dem::ConfigError(scenario_path + ": no machine: section (tractor, implement, speed_kmh, depth_control)");
-    TractorHitchNode node(tillage::machine::MachineKinematics::load(*sc.machine), period, nh);
+    TractorHitchNode node(tillage::machine::MachineKinematics::load(tillage::machine::resolve_start(*sc.machine)), period, nh);
     ROS_INFO("tractor_hitch_node: %s, %.3f m/s, depth %.3f m (%s)", sc.machine->implement_file.c_str(), sc.machine->speed,
              sc.machine->depth.working_depth, own_clock ? "own clock" : "following /clock");
     if (own_clock) {

@@ -16,16 +16,27 @@
 
 namespace tillage::scene {
 
-ScenarioRunner::ScenarioRunner(Scenario s) : scenario_(std::move(s)) {
+ScenarioRunner::ScenarioRunner(Scenario s, std::string bed_cache) : scenario_(std::move(s)), bed_cache_(std::move(bed_cache)) {
   series_.columns = {"time_s", "kinetic_energy_J", "mean_height_m", "max_speed_m_s"};
+  if (scenario_.kind == "tillage")
+    for (const char* c : {"draft_N", "vertical_N", "lateral_N", "depth_m", "power_W"}) series_.columns.push_back(c);
 }
 
+ScenarioRunner::~ScenarioRunner() = default;
+
 void ScenarioRunner::prepare() {
+  const auto started = std::chrono::steady_clock::now();
 #ifdef _OPENMP
   if (scenario_.run.threads > 0) omp_set_num_threads(scenario_.run.threads);
 #endif
   const BedSpec& bed = scenario_.bed;
-  if (bed.layers.empty() && bed.target_bulk_density == 0.0 && !bed.bonds) {
+  if (scenario_.kind == "tillage") {
+    Scenario no_particles = scenario_;
+    no_particles.particles.count = 0;
+    sim_ = build_simulation(no_particles);
+    bed_ = prepare_bed(*sim_, scenario_, bed_cache_);
+    pass_ = std::make_unique<TillagePass>(scenario_, *sim_, bed_.surface_height);
+  } else if (bed.layers.empty() && bed.target_bulk_density == 0.0 && !bed.bonds) {
     sim_ = build_simulation(scenario_);
     sim_->initialize();
   } else {
@@ -34,8 +45,9 @@ void ScenarioRunner::prepare() {
     Scenario no_particles = scenario_;
     no_particles.particles.count = 0;
     sim_ = build_simulation(no_particles);
-    prepare_bed(*sim_, scenario_, "");
+    bed_ = prepare_bed(*sim_, scenario_, "");
   }
+  preparation_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   record_row();
 }
 
@@ -49,6 +61,10 @@ void ScenarioRunner::record_row() {
     vmax = std::max(vmax, p.v[i].norm());
   }
   series_.rows.push_back({sim_->time(), sim_->kinetic_energy(), z / static_cast<double>(p.size()), vmax});
+  if (pass_) {
+    const LoadSample& l = pass_->samples().back();
+    for (double v : {l.draft, l.vertical, l.lateral, l.depth, l.power}) series_.rows.back().push_back(v);
+  }
   next_output_ = sim_->time() + scenario_.run.output_interval;
 }
 
@@ -59,8 +75,9 @@ bool ScenarioRunner::advance_to(double t) {
   const double end = std::min(t, end_time());
   while (sim_->time() < end - 0.5 * sim_->dt()) {
     sim_->step();
+    if (pass_) pass_->after_step();
     if (sim_->time() >= next_output_ - 0.5 * sim_->dt()) record_row();
-    if (sim_->step_count() % 100 == 0 && sim_->time() > 0.05 &&
+    if (!pass_ && sim_->step_count() % 100 == 0 && sim_->time() > 0.05 &&
         sim_->kinetic_energy() / n < scenario_.run.rest_kinetic_energy) {
       rested_ = true;
       break;
@@ -75,6 +92,21 @@ bool ScenarioRunner::advance_to(double t) {
 }
 
 std::vector<Metric> ScenarioRunner::metrics() const {
+  if (pass_) {
+    const double pass_time = sim_->time() - pass_->start_time();
+    std::vector<Metric> m{{"particles", static_cast<double>(sim_->particles().size())},
+                          {"steps", static_cast<double>(sim_->step_count())},
+                          {"time_step_s", sim_->dt()},
+                          {"sim_time_s", pass_time},
+                          {"wall_time_s", wall_seconds_},
+                          {"real_time_factor", wall_seconds_ > 0 ? pass_time / wall_seconds_ : 0.0},
+                          {"bed_surface_height_mm", 1000.0 * bed_.surface_height},
+                          {"bed_bulk_density_kg_m3", bed_.bulk_density},
+                          {"bed_from_cache", bed_.from_cache ? 1.0 : 0.0},
+                          {"bed_preparation_wall_s", preparation_seconds_}};
+    for (const Metric& x : pass_->metrics()) m.push_back(x);
+    return m;
+  }
   const dem::Particles& p = sim_->particles();
   const BinSpec& b = scenario_.bin;
   double r_max = 0.0, r_min = 1e9;
@@ -103,7 +135,12 @@ std::vector<Metric> ScenarioRunner::metrics() const {
   };
 }
 
-std::vector<std::string> ScenarioRunner::active_modules() const { return sim_->active_engines(); }
+std::vector<std::string> ScenarioRunner::active_modules() const {
+  std::vector<std::string> m = sim_->active_engines();
+  if (pass_)
+    for (const auto& x : pass_->modules()) m.push_back(x);
+  return m;
+}
 
 namespace {
 void write_atomically(const std::filesystem::path& target, const std::string& content) {
@@ -117,6 +154,16 @@ void write_atomically(const std::filesystem::path& target, const std::string& co
   std::filesystem::rename(tmp, target);
 }
 }  // namespace
+
+void write_particles_csv(const std::string& dir, const dem::Particles& p) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream csv;
+  csv << std::setprecision(9) << "id,x,y,z,x0,y0,z0,radius,layer\n";
+  for (size_t i = 0; i < p.size(); ++i)
+    csv << p.id[i] << "," << p.x[i].x() << "," << p.x[i].y() << "," << p.x[i].z() << "," << p.x0[i].x() << "," << p.x0[i].y()
+        << "," << p.x0[i].z() << "," << p.radius[i] << "," << int(p.layer[i]) << "\n";
+  write_atomically(std::filesystem::path(dir) / "particles.csv", csv.str());
+}
 
 void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, const std::vector<Metric>& metrics) {
   std::filesystem::create_directories(dir);

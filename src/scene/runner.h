@@ -9,14 +9,12 @@
 #include <utility>
 #include <vector>
 
+#include "scene/bed_preparation.h"
+#include "scene/metric.h"
 #include "scene/scene_builder.h"
+#include "scene/tillage_pass.h"
 
 namespace tillage::scene {
-
-struct Metric {
-  std::string key;
-  double value;
-};
 
 struct TimeSeries {
   std::vector<std::string> columns;
@@ -25,14 +23,19 @@ struct TimeSeries {
 
 class ScenarioRunner {
  public:
-  explicit ScenarioRunner(Scenario s);
+  // bed_cache: folder of prepared beds reused across runs ("" = prepare every time).
+  explicit ScenarioRunner(Scenario s, std::string bed_cache = "");
+  ~ScenarioRunner();
   // Builds the scene (throws ConfigError on bad parameters, before any output is written).
   void prepare();
   // Advances the simulation to at least sim time t (or to the end). Returns false once finished.
   bool advance_to(double t);
   bool finished() const { return finished_; }
   double time() const;
-  double end_time() const { return scenario_.run.settle_time; }
+  double end_time() const { return pass_ ? pass_->end_time() : scenario_.run.settle_time; }
+  double start_time() const { return pass_ ? pass_->start_time() : 0.0; }  // when the machine starts
+  const TillagePass* pass() const { return pass_.get(); }
+  const BedReport& bed() const { return bed_; }
   const Scenario& scenario() const { return scenario_; }
   dem::Simulation& simulation() { return *sim_; }
   const dem::Simulation& simulation() const { return *sim_; }
@@ -43,17 +46,23 @@ class ScenarioRunner {
  private:
   void record_row();
   Scenario scenario_;
+  std::string bed_cache_;
   std::unique_ptr<dem::Simulation> sim_;
+  std::unique_ptr<TillagePass> pass_;
+  BedReport bed_;
   TimeSeries series_;
   double next_output_ = 0.0;
   bool finished_ = false;
   bool rested_ = false;
   double wall_seconds_ = 0.0;
+  double preparation_seconds_ = 0.0;
 };
 
 // Writes metrics.json and timeseries.csv into dir (created if missing). Files are written under
 // temporary names and renamed only when complete, so a failed run leaves no complete-looking file.
 // `metrics` is runner.metrics(), computed once by the caller (it samples the bed, not free).
 void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, const std::vector<Metric>& metrics);
+// particles.csv: id, position, initial position, radius, layer tag of every sphere (post-processing).
+void write_particles_csv(const std::string& dir, const dem::Particles& p);
 
 }  // namespace tillage::scene

@@ -1,5 +1,6 @@
 #include "scene/scenario.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -102,7 +103,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
   YamlReader r(root, source);
   r.raw("profiles");
   s.name = r.text("scenario");
-  s.kind = r.choice("kind", "settle", {"settle"});
+  s.kind = r.choice("kind", "settle", {"settle", "tillage"});
   s.description = r.text("description", "");
   for (YamlReader m : r.list("materials")) {
     MaterialSpec ms;
@@ -198,10 +199,49 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     s.run.settle_time = run.number("settle_time", s.run.settle_time, 1e-6, 1e4);
     s.run.rest_kinetic_energy = run.number("rest_kinetic_energy", s.run.rest_kinetic_energy, 0.0, 1e6);
     s.run.output_interval = run.number("output_interval", s.run.output_interval, 1e-6, 1e4);
+    s.run.tillage_time = run.number("tillage_time", s.run.tillage_time, 1e-3, 1e3);
+    s.run.control_period = run.number("control_period", s.run.control_period, 1e-5, 1.0);
     s.run.threads = run.integer("threads", 0, 0, 256);
     run.finish();
   } else {
     r.raw("run");
+  }
+  if (r.has("metrics")) {
+    YamlReader m = r.child("metrics");
+    const auto region = [](YamlReader& g) {
+      RegionSpec rs;
+      const auto pair = [&g](const std::string& key, double& lo, double& hi) {
+        const std::vector<double> v = g.numbers(key);
+        if (v.size() != 2 || !(v[1] > v[0]) || !std::isfinite(v[0]) || !std::isfinite(v[1]))
+          throw ConfigError(g.path() + "." + key + ": expected [low, high] with low < high (m)");
+        lo = v[0];
+        hi = v[1];
+      };
+      pair("x", rs.x_lo, rs.x_hi);
+      pair("y", rs.y_lo, rs.y_hi);
+      pair("depth", rs.top_depth, rs.bottom_depth);
+      return rs;
+    };
+    if (m.has("soil_fall_rate")) {
+      YamlReader g = m.child("soil_fall_rate");
+      s.metrics.soil_fall_rate = region(g);
+      g.finish();
+    } else {
+      m.raw("soil_fall_rate");
+    }
+    if (m.has("inversion")) {
+      YamlReader g = m.child("inversion");
+      s.metrics.inversion = region(g);
+      s.metrics.inversion_layer = g.text("layer");
+      s.metrics.inversion_depth = g.number("inverted_below", 0.0, 1.0);
+      g.finish();
+    } else {
+      m.raw("inversion");
+    }
+    s.metrics.steady_fraction = m.number("steady_fraction", 0.5, 0.05, 1.0);
+    m.finish();
+  } else {
+    r.raw("metrics");
   }
   if (r.has("machine")) {
     YamlReader m = r.child("machine");
@@ -211,6 +251,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     r.raw("machine");
   }
   r.finish();
+  if (s.kind == "tillage" && !s.machine) throw ConfigError(source + ": kind tillage needs a machine: section");
+  if (s.metrics.inversion) {
+    bool found = false;
+    for (const auto& l : s.bed.layers) found = found || l.name == s.metrics.inversion_layer;
+    if (!found) throw ConfigError(source + ": metrics.inversion.layer '" + s.metrics.inversion_layer + "' is not in bed.layers");
+  }
   build_material_table(s);  // refuses unknown material names and missing pairs now, not mid-run
   return s;
 }
@@ -231,11 +277,14 @@ dem::MaterialTable build_material_table(const Scenario& s) {
   const int wall = t.index_of(s.bin.wall_material);
   t.pair_parameters(soil, soil);
   t.pair_parameters(soil, wall);
+  const int tool = s.machine ? t.index_of(s.machine->tool_material) : wall;
+  t.pair_parameters(soil, tool);
   for (const auto& l : s.bed.layers) {
     const int m = t.index_of(l.material);
     t.pair_parameters(m, m);
     t.pair_parameters(m, soil);
     t.pair_parameters(m, wall);
+    t.pair_parameters(m, tool);
   }
   return t;
 }

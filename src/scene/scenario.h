@@ -64,9 +64,27 @@ struct BedSpec {
 
 struct RunSpec {
   double settle_time = 2.0;           // s, upper bound on settling
+  double tillage_time = 1.0;          // s of machine travel (kind tillage)
+  double control_period = 0.01;       // s between hitch-controller ticks and load samples
   double rest_kinetic_energy = 1e-6;  // J per particle: settled below this mean kinetic energy
   double output_interval = 0.01;      // s between time-series rows
   int threads = 0;                    // 0: OpenMP default
+};
+
+// A region of the bin (bin frame: x from the rear wall, y centred, z from the floor) given by its
+// x and y extent and its depth range below the prepared surface (negative: above it).
+struct RegionSpec {
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+  double top_depth = 0, bottom_depth = 0;
+};
+
+// Metric modules a scenario switches on, with where they measure.
+struct MetricsSpec {
+  std::optional<RegionSpec> soil_fall_rate;  // the furrow box of seed 000 eq 4
+  std::optional<RegionSpec> inversion;       // where the inverted layer starts
+  std::string inversion_layer;               // its name in bed.layers
+  double inversion_depth = 0.1;              // counted inverted once deeper than this
+  double steady_fraction = 0.5;              // loads averaged over this last share of the pass
 };
 
 struct Scenario {
@@ -82,6 +100,7 @@ struct Scenario {
   BedSpec bed;
   RunSpec run;
   std::optional<machine::MachineSpec> machine;  // tractor, hitch and implement; absent for bin-only scenes
+  MetricsSpec metrics;
 };
 
 // Parses a scenario file; `profile` picks an entry of its `profiles:` map, merged over the base

@@ -1,0 +1,67 @@
+# Seed 000 (Liu et al., 2024): the optimised in-situ inversion plough body (278.392 mm,
+# 40.522 deg share angle, 23.211 deg cutting angle) at 200 mm and 5.75 km/h through the
+# calibrated greenhouse brown loam (Hertz-Mindlin + JKR: surface energy 4.19 J/m2, restitution
+# 0.282, rolling friction 0.051, static friction 0.629; soil-steel 0.3 / 0.5 / 0.05).
+# Reports the soil fall rate F = Vb / Va of the furrow box (eq 4; paper 81.17 % predicted,
+# 78.62 % measured) and the share of the 0-100 mm layer turned below 100 mm.
+scenario: in_situ_plough
+kind: tillage
+description: In-situ inversion plough pass at the seed 000 optimum.
+
+materials:
+  - {name: soil, density: 2650, shear_modulus: 1.0e6, poisson: 0.3}
+  - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
+
+interactions:
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.19}
+  - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
+
+contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
+time_step: {max_impact_speed: 3.0}
+# The paper's 1 MPa shear modulus (EDEM's usual soft-soil speed-up) lets the slice, thrown at the
+# share at 1.6 m/s, press grains into each other by up to about half their radius for a few steps
+# (the same at half the time step: it is the soft material, not the integration). The guard stops
+# only beyond 60 %; metrics.json reports the deepest overlap of the pass (max_overlap_pct).
+guard: {max_overlap_fraction: 0.6}
+
+# Soil bin: 1.4 m long so the whole 0.91 m body passes over the furrow box; the tool enters
+# through the rear wall (x = 0) and stops short of the front one.
+bin: {length: 1.4, width: 0.7, depth: 0.4, wall_material: steel}
+
+particles: {material: soil, count: 67600, radius_mean: 0.008, radius_std: 0.0008, seed: 11}
+
+bed:
+  layers:
+    - {name: topsoil, material: soil, depth: [0.0, 0.1]}
+    - {name: subsoil, material: soil, depth: [0.1, 0.2]}
+    - {name: base, material: soil, depth: [0.2, 1.0]}
+  layers_per_batch: 6           # short drops: the soft soil (G = 1 MPa) must not land hard
+
+machine:
+  tractor: ../machine/tractor.yaml
+  implement: ../../urdf/in_situ_plough.urdf
+  speed_kmh: 5.75
+  ramp_time: 0.3
+  start: [0.0, -0.04, 0.0]      # x is replaced: the share starts just behind the rear wall
+  depth_control: {mode: position, working_depth: 0.2}
+
+metrics:
+  # The furrow box (EDEM grid bin group of eq 4): over the furrow, from 200 mm below the surface to
+  # 200 mm above it, in the stretch the whole body has passed when the run ends.
+  soil_fall_rate: {x: [0.10, 0.38], y: [-0.179, 0.099], depth: [-0.2, 0.2]}
+  inversion: {layer: topsoil, x: [0.10, 0.38], y: [-0.179, 0.099], depth: [0.0, 0.1], inverted_below: 0.1}
+  steady_fraction: 0.4
+
+run:
+  settle_time: 1.5
+  rest_kinetic_energy: 1.0e-6
+  tillage_time: 1.05
+  control_period: 0.01
+  output_interval: 0.01
+
+profiles:
+  quick:                        # 26 000 spheres of 11 mm: under 3 minutes on 2 cores
+    particles: {count: 26000, radius_mean: 0.011, radius_std: 0.0011}
+  standard: {}
+  fine:
+    particles: {count: 160000, radius_mean: 0.006, radius_std: 0.0006}

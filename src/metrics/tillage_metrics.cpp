@@ -1,0 +1,100 @@
+#include "metrics/tillage_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tillage::metrics {
+
+namespace {
+bool inside(const dem::Vec3& x, const Box& b) {
+  return (x.array() >= b.lo.array()).all() && (x.array() < b.hi.array()).all();
+}
+}  // namespace
+
+double particle_volume_in_box(const dem::Particles& p, const Box& box) {
+  double v = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (inside(p.x[i], box)) v += 4.0 / 3.0 * dem::kPi * p.radius[i] * p.radius[i] * p.radius[i];
+  return v;
+}
+
+double soil_fall_rate_pct(double before, double after) {
+  if (!(before > 0)) throw dem::ConfigError("soil fall rate: the furrow box held no soil before tillage");
+  return 100.0 * after / before;
+}
+
+double layer_inversion_pct(const dem::Particles& p, int layer, const Box& origin, double surface, double depth) {
+  size_t n = 0, below = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.layer[i] != layer || !inside(p.x0[i], origin)) continue;
+    ++n;
+    if (p.x[i].z() < surface - depth) ++below;
+  }
+  if (n == 0) throw dem::ConfigError("inversion: no particle of layer " + std::to_string(layer) + " started in the box");
+  return 100.0 * below / n;
+}
+
+double crushing_rate_pct(const dem::Particles& p, const std::vector<char>& broken, const Box& zone) {
+  if (broken.size() != p.size()) throw dem::ConfigError("crushing rate: one broken flag per particle needed");
+  size_t n = 0, b = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!inside(p.x0[i], zone)) continue;
+    ++n;
+    if (broken[i]) ++b;
+  }
+  if (n == 0) throw dem::ConfigError("crushing rate: no particle in the work zone");
+  return 100.0 * b / n;
+}
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) throw dem::ConfigError("mean of no samples");
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / v.size();
+}
+
+double sample_std(const std::vector<double>& v) {
+  if (v.size() < 2) throw dem::ConfigError("a standard deviation needs at least two samples");
+  const double m = mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / (v.size() - 1));
+}
+
+double stability_pct(const std::vector<double>& v) {
+  const double m = mean(v);
+  if (!(std::fabs(m) > 0)) throw dem::ConfigError("stability of samples with a zero mean");
+  return 100.0 * (1.0 - sample_std(v) / std::fabs(m));
+}
+
+std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count) {
+  if (count < 2) throw dem::ConfigError("surface_profile: at least two samples");
+  const double spacing = (y_hi - y_lo) / (count - 1);
+  std::vector<double> h(count, -std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (std::fabs(p.x[i].x() - x) > half_width) continue;
+    const long k = std::lround((p.x[i].y() - y_lo) / spacing);
+    if (k < 0 || k >= count || std::fabs(p.x[i].y() - (y_lo + k * spacing)) > 0.5 * spacing) continue;
+    h[k] = std::max(h[k], p.x[i].z() + p.radius[i]);
+  }
+  for (double& v : h)
+    if (!std::isfinite(v)) v = std::numeric_limits<double>::quiet_NaN();
+  return h;
+}
+
+std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold) {
+  std::vector<double> widths;
+  int run = 0;
+  for (size_t k = 0; k <= profile.size(); ++k) {
+    const bool in = k < profile.size() && std::isfinite(profile[k]) && std::fabs(profile[k] - untilled) > threshold;
+    if (in) ++run;
+    else if (run > 0) {
+      widths.push_back(run * spacing);
+      run = 0;
+    }
+  }
+  return widths;
+}
+
+}  // namespace tillage::metrics

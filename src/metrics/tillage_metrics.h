@@ -1,0 +1,41 @@
+// The papers' performance metrics as functions of particle sets and sampled series, so each can
+// be tested on a set whose answer is known by construction.
+#pragma once
+
+#include <vector>
+
+#include "dem/particles.h"
+#include "metrics/bed_metrics.h"
+
+namespace tillage::metrics {
+
+// Solid volume of the particles whose centres lie in `box` (the EDEM grid-bin convention).
+double particle_volume_in_box(const dem::Particles& p, const Box& box);
+
+// Seed 000 eq 4: soil fall rate F = Vb / Va in percent, Va the particle volume in the furrow box
+// before tillage and Vb after.
+double soil_fall_rate_pct(double volume_before, double volume_after);
+
+// Inversion: of the particles tagged `layer` that started (x0) inside `origin`, the percentage
+// now lying deeper than `depth` below `surface` (z < surface - depth).
+double layer_inversion_pct(const dem::Particles& p, int layer, const Box& origin, double surface, double depth);
+
+// Seeds 001/002 eqs 24/34: crushing rate in percent, particles in `zone` (by initial position)
+// with at least one broken bond over all particles in it. broken[i] flags particle i.
+double crushing_rate_pct(const dem::Particles& p, const std::vector<char>& broken, const Box& zone);
+
+double mean(const std::vector<double>& v);
+// Sample standard deviation (n - 1): seed 002 eq 35's surface flatness S_k uses it.
+double sample_std(const std::vector<double>& v);
+// Seed 002 eqs 38-41 (and the depth stability of the field tests): U = (1 - S / mean) x 100.
+double stability_pct(const std::vector<double>& v);
+
+// Surface heights sampled at `count` equally spaced points along y at fixed x (the highest
+// sphere top within +-half_width in x and +-spacing/2 in y; NaN where no particle is found).
+std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count);
+
+// Widths (m) of the bands across a profile where the surface departs from the untilled height by
+// more than `threshold` (tilled strips dip or heave, ridges rise), for samples `spacing` apart.
+std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold);
+
+}  // namespace tillage::metrics

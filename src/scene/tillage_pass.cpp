@@ -1,0 +1,136 @@
+#include "scene/tillage_pass.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "machine/urdf_collision.h"
+#include "metrics/tillage_metrics.h"
+#include "scene/runner.h"
+
+namespace tillage::scene {
+
+using dem::ConfigError;
+using dem::Vec3;
+
+metrics::Box region_box(const RegionSpec& r, double surface) {
+  return {Vec3(r.x_lo, r.y_lo, surface - r.bottom_depth), Vec3(r.x_hi, r.y_hi, surface - r.top_depth)};
+}
+
+TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface)
+    : scenario_(s), sim_(sim), surface_(surface), t0_(sim.time()), next_tick_(sim.time()) {
+  const machine::MachineSpec spec = machine::resolve_start(*s.machine);
+  const std::vector<machine::LinkCollision> links =
+      machine::load_urdf_collisions(spec.implement_file, "tillage_sim", machine::package_root_of(spec.implement_file));
+  Eigen::Isometry3d world_from_map = Eigen::Isometry3d::Identity();
+  world_from_map.translation() = Vec3(0, 0, surface_);
+  machine_ = std::make_shared<machine::MachineKinematics>(machine::MachineKinematics::load(spec));
+  auto carrier = std::make_shared<machine::HitchTrajectory>(machine_, world_from_map, t0_);
+  double r_max = 0.0;
+  for (double r : sim.particles().radius) r_max = std::max(r_max, r);
+  dem::ToolSet& tools = sim.enable_tools();
+  tools.set_query_cell(2.0 * r_max);
+  const int material = sim.materials().index_of(spec.tool_material);
+  const double pto = 2 * dem::kPi * spec.pto_rpm / 60.0;
+  for (const auto& l : links) {
+    dem::ToolLinkSpec t;
+    t.name = l.link;
+    t.mesh = l.mesh;
+    t.material = material;
+    t.offset = l.pose_in_root;
+    t.axis = l.axis;
+    t.average_window = 10 * s.run.control_period;
+    if (l.joint != "fixed") {
+      t.joint = dem::JointKind::passive;
+      for (const auto& d : spec.drives)
+        if (d.joint == l.joint_name) {
+          t.joint = dem::JointKind::driven;
+          t.speed = pto / d.gear_ratio;
+        }
+      if (t.joint == dem::JointKind::passive) {
+        if (!(l.axis_inertia > 0))
+          throw ConfigError(spec.implement_file + ": passive joint " + l.joint_name + " needs a link inertia");
+        t.inertia = l.axis_inertia;
+        t.bearing_friction = spec.bearing_friction;
+      }
+    }
+    tools.add(t, carrier);
+  }
+  if (s.metrics.soil_fall_rate)
+    volume_before_ = metrics::particle_volume_in_box(sim.particles(), region_box(*s.metrics.soil_fall_rate, surface_));
+  samples_.push_back(sample());
+  sim.reset_max_overlap();
+}
+
+LoadSample TillagePass::sample() const {
+  LoadSample l;
+  const dem::ToolSet& tools = *sim_.tools();
+  const machine::MachineState st = machine_->state_at(sim_.time() - t0_);
+  l.time = sim_.time() - t0_;
+  Vec3 f = Vec3::Zero();
+  double shafts = 0.0;
+  for (size_t i = 0; i < tools.size(); ++i) {
+    const dem::LinkLoads& ld = tools.link(i).loads();
+    f += ld.force;
+    if (tools.link(i).spec().joint == dem::JointKind::driven) shafts += ld.shaft_power;
+  }
+  l.draft = -f.x();
+  l.vertical = f.z();
+  l.lateral = f.y();
+  l.depth = st.depth;
+  l.power = l.draft * st.velocity + shafts;
+  return l;
+}
+
+void TillagePass::after_step() {
+  if (sim_.time() < next_tick_ - 0.5 * sim_.dt()) return;
+  next_tick_ += scenario_.run.control_period;
+  samples_.push_back(sample());
+  machine_->advance(sim_.time() - t0_, samples_.back().draft);
+}
+
+std::vector<std::string> TillagePass::modules() const {
+  std::vector<std::string> m{"machine:" + std::filesystem::path(scenario_.machine->implement_file).stem().string(),
+                             "depth_control:" + std::string(scenario_.machine->depth.mode == machine::DepthMode::draft ? "draft"
+                                                            : scenario_.machine->depth.mode == machine::DepthMode::position ? "position"
+                                                                                                                            : "float")};
+  if (scenario_.metrics.soil_fall_rate) m.push_back("metric:soil_fall_rate");
+  if (scenario_.metrics.inversion) m.push_back("metric:inversion");
+  return m;
+}
+
+std::vector<Metric> TillagePass::metrics() const {
+  // Loads: averaged over the last steady_fraction of the pass, when the implement is in the soil.
+  const double from = (1.0 - scenario_.metrics.steady_fraction) * scenario_.run.tillage_time;
+  std::vector<double> draft, vertical, lateral, depth, power;
+  for (const auto& s : samples_) {
+    if (s.time < from - 1e-12) continue;
+    draft.push_back(s.draft);
+    vertical.push_back(s.vertical);
+    lateral.push_back(s.lateral);
+    depth.push_back(s.depth);
+    power.push_back(s.power);
+  }
+  if (draft.size() < 2) throw ConfigError("tillage pass: fewer than two load samples in the steady window");
+  std::vector<Metric> m{{"draft_force_N_mean", metrics::mean(draft)},
+                        {"vertical_force_N_mean", metrics::mean(vertical)},
+                        {"lateral_force_N_mean", metrics::mean(lateral)},
+                        {"tillage_depth_mm_mean", 1000.0 * metrics::mean(depth)},
+                        {"tillage_depth_stability_pct", metrics::stability_pct(depth)},
+                        {"power_kW_mean", 1e-3 * metrics::mean(power)},
+                        {"max_overlap_pct", 100.0 * sim_.max_overlap_seen()}};
+  const dem::Particles& p = sim_.particles();
+  if (scenario_.metrics.soil_fall_rate) {
+    const double after = metrics::particle_volume_in_box(p, region_box(*scenario_.metrics.soil_fall_rate, surface_));
+    m.push_back({"soil_fall_rate_pct", metrics::soil_fall_rate_pct(volume_before_, after)});
+  }
+  if (scenario_.metrics.inversion) {
+    int tag = 0;
+    for (size_t l = 0; l < scenario_.bed.layers.size(); ++l)
+      if (scenario_.bed.layers[l].name == scenario_.metrics.inversion_layer) tag = static_cast<int>(l + 1);
+    m.push_back({"inversion_pct", metrics::layer_inversion_pct(p, tag, region_box(*scenario_.metrics.inversion, surface_), surface_,
+                                                               scenario_.metrics.inversion_depth)});
+  }
+  return m;
+}
+
+}  // namespace tillage::scene

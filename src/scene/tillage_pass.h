@@ -1,0 +1,51 @@
+// The tillage part of a run: the implement's URDF links become DEM tool links carried by the
+// hitch kinematics, the depth controller is fed the draft at every control tick, the loads are
+// sampled, and the papers' metrics are taken from the prepared and the tilled bed.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "machine/machine_kinematics.h"
+#include "metrics/bed_metrics.h"
+#include "scene/metric.h"
+#include "scene/scenario.h"
+
+namespace tillage::scene {
+
+struct LoadSample {
+  double time = 0;  // s since the pass started
+  double draft = 0, vertical = 0, lateral = 0;  // N: soil on the implement, -x, +z, +y
+  double depth = 0;                             // m, depth reference below the surface
+  double power = 0;                             // W: drawbar (draft x speed) + shafts
+};
+
+class TillagePass {
+ public:
+  // `sim` holds the prepared bed; surface: its height in the bin frame (m).
+  TillagePass(const Scenario& s, dem::Simulation& sim, double surface);
+  double start_time() const { return t0_; }
+  double end_time() const { return t0_ + scenario_.run.tillage_time; }
+  // Called after every DEM step: samples loads and ticks the depth controller on control ticks.
+  void after_step();
+  const std::vector<LoadSample>& samples() const { return samples_; }
+  std::vector<Metric> metrics() const;
+  const machine::MachineKinematics& machine() const { return *machine_; }
+  std::vector<std::string> modules() const;
+
+ private:
+  LoadSample sample() const;
+  const Scenario& scenario_;
+  dem::Simulation& sim_;
+  double surface_, t0_;
+  std::shared_ptr<machine::MachineKinematics> machine_;
+  std::vector<LoadSample> samples_;
+  double next_tick_;
+  double volume_before_ = 0.0;
+};
+
+// Bin-frame box of a region given by depths below the surface.
+metrics::Box region_box(const RegionSpec& r, double surface);
+
+}  // namespace tillage::scene

@@ -1,0 +1,88 @@
+// The papers' metric calculators on particle sets whose answers are known by construction.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "metrics/tillage_metrics.h"
+
+namespace tillage::metrics {
+namespace {
+
+// A cubic lattice of spheres of radius r at spacing 2r filling [0, n)^3 cells, layer by height.
+dem::Particles lattice(int nx, int ny, int nz, double r) {
+  dem::Particles p;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) p.add_sphere(dem::Vec3((2 * i + 1) * r, (2 * j + 1) * r, (2 * k + 1) * r), r, 2650, 0, k < nz / 2 ? 2 : 1);
+  p.x0 = p.x;
+  return p;
+}
+
+TEST(TillageMetrics, VolumeInBoxCountsCentresInside) {
+  const dem::Particles p = lattice(10, 10, 10, 0.01);
+  // Centres at 0.01, 0.03, ...: a box over x, y, z in [0, 0.1) holds 5 x 5 x 5 of them.
+  const double v = particle_volume_in_box(p, {dem::Vec3(0, 0, 0), dem::Vec3(0.1, 0.1, 0.1)});
+  EXPECT_NEAR(v, 125 * 4.0 / 3.0 * dem::kPi * 1e-6, 1e-15);
+}
+
+TEST(TillageMetrics, SoilFallRateOfAFurrowHalfRefilled) {
+  dem::Particles p = lattice(10, 10, 10, 0.01);
+  const Box furrow{dem::Vec3(0, 0, 0), dem::Vec3(0.2, 0.2, 0.2)};
+  const double before = particle_volume_in_box(p, furrow);
+  // Throw every sphere of the upper half out of the box (the ridge beside the furrow).
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.x[i].z() > 0.1) p.x[i].y() += 1.0;
+  EXPECT_NEAR(soil_fall_rate_pct(before, particle_volume_in_box(p, furrow)), 50.0, 1e-12);
+  EXPECT_THROW(soil_fall_rate_pct(0.0, 1.0), dem::ConfigError);
+}
+
+TEST(TillageMetrics, InversionShareOfATurnedLayer) {
+  dem::Particles p = lattice(10, 10, 10, 0.01);  // layer 1: z > 0.1 (the top half), surface 0.2
+  const Box origin{dem::Vec3(0, 0, 0.1), dem::Vec3(0.2, 0.2, 0.2)};
+  EXPECT_NEAR(layer_inversion_pct(p, 1, origin, 0.2, 0.1), 0.0, 1e-12);
+  // Turn the top layer of the first 3 of 10 columns (x < 0.06) under.
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.layer[i] == 1 && p.x[i].x() < 0.06) p.x[i].z() -= 0.1;
+  EXPECT_NEAR(layer_inversion_pct(p, 1, origin, 0.2, 0.1), 30.0, 1e-12);
+  EXPECT_THROW(layer_inversion_pct(p, 3, origin, 0.2, 0.1), dem::ConfigError);
+}
+
+TEST(TillageMetrics, CrushingRateOverTheWorkZone) {
+  const dem::Particles p = lattice(10, 10, 2, 0.01);
+  std::vector<char> broken(p.size(), 0);
+  for (size_t i = 0; i < p.size(); ++i) broken[i] = p.x0[i].x() < 0.08;  // 4 of 10 columns
+  const Box zone{dem::Vec3(0, 0, 0), dem::Vec3(0.1, 0.2, 0.04)};         // 5 of 10 columns
+  EXPECT_NEAR(crushing_rate_pct(p, broken, zone), 80.0, 1e-12);
+}
+
+TEST(TillageMetrics, SampleStatistics) {
+  const std::vector<double> v{2, 4, 4, 4, 5, 5, 7, 9};  // mean 5, squares 32 about it
+  EXPECT_DOUBLE_EQ(mean(v), 5.0);
+  EXPECT_NEAR(sample_std(v), std::sqrt(32.0 / 7.0), 1e-14);
+  EXPECT_NEAR(stability_pct(v), 100.0 * (1.0 - std::sqrt(32.0 / 7.0) / 5.0), 1e-12);
+  EXPECT_THROW(sample_std({1.0}), dem::ConfigError);
+}
+
+TEST(TillageMetrics, TrenchWidthFromTheSurfaceProfile) {
+  // A bed 1 m wide in y (spheres of 5 mm), two layers deep, with a 300 mm strip dug one layer
+  // down: the profile finds a band of 0.3 m within one sample spacing.
+  dem::Particles p;
+  const double r = 0.005;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 2; ++k) {
+        const double y = -0.5 + (2 * j + 1) * r;
+        if (k == 1 && std::fabs(y) < 0.15) continue;
+        p.add_sphere(dem::Vec3((2 * i + 1) * r, y, (2 * k + 1) * r), r, 2650, 0);
+      }
+  const std::vector<double> h = surface_profile(p, 0.02, 0.02, -0.495, 0.495, 100);  // samples on the sphere columns
+  EXPECT_NEAR(h[0], 0.02, 1e-12);
+  EXPECT_NEAR(h[50], 0.01, 1e-12);
+  const std::vector<double> w = band_widths(h, 0.01, 0.02, 0.005);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NEAR(w[0], 0.30, 0.01);
+  EXPECT_NEAR(sample_std({h.begin(), h.begin() + 30}), 0.0, 1e-12);  // flat untilled surface
+}
+
+}  // namespace
+}  // namespace tillage::metrics

@@ -1,0 +1,76 @@
+// A tillage pass end to end without ROS: the implement URDF's link becomes a DEM tool carried by
+// the hitch kinematics at the working depth, it moves the soil in its path and only there, and
+// the loads it reports are those the soil puts on it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene/runner.h"
+
+namespace tillage::scene {
+namespace {
+
+const std::string kRoot = TILLAGE_SOURCE_DIR;
+
+TEST(TillagePass, BladeAtDepthMovesTheSoilInItsPathOnly) {
+  ScenarioRunner run(load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml"));
+  run.prepare();
+  const double surface = run.bed().surface_height, t0 = run.start_time();
+  ASSERT_GT(surface, 0.03);
+  const dem::ToolLink& blade = run.simulation().tools()->link(0);
+  // At the start the blade's front face is 10 mm behind the rear wall, its bottom at 20 mm depth.
+  const Eigen::Isometry3d p0 = blade.pose(t0).transform;
+  double front = -1e9;
+  for (const auto& v : blade.spec().mesh.vertices) front = std::max(front, (p0 * v).x());
+  EXPECT_NEAR(front, -0.01, 1e-9);
+  EXPECT_NEAR(p0.translation().z(), surface - 0.02, 1e-9);
+  while (run.advance_to(run.end_time())) {
+  }
+  const Eigen::Isometry3d p1 = blade.pose(run.time()).transform;
+  EXPECT_NEAR(p1.translation().x() - p0.translation().x(), 1.0 * (run.time() - t0), 1e-9);  // 3.6 km/h, no ramp
+  EXPECT_NEAR(p1.translation().z(), surface - 0.02, 1e-9);
+
+  const dem::Particles& p = run.simulation().particles();
+  const double y_blade = p0.translation().y(), x_end = p1.translation().x();
+  // A sphere centred within 10 mm of the blade's mid-plane, between the surface and the edge, sat
+  // where the blade went: it must have moved at least out of the blade, 20 + 5 - 10 = 15 mm.
+  // Soil more than 6 radii below the edge is left where it was.
+  int in_path = 0, cleared = 0;
+  double deep_motion = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const dem::Vec3 d = p.x[i] - p.x0[i];
+    if (p.x0[i].z() < surface - 0.02 - 0.03) deep_motion = std::max(deep_motion, d.norm());
+    const bool path = std::fabs(p.x0[i].y() - y_blade) < 0.01 && p.x0[i].z() > surface - 0.02 + 0.005 &&
+                      p.x0[i].x() > 0.05 && p.x0[i].x() < x_end - 0.05;
+    if (path) {
+      ++in_path;
+      if (d.norm() >= 0.015) ++cleared;
+    }
+  }
+  ASSERT_GT(in_path, 5);
+  EXPECT_EQ(cleared, in_path) << "soil the blade passed through was not moved out of its way";
+  EXPECT_LT(deep_motion, 0.005) << "soil far below the blade moved";
+
+  double draft = 0.0;
+  for (const auto& m : run.metrics())
+    if (m.key == "draft_force_N_mean") draft = m.value;
+  EXPECT_GT(draft, 0.5);  // the soil resists the blade
+  const auto& s = run.pass()->samples();
+  for (const auto& x : s) EXPECT_NEAR(x.power, x.draft * (x.time > 0 ? 1.0 : 0.0), 1e-9);  // drawbar only
+}
+
+TEST(TillagePass, ScenarioWithoutMachineOrWithAnUnknownLayerIsRefused) {
+  const std::string base = "scenario: x\nkind: tillage\nmaterials: [{name: soil, density: 2650, shear_modulus: 1.0e7, poisson: 0.3}]\n"
+                           "interactions: [{pair: [soil, soil], restitution: 0.3, friction: 0.5}]\n"
+                           "bin: {length: 0.1, width: 0.1, depth: 0.1, wall_material: soil}\nparticles: {count: 10, radius_mean: 0.005}\n";
+  EXPECT_THROW(parse_scenario(base), dem::ConfigError);
+  try {
+    parse_scenario(base + "metrics: {inversion: {layer: top, x: [0, 1], y: [0, 1], depth: [0, 0.1], inverted_below: 0.1}}\n");
+    ADD_FAILURE();
+  } catch (const dem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("machine"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tillage::scene
