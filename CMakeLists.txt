@@ -102,6 +102,7 @@ add_library(tillage_scene
   src/scene/runner.cpp
   src/scene/bed_preparation.cpp
   src/scene/tillage_pass.cpp
+  src/scene/repose_rig.cpp
   src/metrics/bed_metrics.cpp
   src/metrics/repose.cpp
   src/metrics/tillage_metrics.cpp

@@ -35,7 +35,9 @@ class ToolSet {
   // broad_phase: "bullet_bvh" or "grid".
   // Default: Bullet's BVH. On the tool-pass bench (a 12-triangle blade, 50 000 spheres) the two
   // broad phases traded places between runs (tool time 0.58 vs 0.51 s, then 0.34 vs 0.44 s for
-  // BVH vs grid), so the one that scales to the implements' large meshes is kept.
+  // BVH vs grid); on the plough pass (1285 triangles, 26 000 spheres, bench/plough_broad_phase.sh,
+  // medians of 3) they tie: 2.04 s vs 2.02 s of tool time in 40 s (4.8 % of the step). Bullet is
+  // kept: no gain from our grid, and the BVH needs no cell size tuned to the particles.
   explicit ToolSet(std::string broad_phase = "bullet_bvh") : broad_phase_(std::move(broad_phase)) {}
   size_t add(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier);
   size_t size() const { return links_.size(); }

@@ -34,6 +34,7 @@ struct MachineSpec {
   std::vector<DriveSpec> drives;
   std::string tool_material = "steel";  // material of every tool link
   double bearing_friction = 0.5;        // N m, Coulomb torque of each passive bearing
+  std::string broad_phase = "bullet_bvh";  // tool-triangle candidates: bullet_bvh or grid
 };
 
 // Reads the scenario's `machine:` section; relative file names are taken from `base_dir`.

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "metrics/bed_metrics.h"
+#include "metrics/tillage_metrics.h"
 #include "scene/bed_preparation.h"
 
 #ifdef _OPENMP
@@ -30,7 +31,13 @@ void ScenarioRunner::prepare() {
   if (scenario_.run.threads > 0) omp_set_num_threads(scenario_.run.threads);
 #endif
   const BedSpec& bed = scenario_.bed;
-  if (scenario_.kind == "tillage") {
+  if (scenario_.kind == "repose") {
+    Scenario no_particles = scenario_;
+    no_particles.particles.count = 0;
+    sim_ = build_simulation(no_particles);
+    rig_ = std::make_unique<ReposeRig>(scenario_, *sim_);
+    sim_->initialize();
+  } else if (scenario_.kind == "tillage") {
     Scenario no_particles = scenario_;
     no_particles.particles.count = 0;
     sim_ = build_simulation(no_particles);
@@ -76,8 +83,12 @@ bool ScenarioRunner::advance_to(double t) {
   while (sim_->time() < end - 0.5 * sim_->dt()) {
     sim_->step();
     if (pass_) pass_->after_step();
+    if (rig_ && rig_->after_step()) {
+      rested_ = true;
+      break;
+    }
     if (sim_->time() >= next_output_ - 0.5 * sim_->dt()) record_row();
-    if (!pass_ && sim_->step_count() % 100 == 0 && sim_->time() > 0.05 &&
+    if (!pass_ && !rig_ && sim_->step_count() % 100 == 0 && sim_->time() > 0.05 &&
         sim_->kinetic_energy() / n < scenario_.run.rest_kinetic_energy) {
       rested_ = true;
       break;
@@ -92,6 +103,17 @@ bool ScenarioRunner::advance_to(double t) {
 }
 
 std::vector<Metric> ScenarioRunner::metrics() const {
+  if (rig_) {
+    std::vector<Metric> m{{"steps", static_cast<double>(sim_->step_count())},
+                          {"time_step_s", sim_->dt()},
+                          {"sim_time_s", sim_->time()},
+                          {"wall_time_s", wall_seconds_},
+                          {"real_time_factor", wall_seconds_ > 0 ? sim_->time() / wall_seconds_ : 0.0},
+                          {"max_overlap_pct", 100.0 * sim_->max_overlap_seen()},
+                          {"tool_time_s", sim_->tools()->seconds_in_tools}};
+    for (const Metric& x : rig_->metrics()) m.push_back(x);
+    return m;
+  }
   if (pass_) {
     const double pass_time = sim_->time() - pass_->start_time();
     std::vector<Metric> m{{"particles", static_cast<double>(sim_->particles().size())},

@@ -11,6 +11,7 @@
 
 #include "scene/bed_preparation.h"
 #include "scene/metric.h"
+#include "scene/repose_rig.h"
 #include "scene/scene_builder.h"
 #include "scene/tillage_pass.h"
 
@@ -32,7 +33,7 @@ class ScenarioRunner {
   bool advance_to(double t);
   bool finished() const { return finished_; }
   double time() const;
-  double end_time() const { return pass_ ? pass_->end_time() : scenario_.run.settle_time; }
+  double end_time() const { return pass_ ? pass_->end_time() : rig_ ? rig_->end_time() : scenario_.run.settle_time; }
   double start_time() const { return pass_ ? pass_->start_time() : 0.0; }  // when the machine starts
   const TillagePass* pass() const { return pass_.get(); }
   const BedReport& bed() const { return bed_; }
@@ -49,6 +50,7 @@ class ScenarioRunner {
   std::string bed_cache_;
   std::unique_ptr<dem::Simulation> sim_;
   std::unique_ptr<TillagePass> pass_;
+  std::unique_ptr<ReposeRig> rig_;
   BedReport bed_;
   TimeSeries series_;
   double next_output_ = 0.0;

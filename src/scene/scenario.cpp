@@ -103,7 +103,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
   YamlReader r(root, source);
   r.raw("profiles");
   s.name = r.text("scenario");
-  s.kind = r.choice("kind", "settle", {"settle", "tillage"});
+  s.kind = r.choice("kind", "settle", {"settle", "tillage", "repose"});
   s.description = r.text("description", "");
   for (YamlReader m : r.list("materials")) {
     MaterialSpec ms;
@@ -205,6 +205,21 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     run.finish();
   } else {
     r.raw("run");
+  }
+  if (r.has("funnel")) {
+    YamlReader f = r.child("funnel");
+    s.funnel.top_diameter = f.number("top_diameter", s.funnel.top_diameter, 1e-3, 2.0);
+    s.funnel.outlet_diameter = f.number("outlet_diameter", s.funnel.outlet_diameter, 1e-3, 1.0);
+    s.funnel.height = f.number("height", s.funnel.height, 1e-3, 2.0);
+    s.funnel.outlet_height = f.number("outlet_height", s.funnel.outlet_height, 1e-3, 2.0);
+    s.funnel.material = f.text("material", s.funnel.material);
+    s.funnel.flow_time = f.number("flow_time", s.funnel.flow_time, 1e-3, 1e3);
+    s.funnel.azimuths = f.integer("azimuths", 3, 1, 36);
+    f.finish();
+    if (!(s.funnel.top_diameter > s.funnel.outlet_diameter))
+      throw ConfigError(source + ": funnel.top_diameter must exceed funnel.outlet_diameter");
+  } else {
+    r.raw("funnel");
   }
   if (r.has("metrics")) {
     YamlReader m = r.child("metrics");

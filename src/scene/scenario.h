@@ -78,6 +78,15 @@ struct RegionSpec {
   double top_depth = 0, bottom_depth = 0;
 };
 
+// The funnel of the angle-of-repose rig (kind repose), seed 000's dimensions by default.
+struct FunnelSpec {
+  double top_diameter = 0.120, outlet_diameter = 0.018, height = 0.133;
+  double outlet_height = 0.150;  // outlet above the base plate (the bin floor)
+  std::string material = "steel";
+  double flow_time = 3.0;        // s after the gate opens, upper bound
+  int azimuths = 3;              // the paper measures at 3
+};
+
 // Metric modules a scenario switches on, with where they measure.
 struct MetricsSpec {
   std::optional<RegionSpec> soil_fall_rate;  // the furrow box of seed 000 eq 4
@@ -101,6 +110,7 @@ struct Scenario {
   RunSpec run;
   std::optional<machine::MachineSpec> machine;  // tractor, hitch and implement; absent for bin-only scenes
   MetricsSpec metrics;
+  FunnelSpec funnel;
 };
 
 // Parses a scenario file; `profile` picks an entry of its `profiles:` map, merged over the base

@@ -27,7 +27,7 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
   auto carrier = std::make_shared<machine::HitchTrajectory>(machine_, world_from_map, t0_);
   double r_max = 0.0;
   for (double r : sim.particles().radius) r_max = std::max(r_max, r);
-  dem::ToolSet& tools = sim.enable_tools();
+  dem::ToolSet& tools = sim.enable_tools(spec.broad_phase);
   tools.set_query_cell(2.0 * r_max);
   const int material = sim.materials().index_of(spec.tool_material);
   const double pto = 2 * dem::kPi * spec.pto_rpm / 60.0;
@@ -93,6 +93,7 @@ std::vector<std::string> TillagePass::modules() const {
                              "depth_control:" + std::string(scenario_.machine->depth.mode == machine::DepthMode::draft ? "draft"
                                                             : scenario_.machine->depth.mode == machine::DepthMode::position ? "position"
                                                                                                                             : "float")};
+  m.push_back("tools:" + scenario_.machine->broad_phase);
   if (scenario_.metrics.soil_fall_rate) m.push_back("metric:soil_fall_rate");
   if (scenario_.metrics.inversion) m.push_back("metric:inversion");
   return m;
@@ -117,7 +118,8 @@ std::vector<Metric> TillagePass::metrics() const {
                         {"tillage_depth_mm_mean", 1000.0 * metrics::mean(depth)},
                         {"tillage_depth_stability_pct", metrics::stability_pct(depth)},
                         {"power_kW_mean", 1e-3 * metrics::mean(power)},
-                        {"max_overlap_pct", 100.0 * sim_.max_overlap_seen()}};
+                        {"max_overlap_pct", 100.0 * sim_.max_overlap_seen()},
+                        {"tool_time_s", sim_.tools()->seconds_in_tools}};
   const dem::Particles& p = sim_.particles();
   if (scenario_.metrics.soil_fall_rate) {
     const double after = metrics::particle_volume_in_box(p, region_box(*scenario_.metrics.soil_fall_rate, surface_));

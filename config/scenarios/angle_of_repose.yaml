@@ -1,0 +1,41 @@
+# Seed 000's angle-of-repose rig with its calibrated greenhouse loam: funnel 120 mm at the top,
+# 18 mm outlet, 133 mm high, outlet 150 mm above the base plate; the soil flows out freely until
+# the heap stops growing; the heap's slope is measured at 3 azimuths (paper: 39 deg measured,
+# 37.75 deg in EDEM with this parameter set). The paper gives no particle size; the outlet passes
+# about five particle diameters at r = 1.5 mm.
+scenario: angle_of_repose
+kind: repose
+description: Funnel discharge onto a plate; heap slope at three azimuths.
+
+materials:
+  - {name: soil, density: 2650, shear_modulus: 1.0e6, poisson: 0.3}
+  - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
+
+interactions:
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.19}
+  - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
+
+contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
+time_step: {max_impact_speed: 2.0}
+# JKR with 4.19 J/m2 on a 1 MPa soil pulls touching grains 5-10 % into each other at no load; the
+# column in the closed funnel adds more. The guard stops only beyond 40 % (max_overlap_pct reported).
+guard: {max_overlap_fraction: 0.4}
+
+bin: {length: 0.5, width: 0.5, depth: 0.4, wall_material: steel}   # the base plate and far walls
+funnel: {top_diameter: 0.120, outlet_diameter: 0.018, height: 0.133, outlet_height: 0.150, material: steel, flow_time: 6.0}
+
+particles: {material: soil, count: 20000, radius_mean: 0.0015, radius_std: 0.00015, seed: 21}
+
+run:
+  settle_time: 0.5              # filling settles in the closed funnel at most this long
+  rest_kinetic_energy: 1.0e-9   # J per particle: the heap has stopped growing
+  output_interval: 0.02
+
+profiles:
+  quick:
+    particles: {count: 6000, radius_mean: 0.0018, radius_std: 0.00018}
+    funnel: {flow_time: 3.0}
+  standard: {}
+  fine:
+    particles: {count: 40000, radius_mean: 0.0012, radius_std: 0.00012}
+    funnel: {flow_time: 10.0}

@@ -1,0 +1,37 @@
+// The angle-of-repose rig of seed 000: a funnel (top diameter, outlet diameter, height) whose
+// outlet stands above the base plate, closed by a gate while it is filled; the gate opens, soil
+// flows out until the heap stops growing, and the heap's slope is measured at several azimuths.
+#pragma once
+
+#include <vector>
+
+#include "metrics/repose.h"
+#include "scene/metric.h"
+#include "scene/scenario.h"
+
+namespace tillage::scene {
+
+class ReposeRig {
+ public:
+  // Adds the funnel (a static tool), the gate (a wall) and the particles filling the funnel.
+  ReposeRig(const Scenario& s, dem::Simulation& sim);
+  // After every DEM step; returns true once the heap has come to rest after the gate opened.
+  bool after_step();
+  double end_time() const;
+  std::vector<Metric> metrics() const;
+  dem::Vec3 axis() const { return axis_; }
+
+ private:
+  const Scenario& s_;
+  dem::Simulation& sim_;
+  dem::Vec3 axis_;
+  int gate_ = -1;
+  double opened_at_ = -1.0;
+  bool rested_ = false;
+  size_t filled_ = 0;
+};
+
+// Funnel wall: an open frustum about +z, outlet radius at z = 0 and top radius at z = height.
+dem::TriangleMesh make_funnel(double outlet_radius, double top_radius, double height, int segments);
+
+}  // namespace tillage::scene
