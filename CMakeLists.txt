@@ -194,7 +194,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 
   catkin_add_gtest(test_doe_cli tests/unit/test_doe_cli.cpp)
-  target_link_libraries(test_doe_cli nlohmann_json::nlohmann_json ${GTEST_MAIN_LIBRARIES})
+  target_link_libraries(test_doe_cli nlohmann_json::nlohmann_json yaml-cpp ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_doe_cli PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TILLAGE_DOE_BIN="$<TARGET_FILE:tillage_doe>")
   add_dependencies(test_doe_cli tillage_doe tillage_run)

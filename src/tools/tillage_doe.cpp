@@ -5,7 +5,9 @@
 //            [--reduce ALPHA [--all-at-once]] [--json] [--effects]
 //   optimize --data runs.csv --factors F.yaml --goal NAME:max|min|target=V[:lo:hi] ... [--model M] [--json]
 //   run      --scenario S.yaml --factors F.yaml --design runs.csv --response KEY[,KEY] [--profile P]
-//            --out DIR [--jobs N]
+//            --out DIR [--jobs N] [--bed-cache DIR]
+//   calibrate-repose --scenario REPOSE.yaml --factors F.yaml --target DEG [--center N] [--seed S]
+//            [--profile P] --out DIR [--jobs N]
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -267,55 +269,62 @@ void set_path(YAML::Node root, const std::string& path, double value) {
 
 std::string self_dir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }
 
-int cmd_run(const Args& a) {
-  const auto specs = doe::load_factors(a.need("factors"));
-  for (const auto& s : specs)
-    if (s.scenario_key.empty()) throw ConfigError("run: factor '" + s.factor.name + "' has no key: (scenario path it sets)");
-  const doe::Table design = doe::read_csv(a.need("design"));
-  std::vector<std::string> responses;
-  {
-    std::stringstream ss(a.need("response"));
-    std::string r;
-    while (std::getline(ss, r, ',')) responses.push_back(r);
-  }
-  const fs::path out = a.need("out");
-  const int jobs = std::max(1, std::stoi(a.get("jobs", "1")));
-  YAML::Node base = YAML::LoadFile(a.need("scenario"));
-  const std::string profile = a.get("profile", "");
+YAML::Node load_scenario_yaml(const std::string& path, const std::string& profile) {
+  YAML::Node base = YAML::LoadFile(path);
   if (!profile.empty()) {
-    if (!base["profiles"] || !base["profiles"][profile]) throw ConfigError("run: profile '" + profile + "' not in scenario");
+    if (!base["profiles"] || !base["profiles"][profile]) throw ConfigError("profile '" + profile + "' not in " + path);
     base = scene::merge_yaml(base, base["profiles"][profile]);
   }
   base.remove("profiles");
+  return base;
+}
+
+// The scenario a point runs: the base with each factor's key set. Relative file names in the base
+// (machine.tractor, ...) are made absolute, since the point's copy lives elsewhere.
+YAML::Node point_scenario(const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs,
+                          const std::vector<double>& values) {
+  YAML::Node sc = YAML::Clone(base);
+  const fs::path dir = fs::absolute(base_path).parent_path();
+  if (sc["machine"])
+    for (const char* k : {"tractor", "implement"})
+      if (sc["machine"][k] && fs::path(sc["machine"][k].as<std::string>()).is_relative())
+        sc["machine"][k] = (dir / sc["machine"][k].as<std::string>()).lexically_normal().string();
+  for (size_t f = 0; f < specs.size(); ++f) set_path(sc, specs[f].scenario_key, values[f]);
+  return sc;
+}
+
+// Runs every design point (natural values, one row per point, columns in factor order) with
+// tillage_run in up to `jobs` processes; resumable: a point whose metrics.json exists is not run
+// again. Writes out/results.csv with the responses; returns the number of failed points.
+size_t run_points(const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs,
+                  const std::vector<std::vector<double>>& points, const std::vector<std::string>& responses,
+                  const fs::path& out, int jobs, const std::string& bed_cache) {
   fs::create_directories(out);
-  std::vector<int> cols;
-  for (const auto& s : specs) cols.push_back(design.column(s.factor.name));
   const std::string runner = self_dir() + "/tillage_run";
-  // Resumable: a point whose metrics.json exists is finished and not run again.
   std::vector<size_t> todo;
-  for (size_t i = 0; i < design.rows.size(); ++i) {
+  for (size_t i = 0; i < points.size(); ++i) {
     const fs::path dir = out / ("point_" + std::to_string(i + 1));
     if (fs::exists(dir / "metrics.json")) continue;
     fs::create_directories(dir);
-    YAML::Node sc = YAML::Clone(base);
-    for (size_t f = 0; f < specs.size(); ++f) set_path(sc, specs[f].scenario_key, design.rows[i][cols[f]]);
-    std::ofstream(dir / "scenario.yaml") << sc << "\n";
+    std::ofstream(dir / "scenario.yaml") << point_scenario(base, base_path, specs, points[i]) << "\n";
     todo.push_back(i);
   }
-  std::printf("run: %zu points, %zu to run, %d jobs\n", design.rows.size(), todo.size(), jobs);
+  std::printf("run: %zu points, %zu to run, %d jobs\n", points.size(), todo.size(), jobs);
+  std::fflush(stdout);
   size_t next = 0, running = 0, failed = 0;
   std::map<pid_t, size_t> active;
   while (next < todo.size() || running > 0) {
     while (running < static_cast<size_t>(jobs) && next < todo.size()) {
       const size_t i = todo[next++];
       const fs::path dir = out / ("point_" + std::to_string(i + 1));
+      std::fflush(stdout);
       const pid_t pid = fork();
       if (pid == 0) {
         const std::string log = (dir / "run.log").string();
         std::freopen(log.c_str(), "w", stdout);
         std::freopen(log.c_str(), "a", stderr);
         execl(runner.c_str(), runner.c_str(), (dir / "scenario.yaml").c_str(), "--out", dir.c_str(), "--threads", "1",
-              "--quiet", static_cast<char*>(nullptr));
+              "--bed-cache", bed_cache.c_str(), "--quiet", static_cast<char*>(nullptr));
         _exit(127);
       }
       active[pid] = i;
@@ -329,27 +338,137 @@ int cmd_run(const Args& a) {
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (!ok) ++failed;
     std::printf("  point %zu %s\n", i + 1, ok ? "done" : "FAILED (see its run.log)");
+    std::fflush(stdout);
   }
   doe::Table results;
   results.columns = {"run"};
   for (const auto& s : specs) results.columns.push_back(s.factor.name);
   for (const auto& r : responses) results.columns.push_back(r);
-  for (size_t i = 0; i < design.rows.size(); ++i) {
+  for (size_t i = 0; i < points.size(); ++i) {
     const fs::path m = out / ("point_" + std::to_string(i + 1)) / "metrics.json";
     if (!fs::exists(m)) continue;
     const auto j = nlohmann::json::parse(std::ifstream(m));
     std::vector<double> row{static_cast<double>(i + 1)};
-    for (size_t f = 0; f < specs.size(); ++f) row.push_back(design.rows[i][cols[f]]);
+    for (double v : points[i]) row.push_back(v);
     for (const auto& r : responses) {
-      if (!j["metrics"].contains(r)) throw ConfigError("run: metric '" + r + "' not in " + m.string());
+      if (!j["metrics"].contains(r) || !j["metrics"][r].is_number())
+        throw ConfigError("run: metric '" + r + "' missing or not a number in " + m.string());
       row.push_back(j["metrics"][r].get<double>());
     }
     results.rows.push_back(row);
   }
   doe::write_csv((out / "results.csv").string(), results);
-  std::printf("run: %zu of %zu points finished -> %s\n", results.rows.size(), design.rows.size(),
-              (out / "results.csv").c_str());
-  return failed == 0 ? 0 : 1;
+  std::printf("run: %zu of %zu points finished -> %s\n", results.rows.size(), points.size(), (out / "results.csv").c_str());
+  return failed;
+}
+
+int cmd_run(const Args& a) {
+  const auto specs = doe::load_factors(a.need("factors"));
+  for (const auto& s : specs)
+    if (s.scenario_key.empty()) throw ConfigError("run: factor '" + s.factor.name + "' has no key: (scenario path it sets)");
+  const doe::Table design = doe::read_csv(a.need("design"));
+  std::vector<std::string> responses;
+  {
+    std::stringstream ss(a.need("response"));
+    std::string r;
+    while (std::getline(ss, r, ',')) responses.push_back(r);
+  }
+  std::vector<int> cols;
+  for (const auto& s : specs) cols.push_back(design.column(s.factor.name));
+  std::vector<std::vector<double>> points;
+  for (const auto& row : design.rows) {
+    points.emplace_back();
+    for (int c : cols) points.back().push_back(row[c]);
+  }
+  const int jobs = std::max(1, std::stoi(a.get("jobs", "1")));
+  const YAML::Node base = load_scenario_yaml(a.need("scenario"), a.get("profile", ""));
+  return run_points(base, a.need("scenario"), specs, points, responses, a.need("out"), jobs,
+                    a.get("bed-cache", "results/bed_cache")) == 0 ? 0 : 1;
+}
+
+// Seed 000's calibration end to end: Box-Behnken over the factors on the repose scene, quadratic
+// fit, the factor setting the (deterministic) desirability search finds for the target angle, a
+// re-simulation there, and the calibrated soil (materials and interactions) as YAML.
+int cmd_calibrate_repose(const Args& a) {
+  const std::string scenario = a.need("scenario");
+  const auto specs = doe::load_factors(a.need("factors"));
+  for (const auto& s : specs)
+    if (s.scenario_key.empty()) throw ConfigError("calibrate-repose: factor '" + s.factor.name + "' has no key:");
+  const double target = std::stod(a.need("target"));
+  const int k = static_cast<int>(specs.size());
+  if (k < 3 || k > 7) throw ConfigError("calibrate-repose: Box-Behnken needs 3 to 7 factors, the file has " + std::to_string(k));
+  const int centre = std::stoi(a.get("center", "5"));
+  const int jobs = std::max(1, std::stoi(a.get("jobs", "1")));
+  const fs::path out = a.need("out");
+  const std::string response = "angle_of_repose_deg";
+  const YAML::Node base = load_scenario_yaml(scenario, a.get("profile", ""));
+  if (!base["kind"] || base["kind"].as<std::string>() != "repose")
+    throw ConfigError("calibrate-repose: " + scenario + " is not a repose scene (kind: repose)");
+  fs::create_directories(out);
+
+  doe::Design d = doe::box_behnken(k, centre);
+  doe::randomise(d, static_cast<unsigned>(std::stoul(a.get("seed", "1"))));
+  std::vector<std::vector<double>> points;
+  for (int r : d.order) {
+    points.emplace_back();
+    for (int f = 0; f < k; ++f) points.back().push_back(specs[f].factor.natural(d.coded(r, f)));
+  }
+  if (run_points(base, scenario, specs, points, {response}, out / "design", jobs, a.get("bed-cache", "results/bed_cache")) > 0)
+    throw ConfigError("calibrate-repose: some design points failed (see " + (out / "design").string() + ")");
+
+  const std::vector<doe::Factor> factors = factors_only(specs);
+  Eigen::MatrixXd coded;
+  Eigen::VectorXd y;
+  coded_and_response(doe::read_csv((out / "design" / "results.csv").string()), factors, response, coded, y);
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    if (!std::isfinite(y(i))) throw ConfigError("calibrate-repose: a design point formed no heap (angle NaN); widen the ranges");
+  std::vector<std::string> names;
+  for (const auto& f : factors) names.push_back(f.name);
+  const doe::Fit fit = doe::fit_model(coded, y, doe::model_terms(doe::ModelKind::quadratic, k), names);
+  print_fit(fit, response);
+  std::ofstream(out / "fit.json") << doe::fit_to_json(fit, response, "quadratic").dump(2) << "\n";
+  const auto [lo, hi] = doe::predicted_range(fit, k);
+  if (target < lo || target > hi) {
+    std::ostringstream m;
+    m << "calibrate-repose: the target " << target << " deg is outside what the fitted model reaches in the design box ["
+      << lo << ", " << hi << "] deg; widen the factor ranges";
+    throw ConfigError(m.str());
+  }
+  doe::Goal g;
+  g.kind = doe::Goal::Kind::target;
+  g.target = target;
+  g.lower = lo;
+  g.upper = hi;
+  const doe::Optimum o = doe::optimise({fit}, {g}, k);
+  std::vector<double> solution;
+  for (int f = 0; f < k; ++f) solution.push_back(factors[f].natural(o.coded(f)));
+
+  // Re-simulate the solution: the model's answer is checked by the simulation itself.
+  if (run_points(base, scenario, specs, {solution}, {response}, out / "verify", 1, a.get("bed-cache", "results/bed_cache")) > 0)
+    throw ConfigError("calibrate-repose: the re-simulation failed (see " + (out / "verify").string() + ")");
+  const doe::Table v = doe::read_csv((out / "verify" / "results.csv").string());
+  const double achieved = v.rows.at(0).at(v.column(response));
+
+  YAML::Node calibrated;
+  const YAML::Node sc = point_scenario(base, scenario, specs, solution);
+  calibrated["target_angle_deg"] = target;
+  calibrated["predicted_angle_deg"] = o.responses[0];
+  calibrated["achieved_angle_deg"] = achieved;
+  for (int f = 0; f < k; ++f) calibrated["factors"][factors[f].name] = solution[f];
+  calibrated["materials"] = sc["materials"];
+  calibrated["interactions"] = sc["interactions"];
+  {
+    std::ofstream f(out / "calibrated_soil.yaml.partial");
+    f << "# Calibrated by tillage_doe calibrate-repose on " << scenario << ": Box-Behnken (" << d.rows()
+      << " runs), quadratic fit R2 " << fit.r2 << ", solved for " << target << " deg and re-simulated.\n"
+      << calibrated << "\n";
+  }
+  fs::rename(out / "calibrated_soil.yaml.partial", out / "calibrated_soil.yaml");
+  std::printf("\ncalibrate-repose: target %.3f deg, predicted %.3f deg, achieved %.3f deg (re-simulated)\n", target,
+              o.responses[0], achieved);
+  for (int f = 0; f < k; ++f) std::printf("  %-20s %.6g\n", factors[f].name.c_str(), solution[f]);
+  std::printf("calibrate-repose: %s\n", (out / "calibrated_soil.yaml").c_str());
+  return 0;
 }
 
 }  // namespace
@@ -361,7 +480,8 @@ int main(int argc, char** argv) {
     if (a.command == "fit") return cmd_fit(a);
     if (a.command == "optimize") return cmd_optimize(a);
     if (a.command == "run") return cmd_run(a);
-    throw ConfigError("unknown command '" + a.command + "'; commands: design, fit, optimize, run");
+    if (a.command == "calibrate-repose") return cmd_calibrate_repose(a);
+    throw ConfigError("unknown command '" + a.command + "'; commands: design, fit, optimize, run, calibrate-repose");
   } catch (const std::exception& e) {
     std::cerr << "tillage_doe: " << e.what() << "\n";
     return 2;

@@ -6,6 +6,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+#include <cmath>
+#include <tuple>
 
 namespace {
 
@@ -92,6 +96,53 @@ TEST(DoeCli, DesignThenRunIsResumable) {
   EXPECT_EQ(rows, 4);
   ASSERT_EQ(run(cmd, &out), 0) << out;
   EXPECT_NE(out.find("4 points, 0 to run"), std::string::npos) << out;
+}
+
+}  // namespace
+
+namespace {
+
+// Seed 000's calibration workflow on a CI-sized rig: a 25-run Box-Behnken over the four contact
+// parameters, a quadratic fit, the setting solved for the target, the re-simulation there and the
+// calibrated soil YAML. The re-simulated angle must fall within three residual standard
+// deviations of the model's prediction (the heap of ~400 spheres is noisy).
+TEST(DoeCli, CalibrateReposeRunsSeed000sWorkflowEndToEnd) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / ("tillage_cal_" + std::to_string(::getpid()));
+  std::string log;
+  ASSERT_EQ(run(kDoe + " calibrate-repose --scenario " + kFix + "tiny_repose.yaml --factors " + kFix +
+                    "tiny_repose_factors.yaml --target 25 --center 1 --jobs 2 --bed-cache '' --out " + out.string(),
+                &log),
+            0)
+      << log;
+  std::ifstream design(out / "design" / "results.csv");
+  int rows = -1;  // header
+  for (std::string line; std::getline(design, line);) ++rows;
+  EXPECT_EQ(rows, 25);  // 4 factors: 24 edge midpoints + 1 centre point
+  const auto fit = nlohmann::json::parse(std::ifstream(out / "fit.json"));
+  const YAML::Node cal = YAML::LoadFile((out / "calibrated_soil.yaml").string());
+  EXPECT_NEAR(cal["predicted_angle_deg"].as<double>(), 25.0, 1e-3);
+  EXPECT_LT(std::fabs(cal["achieved_angle_deg"].as<double>() - cal["predicted_angle_deg"].as<double>()),
+            3.0 * fit["std_dev"].get<double>())
+      << log;
+  // The calibrated interaction carries the solved factors, inside their ranges.
+  const YAML::Node soil = cal["interactions"][0];
+  const std::vector<std::tuple<std::string, std::string, double, double>> f{{"surface_energy", "surface_energy", 0.0, 0.02},
+                                                                            {"restitution", "restitution", 0.2, 0.5},
+                                                                            {"rolling_friction", "rolling_friction", 0.1, 0.5},
+                                                                            {"static_friction", "friction", 0.4, 0.9}};
+  for (const auto& [factor, key, lo, hi] : f) {
+    const double v = cal["factors"][factor].as<double>();
+    EXPECT_GE(v, lo - 1e-12);
+    EXPECT_LE(v, hi + 1e-12);
+    EXPECT_DOUBLE_EQ(soil[key].as<double>(), v) << key;
+  }
+  // Not a repose scene: refused before anything runs.
+  EXPECT_NE(run(kDoe + " calibrate-repose --scenario " + kFix + "../../../ros/fixtures/tiny_bed.yaml --factors " + kFix +
+                    "tiny_repose_factors.yaml --target 25 --out " + out.string() + "_bad",
+                &log),
+            0);
+  EXPECT_NE(log.find("not a repose scene"), std::string::npos) << log;
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
