@@ -149,12 +149,23 @@ target_include_directories(tractor_hitch_node SYSTEM PRIVATE ${catkin_INCLUDE_DI
 target_link_libraries(tractor_hitch_node tillage_ros_conversions)
 target_compile_options(tractor_hitch_node PRIVATE ${TILLAGE_WARNINGS})
 
+add_executable(soil_state_node src/nodes/soil_state_node.cpp)
+target_include_directories(soil_state_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(soil_state_node tillage_scene ${catkin_LIBRARIES})
+target_compile_options(soil_state_node PRIVATE ${TILLAGE_WARNINGS})
+
+add_executable(metrics_node src/nodes/metrics_node.cpp)
+target_include_directories(metrics_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(metrics_node nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
+target_compile_options(metrics_node PRIVATE ${TILLAGE_WARNINGS})
+
 # ---------------------------------------------------------------- install
 install(TARGETS tillage_ros_conversions tillage_yaml tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe tillage_implement_gen soil_dem_node tractor_hitch_node
+  soil_state_node metrics_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY src/dem src/machine src/implements src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
@@ -208,4 +219,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_tractor_hitch_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_tractor_hitch_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   add_dependencies(test_tractor_hitch_node tractor_hitch_node)
+
+  add_rostest_gtest(test_tillage_lockstep tests/ros/tillage_lockstep.test tests/ros/test_tillage_lockstep.cpp)
+  target_include_directories(test_tillage_lockstep SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_tillage_lockstep nlohmann_json::nlohmann_json ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(test_tillage_lockstep PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TILLAGE_RUN_BIN="$<TARGET_FILE:tillage_run>")
+  add_dependencies(test_tillage_lockstep soil_dem_node tractor_hitch_node soil_state_node metrics_node tillage_run)
 endif()

@@ -4,6 +4,7 @@
        without soil, e.g. to look at the TF tree in rviz. -->
   <arg name="scenario" doc="scenario YAML with a machine: section"/>
   <arg name="implement" doc="in_situ_plough | subsoiler_roller | strip_tiller | disc_cultivator"/>
+  <arg name="implement_urdf" default="$(find tillage_sim)/urdf/$(arg implement).urdf"/>
   <arg name="profile" default=""/>
   <arg name="own_clock" default="false" doc="true: publish /clock here (no soil_dem_node)"/>
   <arg name="control_period" default="0.01" doc="s of simulated time per control tick"/>
@@ -11,7 +12,7 @@
   <arg name="duration" default="0" doc="with own_clock: stop after this many simulated seconds (0: never)"/>
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find tillage_sim)/urdf/tractor.urdf"/>
-  <param name="implement/robot_description" textfile="$(find tillage_sim)/urdf/$(arg implement).urdf"/>
+  <param name="implement/robot_description" textfile="$(arg implement_urdf)"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="tractor_state"/>
   <group ns="implement">
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="implement_state"/>

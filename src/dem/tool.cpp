@@ -39,22 +39,26 @@ void SampledTrajectory::add(double t, const Eigen::Isometry3d& pose) {
 Pose SampledTrajectory::at(double t) const {
   if (times_.empty()) throw ConfigError("sampled trajectory has no samples");
   Pose p;
-  if (times_.size() == 1 || t <= times_.front()) {
+  if (times_.size() == 1) {
     p.transform = poses_.front();
     return p;
   }
-  if (t >= times_.back()) {
-    p.transform = poses_.back();
-    return p;
-  }
-  const size_t k = static_cast<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+  // Outside the samples the end segments continue at their own twist: a step may end a fraction
+  // of dt past the newest sample before the next one arrives, and must not see the tool stop.
+  size_t k = static_cast<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
+  k = std::clamp<size_t>(k, 1, times_.size() - 1) - 1;
   const double dt = times_[k + 1] - times_[k], s = (t - times_[k]) / dt;
   const Quat qa(poses_[k].linear()), qb(poses_[k + 1].linear());
-  p.transform.linear() = qa.slerp(s, qb).toRotationMatrix();
-  p.transform.translation() = (1 - s) * poses_[k].translation() + s * poses_[k + 1].translation();
-  p.linear_velocity = (poses_[k + 1].translation() - poses_[k].translation()) / dt;
   const Eigen::AngleAxisd d(qb * qa.inverse());
+  p.linear_velocity = (poses_[k + 1].translation() - poses_[k].translation()) / dt;
   p.angular_velocity = d.axis() * d.angle() / dt;
+  if (s >= 0.0 && s <= 1.0) {
+    p.transform.linear() = qa.slerp(s, qb).toRotationMatrix();
+  } else {
+    const double from_end = s < 0.0 ? s * dt : (s - 1.0) * dt;
+    p.transform.linear() = (Eigen::AngleAxisd(d.angle() * from_end / dt, d.axis()) * (s < 0.0 ? qa : qb)).toRotationMatrix();
+  }
+  p.transform.translation() = (1 - s) * poses_[k].translation() + s * poses_[k + 1].translation();
   return p;
 }
 

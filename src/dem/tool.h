@@ -39,8 +39,8 @@ class LinearTrajectory final : public Trajectory {
   double ramp_;
 };
 
-// Timestamped poses (from the hitch kinematics or a bag), linearly interpolated, twist by
-// finite differences of the samples.
+// Timestamped poses (from the hitch kinematics, TF or a bag), linearly interpolated, twist by
+// finite differences of the samples; beyond either end the end segment's twist continues.
 class SampledTrajectory final : public Trajectory {
  public:
   void add(double t, const Eigen::Isometry3d& pose);  // times strictly increasing

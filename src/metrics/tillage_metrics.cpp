@@ -97,4 +97,31 @@ std::vector<double> band_widths(const std::vector<double>& profile, double spaci
   return widths;
 }
 
+HeightGrid height_grid(const std::vector<dem::Vec3>& c, const std::vector<double>& r, double cell) {
+  if (c.size() != r.size()) throw dem::ConfigError("height_grid: one radius per centre");
+  if (!(cell > 0)) throw dem::ConfigError("height_grid: cell must be > 0 m");
+  HeightGrid g;
+  g.cell = cell;
+  if (c.empty()) return g;
+  dem::Vec3 lo = c[0], hi = c[0];
+  for (const auto& x : c) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  g.x0 = std::floor(lo.x() / cell) * cell;
+  g.y0 = std::floor(lo.y() / cell) * cell;
+  g.nx = static_cast<int>(std::floor((hi.x() - g.x0) / cell)) + 1;
+  g.ny = static_cast<int>(std::floor((hi.y() - g.y0) / cell)) + 1;
+  g.height.assign(static_cast<size_t>(g.nx) * g.ny, -std::numeric_limits<double>::infinity());
+  for (size_t k = 0; k < c.size(); ++k) {
+    const int i = std::min(g.nx - 1, static_cast<int>((c[k].x() - g.x0) / cell));
+    const int j = std::min(g.ny - 1, static_cast<int>((c[k].y() - g.y0) / cell));
+    double& h = g.height[static_cast<size_t>(j) * g.nx + i];
+    h = std::max(h, c[k].z() + r[k]);
+  }
+  for (double& h : g.height)
+    if (!std::isfinite(h)) h = std::numeric_limits<double>::quiet_NaN();
+  return g;
+}
+
 }  // namespace tillage::metrics

@@ -38,4 +38,13 @@ std::vector<double> surface_profile(const dem::Particles& p, double x, double ha
 // more than `threshold` (tilled strips dip or heave, ridges rise), for samples `spacing` apart.
 std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold);
 
+// Surface height map: the highest sphere top in each square cell of side `cell` (NaN: empty).
+struct HeightGrid {
+  double x0 = 0, y0 = 0, cell = 0;  // lower corner of cell (0, 0)
+  int nx = 0, ny = 0;
+  std::vector<double> height;       // nx * ny, row-major in y
+  double at(int i, int j) const { return height[static_cast<size_t>(j) * nx + i]; }
+};
+HeightGrid height_grid(const std::vector<dem::Vec3>& centres, const std::vector<double>& radii, double cell);
+
 }  // namespace tillage::metrics

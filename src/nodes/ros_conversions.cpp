@@ -3,6 +3,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace tillage::nodes {
@@ -26,6 +27,57 @@ geometry_msgs::TransformStamped to_transform(const Eigen::Isometry3d& t, const s
   m.header.frame_id = parent;
   m.child_frame_id = child;
   return m;
+}
+
+geometry_msgs::WrenchStamped to_wrench(const dem::Vec3& f, const dem::Vec3& t, const std::string& frame,
+                                       const ros::Time& stamp) {
+  geometry_msgs::WrenchStamped w;
+  w.header.stamp = stamp;
+  w.header.frame_id = frame;
+  w.wrench.force.x = f.x();
+  w.wrench.force.y = f.y();
+  w.wrench.force.z = f.z();
+  w.wrench.torque.x = t.x();
+  w.wrench.torque.y = t.y();
+  w.wrench.torque.z = t.z();
+  return w;
+}
+
+sensor_msgs::PointCloud2 to_cloud(const dem::Simulation& sim, const Eigen::Isometry3d& frame_from_world,
+                                  const std::string& frame, const ros::Time& stamp) {
+  const dem::Particles& p = sim.particles();
+  std::vector<float> bonds(p.size(), 0.0f);
+  if (sim.bonds())
+    for (const auto& b : sim.bonds()->bonds()) {
+      bonds[b.i] += 1.0f;
+      bonds[b.j] += 1.0f;
+    }
+  sensor_msgs::PointCloud2 c;
+  c.header.stamp = stamp;
+  c.header.frame_id = frame;
+  c.height = 1;
+  c.width = static_cast<uint32_t>(p.size());
+  const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "radius", "layer", "bonds", "id"};
+  for (uint32_t k = 0; k < 10; ++k) {
+    sensor_msgs::PointField f;
+    f.name = names[k];
+    f.offset = 4 * k;
+    f.datatype = sensor_msgs::PointField::FLOAT32;
+    f.count = 1;
+    c.fields.push_back(f);
+  }
+  c.point_step = 40;
+  c.row_step = c.point_step * c.width;
+  c.is_dense = true;
+  c.data.resize(c.row_step);
+  const Eigen::Matrix3d r = frame_from_world.linear();
+  for (size_t i = 0; i < p.size(); ++i) {
+    const dem::Vec3 x = frame_from_world * p.x[i], v = r * p.v[i];
+    const float rec[10] = {float(x.x()), float(x.y()), float(x.z()), float(v.x()), float(v.y()), float(v.z()),
+                           float(p.radius[i]), float(p.layer[i]), bonds[i], float(p.id[i])};
+    std::memcpy(&c.data[i * 40], rec, 40);
+  }
+  return c;
 }
 
 sensor_msgs::JointState to_joint_state(const machine::JointSample& j, const ros::Time& stamp) {

@@ -1,52 +1,148 @@
 // soil_dem_node: owns /clock and advances the DEM core in lockstep control ticks of simulated
 // time. It only reads parameters, calls the core, and converts results to messages.
-//   ~scenario (string, path)  ~profile (string)  ~out (string, dir)  ~control_period (s)
+//   ~scenario (path)  ~profile  ~out (dir)  ~control_period (s)  ~bed_cache (dir, "" = none)
+//   ~follow_tf (bool, tillage scenes): take the implement pose from TF (tractor_hitch_node) at every
+//     tick, waiting for it; false: the core's own hitch kinematics  ~tf_timeout (wall s)
+//   ~cloud_period (s of simulated time between soil/particles clouds; 0 = none)
+// Publishes /clock (machine time: 0 when the pass starts), ~metrics (latched, at the end),
+// ~wrench/<link> (soil on each tool link, link frame), implement/draft (total, map axes),
+// implement/joint_states (passive joints), soil/particles (PointCloud2 in map).
+#include <geometry_msgs/WrenchStamped.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <map>
 
 #include "nodes/ros_conversions.h"
 #include "scene/runner.h"
 
+namespace {
+
+using tillage::nodes::to_ros_time;
+
+struct Publishers {
+  ros::Publisher clock, metrics, draft, joints, cloud;
+  std::map<std::string, ros::Publisher> wrench;
+};
+
+void publish_tools(Publishers& pub, ros::NodeHandle& pnh, const tillage::scene::ScenarioRunner& run, double sim_t,
+                   const ros::Time& stamp) {
+  const auto* pass = run.pass();
+  const tillage::dem::ToolSet& tools = *run.simulation().tools();
+  tillage::dem::Vec3 total = tillage::dem::Vec3::Zero(), total_torque = tillage::dem::Vec3::Zero();
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  for (size_t i = 0; i < tools.size(); ++i) {
+    const tillage::dem::ToolLink& l = tools.link(i);
+    const tillage::dem::LinkLoads& ld = l.loads();
+    total += ld.force;
+    total_torque += ld.torque;
+    auto it = pub.wrench.find(l.name());
+    if (it == pub.wrench.end()) it = pub.wrench.emplace(l.name(), pnh.advertise<geometry_msgs::WrenchStamped>("wrench/" + l.name(), 10)).first;
+    const Eigen::Matrix3d r = l.pose(sim_t).transform.linear().transpose();  // world -> link axes
+    it->second.publish(tillage::nodes::to_wrench(r * ld.force, r * ld.torque, l.name(), stamp));
+    if (l.spec().joint == tillage::dem::JointKind::passive) {
+      js.name.push_back(pass->joint_of_link()[i]);
+      js.position.push_back(l.angle());
+      js.velocity.push_back(l.angular_speed());
+    }
+  }
+  pub.draft.publish(tillage::nodes::to_wrench(total, total_torque, "map", stamp));
+  if (!js.name.empty()) pub.joints.publish(js);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   ros::init(argc, argv, "soil_dem_node");
   ros::NodeHandle nh, pnh("~");
-  std::string scenario_path, profile, out;
-  double control_period = 0.01;
+  std::string scenario_path, profile, out, bed_cache;
+  double control_period = 0.01, tf_timeout = 30.0, cloud_period = 0.0;
+  bool follow_tf = true;
   if (!pnh.getParam("scenario", scenario_path)) {
     ROS_FATAL("soil_dem_node: parameter ~scenario (path of the scenario YAML) is required");
     return 2;
   }
   pnh.param<std::string>("profile", profile, "");
   pnh.param<std::string>("out", out, "results/ros_run");
+  pnh.param<std::string>("bed_cache", bed_cache, "");
   pnh.param("control_period", control_period, 0.01);
-  if (!(control_period > 0.0)) {
-    ROS_FATAL("soil_dem_node: ~control_period = %g must be > 0 s", control_period);
+  pnh.param("follow_tf", follow_tf, true);
+  pnh.param("tf_timeout", tf_timeout, 30.0);
+  pnh.param("cloud_period", cloud_period, 0.0);
+  if (!(control_period > 0.0) || !(tf_timeout > 0.0) || !(cloud_period >= 0.0)) {
+    ROS_FATAL("soil_dem_node: ~control_period (%g) and ~tf_timeout (%g) must be > 0, ~cloud_period (%g) >= 0",
+              control_period, tf_timeout, cloud_period);
     return 2;
   }
-  ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  ros::Publisher metrics_pub = pnh.advertise<diagnostic_msgs::DiagnosticArray>("metrics", 1, true);
+  Publishers pub;
+  pub.clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  pub.metrics = pnh.advertise<diagnostic_msgs::DiagnosticArray>("metrics", 1, true);
+  pub.draft = nh.advertise<geometry_msgs::WrenchStamped>("implement/draft", 10);
+  pub.joints = nh.advertise<sensor_msgs::JointState>("implement/joint_states", 10);
+  pub.cloud = nh.advertise<sensor_msgs::PointCloud2>("soil/particles", 2);
+  tf2_ros::Buffer tf(ros::Duration(60.0));
+  tf2_ros::TransformListener listener(tf);
   try {
-    tillage::scene::ScenarioRunner runner(tillage::scene::load_scenario(scenario_path, profile));
+    tillage::scene::ScenarioRunner runner(tillage::scene::load_scenario(scenario_path, profile), bed_cache);
+    const bool tillage = runner.scenario().kind == "tillage";
+    std::shared_ptr<tillage::dem::SampledTrajectory> carrier;
+    const auto wait_pose = [&](const ros::Time& stamp) -> Eigen::Isometry3d {
+      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(tf_timeout);
+      while (ros::ok() && !tf.canTransform("map", "implement_hitch", stamp)) {
+        if (ros::WallTime::now() > give_up)
+          throw std::runtime_error("no map -> implement_hitch transform for t = " + std::to_string(stamp.toSec()) +
+                                   " s within " + std::to_string(tf_timeout) + " s: is tractor_hitch_node running?");
+        ros::WallDuration(0.001).sleep();
+      }
+      return tf2::transformToEigen(tf.lookupTransform("map", "implement_hitch", stamp));
+    };
+    if (tillage && follow_tf) {
+      carrier = std::make_shared<tillage::dem::SampledTrajectory>();
+      // The first pose must be there before the tools are placed, once the bed is ready.
+      runner.set_external_carrier(carrier, [&](double t0, const Eigen::Isometry3d& world_from_map) {
+        rosgraph_msgs::Clock c;
+        c.clock = to_ros_time(0.0);
+        pub.clock.publish(c);
+        carrier->add(t0, world_from_map * wait_pose(ros::Time(0, 0)));
+      });
+    }
     runner.prepare();
-    ROS_INFO("soil_dem_node: %s (profile %s), %zu particles, dt %g s", runner.scenario().name.c_str(),
-             runner.scenario().profile.c_str(), runner.simulation().particles().size(), runner.simulation().dt());
+    const double t0 = runner.start_time();
+    ROS_INFO("soil_dem_node: %s (profile %s), %zu particles, dt %g s%s", runner.scenario().name.c_str(),
+             runner.scenario().profile.c_str(), runner.simulation().particles().size(), runner.simulation().dt(),
+             carrier ? ", implement pose from TF" : "");
     rosgraph_msgs::Clock clock;
-    clock.clock = tillage::nodes::to_ros_time(0.0);
-    clock_pub.publish(clock);
-    double tick = 0.0;
+    clock.clock = to_ros_time(0.0);
+    pub.clock.publish(clock);
+    const Eigen::Isometry3d world_from_map = tillage ? runner.pass()->world_from_map() : Eigen::Isometry3d::Identity();
+    // Tick k is at k x control_period in whole nanoseconds, the same arithmetic tractor_hitch_node
+    // uses for "one tick after the clock", so both name the same instants exactly.
+    const ros::Duration tick(control_period);
+    ros::Time stamp(0, 0);
+    double next_cloud = 0.0;
     while (ros::ok()) {
-      tick += control_period;
-      const bool more = runner.advance_to(tick);
-      clock.clock = tillage::nodes::to_ros_time(runner.time());
-      clock_pub.publish(clock);
+      stamp += tick;
+      const double machine_t = stamp.toSec();
+      if (carrier) carrier->add(t0 + machine_t, world_from_map * wait_pose(stamp));
+      const bool more = runner.advance_to(t0 + machine_t);
+      clock.clock = more ? stamp : to_ros_time(runner.time() - t0);
+      if (tillage) publish_tools(pub, pnh, runner, runner.time(), clock.clock);
+      if (cloud_period > 0 && machine_t >= next_cloud - 1e-12) {
+        pub.cloud.publish(tillage::nodes::to_cloud(runner.simulation(), world_from_map.inverse(), "map", clock.clock));
+        next_cloud += cloud_period;
+      }
+      pub.clock.publish(clock);
       ros::spinOnce();
       if (!more) break;
     }
     const auto metrics = runner.metrics();
     tillage::scene::write_run_outputs(out, runner, metrics);
-    metrics_pub.publish(tillage::nodes::to_diagnostics(runner.scenario().name, metrics,
-                                                       runner.active_modules(), clock.clock));
-    ROS_INFO("soil_dem_node: finished at t = %g s; outputs in %s", runner.time(), out.c_str());
+    pub.metrics.publish(tillage::nodes::to_diagnostics(runner.scenario().name, metrics, runner.active_modules(), clock.clock));
+    ROS_INFO("soil_dem_node: finished at t = %g s; outputs in %s", clock.clock.toSec(), out.c_str());
     // Stay up briefly so latched metrics reach late subscribers, then exit on our own.
     ros::WallDuration(1.0).sleep();
     ros::spinOnce();

@@ -25,24 +25,23 @@ class TractorHitchNode {
     implement_joints_ = nh.advertise<sensor_msgs::JointState>("implement/joint_states", 10);
     draft_sub_ = nh.subscribe("implement/draft", 10, &TractorHitchNode::on_draft, this);
   }
-  // Advances the controller to time t and publishes the state for t.
-  void publish_at(double t) {
+  // Advances the controller to the stamp's time and publishes the state for it.
+  void publish_at(const ros::Time& stamp) {
+    const double t = stamp.toSec();
     if (t < kin_.state().time) return;
     kin_.advance(t, draft_);
     const auto s = kin_.state();
-    const ros::Time stamp = tillage::nodes::to_ros_time(t);
     tf_.sendTransform(tillage::nodes::to_transform(s.base_in_map, "map", "base_link", stamp));
     tf_.sendTransform(tillage::nodes::to_transform(s.implement_in_base, "base_link", "implement_hitch", stamp));
     tractor_joints_.publish(tillage::nodes::to_joint_state(s.tractor_joints, stamp));
     if (!s.implement_joints.names.empty()) implement_joints_.publish(tillage::nodes::to_joint_state(s.implement_joints, stamp));
   }
   void on_clock(const rosgraph_msgs::Clock& c) {
-    const double t = c.clock.toSec();
     if (!started_) {
-      publish_at(t);
+      publish_at(c.clock);
       started_ = true;
     }
-    publish_at(t + period_);
+    publish_at(c.clock + ros::Duration(period_));  // whole-nanosecond tick arithmetic, as the soil node's
   }
   double period() const { return period_; }
 
@@ -89,11 +88,13 @@ int main(int argc, char** argv) {
     if (own_clock) {
       ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
       ros::WallDuration(0.5).sleep();  // let subscribers connect before time starts
-      for (long k = 0; ros::ok() && (duration <= 0 || k * period <= duration + 1e-12); ++k) {
+      const ros::Duration tick(period);
+      ros::Time stamp(0, 0);
+      for (; ros::ok() && (duration <= 0 || stamp.toSec() <= duration + 1e-12); stamp += tick) {
         rosgraph_msgs::Clock c;
-        c.clock = tillage::nodes::to_ros_time(k * period);
+        c.clock = stamp;
         clock_pub.publish(c);
-        node.publish_at(k * period);
+        node.publish_at(stamp);
         ros::spinOnce();
         ros::WallDuration(period / rtf).sleep();
       }

@@ -42,7 +42,12 @@ void ScenarioRunner::prepare() {
     no_particles.particles.count = 0;
     sim_ = build_simulation(no_particles);
     bed_ = prepare_bed(*sim_, scenario_, bed_cache_);
-    pass_ = std::make_unique<TillagePass>(scenario_, *sim_, bed_.surface_height);
+    if (at_start_) {
+      Eigen::Isometry3d world_from_map = Eigen::Isometry3d::Identity();
+      world_from_map.translation() = dem::Vec3(0, 0, bed_.surface_height);
+      at_start_(sim_->time(), world_from_map);
+    }
+    pass_ = std::make_unique<TillagePass>(scenario_, *sim_, bed_.surface_height, external_);
   } else if (bed.layers.empty() && bed.target_bulk_density == 0.0 && !bed.bonds) {
     sim_ = build_simulation(scenario_);
     sim_->initialize();

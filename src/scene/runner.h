@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -26,6 +27,15 @@ class ScenarioRunner {
  public:
   // bed_cache: folder of prepared beds reused across runs ("" = prepare every time).
   explicit ScenarioRunner(Scenario s, std::string bed_cache = "");
+  // The implement_hitch pose for a tillage pass from outside (soil_dem_node: TF samples) instead
+  // of the pass's own hitch kinematics; set before prepare().
+  // `at_start(t0, world_from_map)` runs once the bed is ready and before the tools are placed, so
+  // the carrier can be given its first pose (at DEM time t0).
+  void set_external_carrier(std::shared_ptr<const dem::Trajectory> c,
+                            std::function<void(double, const Eigen::Isometry3d&)> at_start) {
+    external_ = std::move(c);
+    at_start_ = std::move(at_start);
+  }
   ~ScenarioRunner();
   // Builds the scene (throws ConfigError on bad parameters, before any output is written).
   void prepare();
@@ -51,6 +61,8 @@ class ScenarioRunner {
   std::unique_ptr<dem::Simulation> sim_;
   std::unique_ptr<TillagePass> pass_;
   std::unique_ptr<ReposeRig> rig_;
+  std::shared_ptr<const dem::Trajectory> external_;
+  std::function<void(double, const Eigen::Isometry3d&)> at_start_;
   BedReport bed_;
   TimeSeries series_;
   double next_output_ = 0.0;

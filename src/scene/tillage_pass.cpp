@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "machine/urdf_check.h"
 #include "machine/urdf_collision.h"
 #include "metrics/tillage_metrics.h"
 #include "scene/runner.h"
@@ -16,15 +17,21 @@ metrics::Box region_box(const RegionSpec& r, double surface) {
   return {Vec3(r.x_lo, r.y_lo, surface - r.bottom_depth), Vec3(r.x_hi, r.y_hi, surface - r.top_depth)};
 }
 
-TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface)
+Eigen::Isometry3d TillagePass::world_from_map() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Vec3(0, 0, surface_);
+  return t;
+}
+
+TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface, std::shared_ptr<const dem::Trajectory> external)
     : scenario_(s), sim_(sim), surface_(surface), t0_(sim.time()), next_tick_(sim.time()) {
+  external_ = external != nullptr;
   const machine::MachineSpec spec = machine::resolve_start(*s.machine);
   const std::vector<machine::LinkCollision> links =
       machine::load_urdf_collisions(spec.implement_file, "tillage_sim", machine::package_root_of(spec.implement_file));
-  Eigen::Isometry3d world_from_map = Eigen::Isometry3d::Identity();
-  world_from_map.translation() = Vec3(0, 0, surface_);
   machine_ = std::make_shared<machine::MachineKinematics>(machine::MachineKinematics::load(spec));
-  auto carrier = std::make_shared<machine::HitchTrajectory>(machine_, world_from_map, t0_);
+  reference_ = machine::link_pose_at_zero(spec.implement_file, "depth_reference").translation();
+  carrier_ = external ? external : std::make_shared<machine::HitchTrajectory>(machine_, world_from_map(), t0_);
   double r_max = 0.0;
   for (double r : sim.particles().radius) r_max = std::max(r_max, r);
   dem::ToolSet& tools = sim.enable_tools(spec.broad_phase);
@@ -53,7 +60,8 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
         t.bearing_friction = spec.bearing_friction;
       }
     }
-    tools.add(t, carrier);
+    tools.add(t, carrier_);
+    joint_of_link_.push_back(l.joint_name);
   }
   if (s.metrics.soil_fall_rate)
     volume_before_ = metrics::particle_volume_in_box(sim.particles(), region_box(*s.metrics.soil_fall_rate, surface_));
@@ -64,7 +72,7 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
 LoadSample TillagePass::sample() const {
   LoadSample l;
   const dem::ToolSet& tools = *sim_.tools();
-  const machine::MachineState st = machine_->state_at(sim_.time() - t0_);
+  const dem::Pose pose = carrier_->at(sim_.time());
   l.time = sim_.time() - t0_;
   Vec3 f = Vec3::Zero();
   double shafts = 0.0;
@@ -76,8 +84,8 @@ LoadSample TillagePass::sample() const {
   l.draft = -f.x();
   l.vertical = f.z();
   l.lateral = f.y();
-  l.depth = st.depth;
-  l.power = l.draft * st.velocity + shafts;
+  l.depth = surface_ - (pose.transform * reference_).z();
+  l.power = l.draft * pose.linear_velocity.x() + shafts;
   return l;
 }
 
@@ -85,7 +93,7 @@ void TillagePass::after_step() {
   if (sim_.time() < next_tick_ - 0.5 * sim_.dt()) return;
   next_tick_ += scenario_.run.control_period;
   samples_.push_back(sample());
-  machine_->advance(sim_.time() - t0_, samples_.back().draft);
+  if (!external_) machine_->advance(sim_.time() - t0_, samples_.back().draft);
 }
 
 std::vector<std::string> TillagePass::modules() const {

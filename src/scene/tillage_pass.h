@@ -23,8 +23,14 @@ struct LoadSample {
 
 class TillagePass {
  public:
-  // `sim` holds the prepared bed; surface: its height in the bin frame (m).
-  TillagePass(const Scenario& s, dem::Simulation& sim, double surface);
+  // `sim` holds the prepared bed; surface: its height in the bin frame (m). With `external`, the
+  // implement_hitch pose comes from it (world frame, e.g. samples of the TF a tractor node
+  // publishes) and the hitch controller is left to that node; otherwise the pass runs the machine
+  // kinematics itself.
+  TillagePass(const Scenario& s, dem::Simulation& sim, double surface,
+              std::shared_ptr<const dem::Trajectory> external = nullptr);
+  // The DEM world frame of the map frame (z = 0 on the prepared surface).
+  Eigen::Isometry3d world_from_map() const;
   double start_time() const { return t0_; }
   double end_time() const { return t0_ + scenario_.run.tillage_time; }
   // Called after every DEM step: samples loads and ticks the depth controller on control ticks.
@@ -33,6 +39,8 @@ class TillagePass {
   std::vector<Metric> metrics() const;
   const machine::MachineKinematics& machine() const { return *machine_; }
   std::vector<std::string> modules() const;
+  // URDF joint of each tool link (index as in the ToolSet; "" for fixed links).
+  const std::vector<std::string>& joint_of_link() const { return joint_of_link_; }
 
  private:
   LoadSample sample() const;
@@ -40,6 +48,10 @@ class TillagePass {
   dem::Simulation& sim_;
   double surface_, t0_;
   std::shared_ptr<machine::MachineKinematics> machine_;
+  std::shared_ptr<const dem::Trajectory> carrier_;
+  bool external_ = false;
+  dem::Vec3 reference_;  // depth reference in implement_hitch
+  std::vector<std::string> joint_of_link_;
   std::vector<LoadSample> samples_;
   double next_tick_;
   double volume_before_ = 0.0;

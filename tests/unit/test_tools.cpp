@@ -269,3 +269,26 @@ TEST(Mesh, SphericalCapDiscHasTheRequestedDiameterAndConcavity) {
 
 }  // namespace
 }  // namespace tillage::test
+
+namespace tillage {
+namespace {
+
+// Between samples the pose is interpolated; past the newest one it moves on at the last twist
+// (a DEM step may end just after it), never stops.
+TEST(SampledTrajectory, InterpolatesAndContinuesAtTheEndTwist) {
+  dem::SampledTrajectory t;
+  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = a;
+  b.translation() = dem::Vec3(1.0, 0.0, 0.0);
+  b.linear() = Eigen::AngleAxisd(0.2, dem::Vec3::UnitY()).toRotationMatrix();
+  t.add(0.0, a);
+  t.add(1.0, b);
+  EXPECT_NEAR(t.at(0.25).transform.translation().x(), 0.25, 1e-15);
+  EXPECT_NEAR(t.at(1.5).transform.translation().x(), 1.5, 1e-15);
+  EXPECT_NEAR(t.at(1.5).linear_velocity.x(), 1.0, 1e-15);
+  EXPECT_NEAR(Eigen::AngleAxisd(t.at(1.5).transform.linear()).angle(), 0.3, 1e-12);
+  EXPECT_NEAR(t.at(-0.5).transform.translation().x(), -0.5, 1e-15);
+  EXPECT_NEAR(t.at(1.5).angular_velocity.y(), 0.2, 1e-12);
+}
+
+}  // namespace
+}  // namespace tillage

@@ -1,0 +1,92 @@
+// soil_state_node: the soil's state from soil_dem_node's particle cloud (soil/particles): the
+// surface height map as a PointCloud2 of cell tops (viewable in rviz), and the bonds broken since
+// the first cloud, per region along the travel direction.
+//   ~cell (m, height-map cell)  ~region_length (m, breakage regions along x)
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+#include <map>
+
+#include "metrics/tillage_metrics.h"
+
+namespace {
+
+class SoilStateNode {
+ public:
+  SoilStateNode(ros::NodeHandle& nh, double cell, double region) : cell_(cell), region_(region) {
+    height_pub_ = nh.advertise<sensor_msgs::PointCloud2>("soil/height_map", 2);
+    breakage_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("soil/bond_breakage", 2);
+    sub_ = nh.subscribe("soil/particles", 2, &SoilStateNode::on_cloud, this);
+  }
+
+ private:
+  void on_cloud(const sensor_msgs::PointCloud2& c) {
+    std::vector<tillage::dem::Vec3> x;
+    std::vector<double> r;
+    std::map<uint32_t, float> bonds;
+    sensor_msgs::PointCloud2ConstIterator<float> ix(c, "x"), iy(c, "y"), iz(c, "z"), ir(c, "radius"), ib(c, "bonds"), id(c, "id");
+    std::map<long, long> broken;  // region -> bond ends lost
+    for (; ix != ix.end(); ++ix, ++iy, ++iz, ++ir, ++ib, ++id) {
+      x.emplace_back(*ix, *iy, *iz);
+      r.push_back(*ir);
+      const uint32_t pid = static_cast<uint32_t>(*id);
+      auto first = initial_bonds_.emplace(pid, *ib).first;
+      if (*ib < first->second) broken[std::lround(std::floor(*ix / region_))] += std::lround(first->second - *ib);
+    }
+    const tillage::metrics::HeightGrid g = tillage::metrics::height_grid(x, r, cell_);
+    sensor_msgs::PointCloud2 h;
+    h.header = c.header;
+    sensor_msgs::PointCloud2Modifier m(h);
+    m.setPointCloud2FieldsByString(1, "xyz");
+    size_t n = 0;
+    for (double v : g.height) n += std::isfinite(v);
+    m.resize(n);
+    sensor_msgs::PointCloud2Iterator<float> ox(h, "x"), oy(h, "y"), oz(h, "z");
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        if (!std::isfinite(g.at(i, j))) continue;
+        *ox = static_cast<float>(g.x0 + (i + 0.5) * g.cell);
+        *oy = static_cast<float>(g.y0 + (j + 0.5) * g.cell);
+        *oz = static_cast<float>(g.at(i, j));
+        ++ox, ++oy, ++oz;
+      }
+    height_pub_.publish(h);
+    diagnostic_msgs::DiagnosticArray a;
+    a.header = c.header;
+    diagnostic_msgs::DiagnosticStatus s;
+    s.name = "bond_breakage";
+    s.message = "bonds broken since the first cloud, per " + std::to_string(region_) + " m of x (key: region start, m)";
+    for (const auto& [k, ends] : broken) {
+      diagnostic_msgs::KeyValue kv;
+      kv.key = std::to_string(k * region_);
+      kv.value = std::to_string(ends / 2);  // each bond has two ends
+      s.values.push_back(kv);
+    }
+    a.status.push_back(s);
+    breakage_pub_.publish(a);
+  }
+  double cell_, region_;
+  std::map<uint32_t, float> initial_bonds_;
+  ros::Publisher height_pub_, breakage_pub_;
+  ros::Subscriber sub_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "soil_state_node");
+  ros::NodeHandle nh, pnh("~");
+  double cell = 0.02, region = 0.1;
+  pnh.param("cell", cell, 0.02);
+  pnh.param("region_length", region, 0.1);
+  if (!(cell > 0) || !(region > 0)) {
+    ROS_FATAL("soil_state_node: ~cell (%g) and ~region_length (%g) must be > 0 m", cell, region);
+    return 2;
+  }
+  SoilStateNode node(nh, cell, region);
+  ros::spin();
+  return 0;
+}
