@@ -95,7 +95,11 @@ BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string
     const int steel = sim.materials().index_of(s.bin.wall_material);
     dem::PlaneWall plate;
     plate.name = "compaction_plate";
-    plate.point = dem::Vec3(0, 0, surface(p, s.bin) + 0.01);
+    // Start clear of every grain: the median surface leaves some tops above it, and a plate placed
+    // through a grain would push it out at once.
+    double top = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) top = std::max(top, p.x[i].z() + p.radius[i]);
+    plate.point = dem::Vec3(0, 0, top + 0.002);
     plate.normal = -dem::Vec3::UnitZ();
     plate.velocity = dem::Vec3(0, 0, -s.bed.plate_speed);
     plate.material = steel;

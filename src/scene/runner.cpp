@@ -130,6 +130,7 @@ std::vector<Metric> ScenarioRunner::metrics() const {
                           {"bed_surface_height_mm", 1000.0 * bed_.surface_height},
                           {"bed_bulk_density_kg_m3", bed_.bulk_density},
                           {"bed_from_cache", bed_.from_cache ? 1.0 : 0.0},
+                          {"bed_bonds", static_cast<double>(bed_.bonds)},
                           {"bed_preparation_wall_s", preparation_seconds_}};
     for (const Metric& x : pass_->metrics()) m.push_back(x);
     return m;

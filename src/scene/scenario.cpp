@@ -254,6 +254,38 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
       m.raw("inversion");
     }
     s.metrics.steady_fraction = m.number("steady_fraction", 0.5, 0.05, 1.0);
+    if (m.has("crushing_rate")) {
+      YamlReader g = m.child("crushing_rate");
+      s.metrics.crushing_zone = region(g);
+      g.finish();
+    } else {
+      m.raw("crushing_rate");
+    }
+    if (m.has("ridge")) {
+      YamlReader g = m.child("ridge");
+      s.metrics.ridge = region(g);
+      g.finish();
+    } else {
+      m.raw("ridge");
+    }
+    if (m.has("surface")) {
+      YamlReader g = m.child("surface");
+      MetricsSpec::Profiles pr;
+      const std::vector<double> x = g.numbers("x"), y = g.numbers("y");
+      if (x.size() != 2 || y.size() != 2 || !(x[1] > x[0]) || !(y[1] > y[0]))
+        throw ConfigError(g.path() + ": x and y must be [low, high] with low < high (m)");
+      pr.x_lo = x[0];
+      pr.x_hi = x[1];
+      pr.y_lo = y[0];
+      pr.y_hi = y[1];
+      pr.stations = g.integer("stations", 5, 1, 1000);
+      pr.samples = g.integer("samples", 61, 3, 100000);
+      pr.band_threshold = g.number("band_threshold", 0.02, 1e-4, 1.0);
+      g.finish();
+      s.metrics.surface = pr;
+    } else {
+      m.raw("surface");
+    }
     m.finish();
   } else {
     r.raw("metrics");

@@ -94,6 +94,15 @@ struct MetricsSpec {
   std::string inversion_layer;               // its name in bed.layers
   double inversion_depth = 0.1;              // counted inverted once deeper than this
   double steady_fraction = 0.5;              // loads averaged over this last share of the pass
+  std::optional<RegionSpec> crushing_zone;   // seeds 001/002: broken-bond particles / particles here
+  // Surface profiles across y at `stations` x positions (seed 002 eqs 35, 38-41; seed 003 ridges).
+  struct Profiles {
+    double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+    int stations = 5, samples = 61;
+    double band_threshold = 0.02;  // m off the untilled surface counts as worked (strip width)
+  };
+  std::optional<Profiles> surface;
+  std::optional<RegionSpec> ridge;           // where thrown soil builds the ridge (seed 003)
 };
 
 struct Scenario {

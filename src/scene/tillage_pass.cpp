@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <unordered_map>
 
 #include "machine/urdf_check.h"
 #include "machine/urdf_collision.h"
@@ -65,6 +66,13 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
   }
   if (s.metrics.soil_fall_rate)
     volume_before_ = metrics::particle_volume_in_box(sim.particles(), region_box(*s.metrics.soil_fall_rate, surface_));
+  // The implement enters through the rear wall, and rotors throw soil backwards: the wall would
+  // pin that soil against the teeth. It opens when the pass starts (the soil face behind the
+  // start may slump; metric zones keep clear of it).
+  for (size_t w = 0; w < sim.walls().size(); ++w)
+    if (sim.walls().wall(w).name == "rear") sim.walls().wall(w).point.x() = -1e3;
+  if (sim.bonds()) breaks_before_ = sim.bonds()->breaks().size();
+  front_limit_ = s.bin.length - 2.0 * r_max;
   samples_.push_back(sample());
   sim.reset_max_overlap();
 }
@@ -76,11 +84,20 @@ LoadSample TillagePass::sample() const {
   l.time = sim_.time() - t0_;
   Vec3 f = Vec3::Zero();
   double shafts = 0.0;
+  int passive = 0;
   for (size_t i = 0; i < tools.size(); ++i) {
     const dem::LinkLoads& ld = tools.link(i).loads();
     f += ld.force;
-    if (tools.link(i).spec().joint == dem::JointKind::driven) shafts += ld.shaft_power;
+    if (tools.link(i).spec().joint == dem::JointKind::driven) {
+      shafts += ld.shaft_power;
+      l.shaft_torque += ld.shaft_torque;
+    }
+    if (tools.link(i).spec().joint == dem::JointKind::passive && ld.contacts > 0) {  // links working the soil
+      l.passive_speed += tools.link(i).angular_speed();
+      ++passive;
+    }
   }
+  if (passive) l.passive_speed /= passive;
   l.draft = -f.x();
   l.vertical = f.z();
   l.lateral = f.y();
@@ -89,9 +106,20 @@ LoadSample TillagePass::sample() const {
   return l;
 }
 
+double TillagePass::front() const {
+  const dem::ToolSet& tools = *sim_.tools();
+  double x = -1e300;
+  for (size_t i = 0; i < tools.size(); ++i) {
+    const Eigen::Isometry3d p = tools.link(i).pose(sim_.time()).transform;
+    for (const Vec3& v : tools.link(i).spec().mesh.vertices) x = std::max(x, (p * v).x());
+  }
+  return x;
+}
+
 void TillagePass::after_step() {
   if (sim_.time() < next_tick_ - 0.5 * sim_.dt()) return;
   next_tick_ += scenario_.run.control_period;
+  if (stopped_at_ < 0 && front() > front_limit_) stopped_at_ = sim_.time();
   samples_.push_back(sample());
   if (!external_) machine_->advance(sim_.time() - t0_, samples_.back().draft);
 }
@@ -103,6 +131,9 @@ std::vector<std::string> TillagePass::modules() const {
                                                                                                                             : "float")};
   m.push_back("tools:" + scenario_.machine->broad_phase);
   if (scenario_.metrics.soil_fall_rate) m.push_back("metric:soil_fall_rate");
+  if (scenario_.metrics.crushing_zone) m.push_back("metric:crushing_rate");
+  if (scenario_.metrics.surface) m.push_back("metric:surface_profiles");
+  if (scenario_.metrics.ridge) m.push_back("metric:ridge_height");
   if (scenario_.metrics.inversion) m.push_back("metric:inversion");
   return m;
 }
@@ -110,9 +141,11 @@ std::vector<std::string> TillagePass::modules() const {
 std::vector<Metric> TillagePass::metrics() const {
   // Loads: averaged over the last steady_fraction of the pass, when the implement is in the soil.
   const double from = (1.0 - scenario_.metrics.steady_fraction) * scenario_.run.tillage_time;
-  std::vector<double> draft, vertical, lateral, depth, power;
+  std::vector<double> draft, vertical, lateral, depth, power, torque, spin;
   for (const auto& s : samples_) {
     if (s.time < from - 1e-12) continue;
+    torque.push_back(s.shaft_torque);
+    spin.push_back(s.passive_speed);
     draft.push_back(s.draft);
     vertical.push_back(s.vertical);
     lateral.push_back(s.lateral);
@@ -127,8 +160,63 @@ std::vector<Metric> TillagePass::metrics() const {
                         {"tillage_depth_stability_pct", metrics::stability_pct(depth)},
                         {"power_kW_mean", 1e-3 * metrics::mean(power)},
                         {"max_overlap_pct", 100.0 * sim_.max_overlap_seen()},
-                        {"tool_time_s", sim_.tools()->seconds_in_tools}};
+                        {"tool_time_s", sim_.tools()->seconds_in_tools},
+                        {"stopped_at_front_wall", stopped_at_ >= 0 ? 1.0 : 0.0}};
+  const dem::ToolSet& tools = *sim_.tools();
+  bool driven = false, passive = false;
+  for (size_t i = 0; i < tools.size(); ++i) {
+    driven = driven || tools.link(i).spec().joint == dem::JointKind::driven;
+    passive = passive || tools.link(i).spec().joint == dem::JointKind::passive;
+  }
+  if (driven) m.push_back({"shaft_torque_Nm_mean", -metrics::mean(torque)});  // the drive's torque
+  if (passive) m.push_back({"passive_spin_rad_s_mean", metrics::mean(spin)});
   const dem::Particles& p = sim_.particles();
+  if (scenario_.metrics.crushing_zone) {
+    if (!sim_.bonds()) throw ConfigError("metrics.crushing_rate needs bed.bonds");
+    std::vector<char> broken(p.size(), 0);
+    std::unordered_map<uint32_t, size_t> index;
+    for (size_t i = 0; i < p.size(); ++i) index[p.id[i]] = i;
+    const auto& breaks = sim_.bonds()->breaks();
+    for (size_t b = breaks_before_; b < breaks.size(); ++b) {
+      broken[index.at(breaks[b].id_i)] = 1;
+      broken[index.at(breaks[b].id_j)] = 1;
+    }
+    m.push_back({"crushing_rate_pct", metrics::crushing_rate_pct(p, broken, region_box(*scenario_.metrics.crushing_zone, surface_))});
+    m.push_back({"bonds_broken", static_cast<double>(breaks.size() - breaks_before_)});
+  }
+  if (scenario_.metrics.surface) {
+    const auto& pr = *scenario_.metrics.surface;
+    const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
+    std::vector<double> flat, widths;
+    for (int k = 0; k < pr.stations; ++k) {
+      const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
+      std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples);
+      std::vector<double> finite;
+      for (double v : h)
+        if (std::isfinite(v)) finite.push_back(v);
+      if (finite.size() >= 2) flat.push_back(metrics::sample_std(finite));
+      for (double w : metrics::band_widths(h, spacing, surface_, pr.band_threshold)) widths.push_back(w);
+    }
+    if (!flat.empty()) m.push_back({"surface_flatness_mm", 1000.0 * metrics::mean(flat)});
+    if (!widths.empty()) {
+      m.push_back({"strip_width_mm", 1000.0 * metrics::mean(widths)});
+      if (widths.size() >= 2) m.push_back({"strip_width_stability_pct", metrics::stability_pct(widths)});
+    }
+  }
+  if (scenario_.metrics.ridge) {
+    // Ridge height: how far the soil thrown onto the ridge region stands above the prepared surface.
+    const metrics::Box b = region_box(*scenario_.metrics.ridge, surface_);
+    const double cell = 0.02;
+    std::vector<double> tops;
+    for (double x = b.lo.x(); x < b.hi.x(); x += cell) {
+      double top = -1e9;
+      for (size_t i = 0; i < p.size(); ++i)
+        if (std::fabs(p.x[i].x() - x - 0.5 * cell) < 0.5 * cell && p.x[i].y() >= b.lo.y() && p.x[i].y() < b.hi.y())
+          top = std::max(top, p.x[i].z() + p.radius[i]);
+      if (top > -1e8) tops.push_back(top - surface_);
+    }
+    if (!tops.empty()) m.push_back({"ridge_height_mm", 1000.0 * metrics::mean(tops)});
+  }
   if (scenario_.metrics.soil_fall_rate) {
     const double after = metrics::particle_volume_in_box(p, region_box(*scenario_.metrics.soil_fall_rate, surface_));
     m.push_back({"soil_fall_rate_pct", metrics::soil_fall_rate_pct(volume_before_, after)});

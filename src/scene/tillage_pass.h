@@ -19,6 +19,8 @@ struct LoadSample {
   double draft = 0, vertical = 0, lateral = 0;  // N: soil on the implement, -x, +z, +y
   double depth = 0;                             // m, depth reference below the surface
   double power = 0;                             // W: drawbar (draft x speed) + shafts
+  double shaft_torque = 0;                      // N m, soil on the driven shafts (sum)
+  double passive_speed = 0;                     // rad/s, mean over passive joints
 };
 
 class TillagePass {
@@ -32,7 +34,9 @@ class TillagePass {
   // The DEM world frame of the map frame (z = 0 on the prepared surface).
   Eigen::Isometry3d world_from_map() const;
   double start_time() const { return t0_; }
-  double end_time() const { return t0_ + scenario_.run.tillage_time; }
+  // The pass ends after run.tillage_time, or earlier once the implement's foremost point comes
+  // within two particle radii of the front wall (it must not pin soil against it).
+  double end_time() const { return stopped_at_ >= 0 ? stopped_at_ : t0_ + scenario_.run.tillage_time; }
   // Called after every DEM step: samples loads and ticks the depth controller on control ticks.
   void after_step();
   const std::vector<LoadSample>& samples() const { return samples_; }
@@ -55,6 +59,10 @@ class TillagePass {
   std::vector<LoadSample> samples_;
   double next_tick_;
   double volume_before_ = 0.0;
+  size_t breaks_before_ = 0;
+  double stopped_at_ = -1.0;
+  double front_limit_ = 0.0;
+  double front() const;  // foremost x of any tool vertex now
 };
 
 // Bin-frame box of a region given by depths below the surface.

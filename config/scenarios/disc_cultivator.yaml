@@ -1,0 +1,49 @@
+# Seed 003 (Yi et al., 2020): disc cultivator at the optimum (0.13 m, 4.6 km/h, adjusting angle
+# 52 deg); the discs turn passively by soil contact. Seed 003 ran no DEM; the soil is seed 000's
+# calibrated loam. A 1.2 x 0.8 m bin, periodic across (one ridge spacing), spans two half units: their inner discs throw soil onto the
+# ridge on the bin's centre line, whose height above the prepared surface is reported (agronomic
+# band 50-100 mm).
+scenario: disc_cultivator
+kind: tillage
+description: Disc cultivator pass at the seed 003 optimum.
+
+materials:
+  - {name: soil, density: 2650, shear_modulus: 1.0e6, poisson: 0.3}
+  - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
+interactions:
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.19}
+  - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
+contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
+time_step: {max_impact_speed: 3.0}
+guard: {max_overlap_fraction: 0.6}
+
+bin: {length: 1.2, width: 0.8, depth: 0.35, wall_material: steel, periodic_y: true}
+particles: {material: soil, count: 40000, radius_mean: 0.008, radius_std: 0.0008, seed: 19}
+bed:
+  layers:
+    - {name: topsoil, material: soil, depth: [0.0, 0.1]}
+    - {name: subsoil, material: soil, depth: [0.1, 1.0]}
+  layers_per_batch: 6
+
+machine:
+  tractor: ../machine/tractor.yaml
+  implement: ../../urdf/disc_cultivator.urdf
+  speed_kmh: 4.6
+  ramp_time: 0.2
+  start: [0.0, 0.4, 0.0]         # units 2 and 3 either side of the bin's centre line
+  depth_control: {mode: float, working_depth: 0.13}     # the depth wheels
+  bearing_friction: 0.5
+
+metrics:
+  ridge: {x: [0.3, 0.7], y: [-0.1, 0.1], depth: [-0.3, 0.0]}
+  surface: {x: [0.3, 0.7], y: [-0.38, 0.38], stations: 5, samples: 77, band_threshold: 0.02}
+  steady_fraction: 0.4
+
+run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.3, control_period: 0.01, output_interval: 0.01}
+
+profiles:
+  quick:
+    particles: {count: 16000, radius_mean: 0.011, radius_std: 0.0011}
+  standard: {}
+  fine:
+    particles: {count: 100000, radius_mean: 0.0055, radius_std: 0.00055}

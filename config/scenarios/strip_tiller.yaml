@@ -1,0 +1,53 @@
+# Seed 002 (Sun et al., 2022): strip rotary tiller with shallow subsoilers at 3.6 km/h, rotor
+# 240 r/min, double-helix blades, 150 mm tillage depth, in a bonded paddy soil compacted to
+# 1.54 g/cm3. A 1.0 x 0.6 m bin is one strip pitch: a 300 mm strip with its subsoiler and half of
+# each 300 mm gap; its side walls stand in the untilled gaps, where no blade reaches.
+# Seed 002 prints its bond parameters only as ranges; seed 001's are used. Particle density
+# 2650 kg/m3 (the bulk density 1540 kg/m3 needs solid grains denser than 1540 / 0.64).
+scenario: strip_tiller
+kind: tillage
+description: Strip tiller pass at the seed 002 optimum.
+
+materials:
+  - {name: soil, density: 2650, shear_modulus: 2.0e7, poisson: 0.35}
+  - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
+interactions:
+  - {pair: [soil, soil], restitution: 0.6, friction: 0.6, rolling_friction: 0.4}
+  - {pair: [soil, steel], restitution: 0.6, friction: 0.6, rolling_friction: 0.05}
+contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
+time_step: {max_impact_speed: 7.0}   # blade tips: 240 r/min x 0.25 m = 6.3 m/s
+guard: {max_overlap_fraction: 0.4}
+
+bin: {length: 1.0, width: 0.6, depth: 0.4, wall_material: steel}
+particles: {material: soil, count: 27000, radius_mean: 0.009, radius_std: 0.0009, seed: 17}
+bed:
+  layers:
+    - {name: topsoil, material: soil, depth: [0.0, 0.15]}
+    - {name: subsoil, material: soil, depth: [0.15, 1.0]}
+  layers_per_batch: 6
+  compaction: {target_bulk_density: 1540, plate_speed: 0.01}
+  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007}
+
+machine:
+  tractor: ../machine/tractor.yaml
+  implement: ../../urdf/strip_tiller.urdf
+  speed_kmh: 3.6
+  ramp_time: 0.2
+  start: [0.0, -0.3, 0.0]        # strip 3 of 4 on the bin's centre line
+  depth_control: {mode: position, working_depth: 0.22}   # subsoiler tips; the rotor works 150 mm
+  pto_rpm: 540
+  drives: [{joint: rotor_joint, gear_ratio: 2.25}]        # 540 / 240 r/min
+
+metrics:
+  crushing_rate: {x: [0.2, 0.5], y: [-0.15, 0.15], depth: [0.0, 0.15]}
+  surface: {x: [0.2, 0.5], y: [-0.3, 0.3], stations: 5, samples: 61, band_threshold: 0.02}
+  steady_fraction: 0.4
+
+run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.2, control_period: 0.005, output_interval: 0.01}
+
+profiles:
+  quick:
+    particles: {count: 9500, radius_mean: 0.0125, radius_std: 0.00125}
+  standard: {}
+  fine:
+    particles: {count: 75000, radius_mean: 0.0063, radius_std: 0.00063}
