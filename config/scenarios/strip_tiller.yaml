@@ -43,7 +43,7 @@ metrics:
   surface: {x: [0.2, 0.5], y: [-0.3, 0.3], stations: 5, samples: 61, band_threshold: 0.02}
   steady_fraction: 0.4
 
-run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.2, control_period: 0.005, output_interval: 0.01}
+run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.2, control_period: 0.005, output_interval: 0.01, open_rear_wall: true}
 
 profiles:
   quick:

@@ -41,7 +41,7 @@ metrics:
   crushing_rate: {x: [0.2, 0.5], y: [-0.2, 0.2], depth: [0.0, 0.12]}
   steady_fraction: 0.4
 
-run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.0, control_period: 0.005, output_interval: 0.01}
+run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.0, control_period: 0.005, output_interval: 0.01, open_rear_wall: true}
 
 profiles:
   quick:

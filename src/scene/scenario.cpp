@@ -201,6 +201,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     s.run.output_interval = run.number("output_interval", s.run.output_interval, 1e-6, 1e4);
     s.run.tillage_time = run.number("tillage_time", s.run.tillage_time, 1e-3, 1e3);
     s.run.control_period = run.number("control_period", s.run.control_period, 1e-5, 1.0);
+    s.run.open_rear_wall = run.boolean("open_rear_wall", false);
     s.run.threads = run.integer("threads", 0, 0, 256);
     run.finish();
   } else {

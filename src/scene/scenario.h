@@ -66,6 +66,7 @@ struct RunSpec {
   double settle_time = 2.0;           // s, upper bound on settling
   double tillage_time = 1.0;          // s of machine travel (kind tillage)
   double control_period = 0.01;       // s between hitch-controller ticks and load samples
+  bool open_rear_wall = false;        // remove the bin's rear wall when the pass starts (rotors)
   double rest_kinetic_energy = 1e-6;  // J per particle: settled below this mean kinetic energy
   double output_interval = 0.01;      // s between time-series rows
   int threads = 0;                    // 0: OpenMP default

@@ -66,11 +66,12 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
   }
   if (s.metrics.soil_fall_rate)
     volume_before_ = metrics::particle_volume_in_box(sim.particles(), region_box(*s.metrics.soil_fall_rate, surface_));
-  // The implement enters through the rear wall, and rotors throw soil backwards: the wall would
-  // pin that soil against the teeth. It opens when the pass starts (the soil face behind the
-  // start may slump; metric zones keep clear of it).
-  for (size_t w = 0; w < sim.walls().size(); ++w)
-    if (sim.walls().wall(w).name == "rear") sim.walls().wall(w).point.x() = -1e3;
+  // The implement enters through the rear wall. Rotors throw soil backwards, and the wall would pin
+  // that soil against their teeth: with run.open_rear_wall it opens as the pass starts (the soil
+  // face behind the start may then slump; metric zones keep clear of it).
+  if (s.run.open_rear_wall)
+    for (size_t w = 0; w < sim.walls().size(); ++w)
+      if (sim.walls().wall(w).name == "rear") sim.walls().wall(w).point.x() = -1e3;
   if (sim.bonds()) breaks_before_ = sim.bonds()->breaks().size();
   front_limit_ = s.bin.length - 2.0 * r_max;
   samples_.push_back(sample());
@@ -106,12 +107,17 @@ LoadSample TillagePass::sample() const {
   return l;
 }
 
+// Foremost x of the tool parts below 100 mm above the prepared surface (frames and masts higher up
+// may pass over the front wall).
 double TillagePass::front() const {
   const dem::ToolSet& tools = *sim_.tools();
   double x = -1e300;
   for (size_t i = 0; i < tools.size(); ++i) {
     const Eigen::Isometry3d p = tools.link(i).pose(sim_.time()).transform;
-    for (const Vec3& v : tools.link(i).spec().mesh.vertices) x = std::max(x, (p * v).x());
+    for (const Vec3& v : tools.link(i).spec().mesh.vertices) {
+      const Vec3 w = p * v;
+      if (w.z() < surface_ + 0.1) x = std::max(x, w.x());  // parts that can meet the soil
+    }
   }
   return x;
 }

@@ -62,7 +62,7 @@ class TillagePass {
   size_t breaks_before_ = 0;
   double stopped_at_ = -1.0;
   double front_limit_ = 0.0;
-  double front() const;  // foremost x of any tool vertex now
+  double front() const;
 };
 
 // Bin-frame box of a region given by depths below the surface.
