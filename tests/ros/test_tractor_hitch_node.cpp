@@ -6,6 +6,7 @@
 #include <sensor_msgs/JointState.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -23,23 +24,26 @@ TEST(TractorHitchNode, TreeDepthSpeedAndHitchPoints) {
   ros::Subscriber js = nh.subscribe<sensor_msgs::JointState>("joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr& m) {
     for (const auto& n : m->name) joints.insert(n);
   });
-  // Wait for simulated time to pass the start ramp (0.5 s) with some margin.
+  // The listener holds TF only from when it connected: pick the sample times after that (and after
+  // the 0.5 s start ramp), on the node's 0.02 s tick grid, and wait until both have been published.
   const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(60.0);
-  while (ros::ok() && ros::Time::now().toSec() < 2.5 && ros::WallTime::now() < give_up) {
+  while (ros::ok() && ros::Time::now().toSec() <= 0.0 && ros::WallTime::now() < give_up) ros::WallDuration(0.01).sleep();
+  const double first = ros::Time::now().toSec();
+  const double a = std::ceil((std::max(first, 0.5) + 0.3) / 0.02) * 0.02;
+  const ros::Time t1(a), t2(a + 1.0);
+  while (ros::ok() && ros::Time::now() < t2 + ros::Duration(0.5) && ros::WallTime::now() < give_up) {
     ros::spinOnce();
     ros::WallDuration(0.02).sleep();
   }
-  ASSERT_GE(ros::Time::now().toSec(), 2.5) << "no simulated time from tractor_hitch_node";
+  ASSERT_GE(ros::Time::now().toSec(), (t2 + ros::Duration(0.5)).toSec()) << "simulated time from tractor_hitch_node stalled";
 
-  // Stamps the node published (multiples of its 0.02 s period).
-  const ros::Time t1(1.0), t2(2.0);
   const double depth = 0.2, speed = 5.75 / 3.6;
   const auto ref = origin(tf, "map", "depth_reference", t1);
   EXPECT_NEAR(ref.z, -depth, 1e-3) << "the share edge is not at the commanded depth";
   const double x1 = origin(tf, "map", "base_link", t1).x, x2 = origin(tf, "map", "base_link", t2).x;
   EXPECT_NEAR((x2 - x1) / (t2 - t1).toSec(), speed, 1e-3 * speed);
   // After the 0.5 s ramp: x(t) = start + v (t - ramp / 2).
-  EXPECT_NEAR(x1, -1.5 + speed * (1.0 - 0.25), 1e-6);
+  EXPECT_NEAR(x1, -1.5 + speed * (t1.toSec() - 0.25), 1e-6);
 
   // The tree: tractor links from robot_state_publisher, implement links hang off the hitch.
   for (const char* f : {"base_link", "rear_wheel_left", "rockshaft", "lift_rod_left", "lower_link_left", "top_link",
