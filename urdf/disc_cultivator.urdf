@@ -48,7 +48,7 @@
     <inertial>
       <origin xyz="-0.621154 0.000000 0.011646" rpy="0 0 0"/>
       <mass value="29.845700"/>
-      <inertia ixx="0.570705" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.282425"/>
+      <inertia ixx="0.548516" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.260235"/>
     </inertial>
     <visual>
       <geometry><mesh filename="package://tillage_sim/urdf/meshes/disc_cultivator/unit_1.stl"/></geometry>
@@ -100,7 +100,7 @@
     <inertial>
       <origin xyz="-0.621154 0.000000 0.011646" rpy="0 0 0"/>
       <mass value="29.845700"/>
-      <inertia ixx="0.570705" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.282425"/>
+      <inertia ixx="0.548516" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.260235"/>
     </inertial>
     <visual>
       <geometry><mesh filename="package://tillage_sim/urdf/meshes/disc_cultivator/unit_2.stl"/></geometry>
@@ -152,7 +152,7 @@
     <inertial>
       <origin xyz="-0.621154 0.000000 0.011646" rpy="0 0 0"/>
       <mass value="29.845700"/>
-      <inertia ixx="0.570705" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.282425"/>
+      <inertia ixx="0.548516" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.260235"/>
     </inertial>
     <visual>
       <geometry><mesh filename="package://tillage_sim/urdf/meshes/disc_cultivator/unit_3.stl"/></geometry>
@@ -204,7 +204,7 @@
     <inertial>
       <origin xyz="-0.621154 0.000000 0.011646" rpy="0 0 0"/>
       <mass value="29.845700"/>
-      <inertia ixx="0.570705" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.282425"/>
+      <inertia ixx="0.548516" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.260235"/>
     </inertial>
     <visual>
       <geometry><mesh filename="package://tillage_sim/urdf/meshes/disc_cultivator/unit_4.stl"/></geometry>
@@ -256,7 +256,7 @@
     <inertial>
       <origin xyz="-0.621154 0.000000 0.011646" rpy="0 0 0"/>
       <mass value="29.845700"/>
-      <inertia ixx="0.570705" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.282425"/>
+      <inertia ixx="0.548516" ixy="0.000000" ixz="0.151882" iyy="2.384665" iyz="0.000000" izz="2.260235"/>
     </inertial>
     <visual>
       <geometry><mesh filename="package://tillage_sim/urdf/meshes/disc_cultivator/unit_5.stl"/></geometry>
@@ -339,13 +339,13 @@
   <joint name="disc_1_left_joint" type="continuous">
     <parent link="unit_1"/>
     <child link="disc_1_left"/>
-    <origin xyz="-0.850000 0.220000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
+    <origin xyz="-0.850000 0.150000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="disc_1_right_joint" type="continuous">
     <parent link="unit_1"/>
     <child link="disc_1_right"/>
-    <origin xyz="-0.850000 -0.220000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
+    <origin xyz="-0.850000 -0.150000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="depth_wheel_1_joint" type="continuous">
@@ -362,13 +362,13 @@
   <joint name="disc_2_left_joint" type="continuous">
     <parent link="unit_2"/>
     <child link="disc_2_left"/>
-    <origin xyz="-0.850000 0.220000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
+    <origin xyz="-0.850000 0.150000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="disc_2_right_joint" type="continuous">
     <parent link="unit_2"/>
     <child link="disc_2_right"/>
-    <origin xyz="-0.850000 -0.220000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
+    <origin xyz="-0.850000 -0.150000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="depth_wheel_2_joint" type="continuous">
@@ -385,13 +385,13 @@
   <joint name="disc_3_left_joint" type="continuous">
     <parent link="unit_3"/>
     <child link="disc_3_left"/>
-    <origin xyz="-0.850000 0.220000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
+    <origin xyz="-0.850000 0.150000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="disc_3_right_joint" type="continuous">
     <parent link="unit_3"/>
     <child link="disc_3_right"/>
-    <origin xyz="-0.850000 -0.220000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
+    <origin xyz="-0.850000 -0.150000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="depth_wheel_3_joint" type="continuous">
@@ -408,13 +408,13 @@
   <joint name="disc_4_left_joint" type="continuous">
     <parent link="unit_4"/>
     <child link="disc_4_left"/>
-    <origin xyz="-0.850000 0.220000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
+    <origin xyz="-0.850000 0.150000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="disc_4_right_joint" type="continuous">
     <parent link="unit_4"/>
     <child link="disc_4_right"/>
-    <origin xyz="-0.850000 -0.220000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
+    <origin xyz="-0.850000 -0.150000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="depth_wheel_4_joint" type="continuous">
@@ -431,13 +431,13 @@
   <joint name="disc_5_left_joint" type="continuous">
     <parent link="unit_5"/>
     <child link="disc_5_left"/>
-    <origin xyz="-0.850000 0.220000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
+    <origin xyz="-0.850000 0.150000 -0.300814" rpy="0.523599 0.000000 -0.907571"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="disc_5_right_joint" type="continuous">
     <parent link="unit_5"/>
     <child link="disc_5_right"/>
-    <origin xyz="-0.850000 -0.220000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
+    <origin xyz="-0.850000 -0.150000 -0.300814" rpy="0.523599 0.000000 -2.234021"/>
     <axis xyz="0.000000 1.000000 0.000000"/>
   </joint>
   <joint name="depth_wheel_5_joint" type="continuous">

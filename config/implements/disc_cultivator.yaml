@@ -11,7 +11,7 @@ disc_cultivator:
   adjusting_angle_deg: 52.0    # 20-60 deg
   shaft_angle_deg: 120.0       # the two disc shafts of a unit
   working_depth: 0.13          # 60-150 mm
-  disc_offset: 0.22
+  disc_offset: 0.15            # unit centre to disc centre: neighbouring units' discs leave the ridge between them
   mouldboard_gap: 0.02
   depth_wheel_diameter: 0.35
   tine_depth: 0.08

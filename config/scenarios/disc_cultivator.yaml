@@ -17,8 +17,8 @@ contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential
 time_step: {max_impact_speed: 3.0}
 guard: {max_overlap_fraction: 0.6}
 
-bin: {length: 1.2, width: 0.8, depth: 0.35, wall_material: steel, periodic_y: true}
-particles: {material: soil, count: 40000, radius_mean: 0.008, radius_std: 0.0008, seed: 19}
+bin: {length: 2.2, width: 0.8, depth: 0.35, wall_material: steel, periodic_y: true}
+particles: {material: soil, count: 75000, radius_mean: 0.008, radius_std: 0.0008, seed: 19}
 bed:
   layers:
     - {name: topsoil, material: soil, depth: [0.0, 0.1]}
@@ -30,20 +30,21 @@ machine:
   implement: ../../urdf/disc_cultivator.urdf
   speed_kmh: 4.6
   ramp_time: 0.2
-  start: [0.0, 0.4, 0.0]         # units 2 and 3 either side of the bin's centre line
+  start: [0.0, 0.4, 0.0]         # the middle unit (3) on the seam, its discs at y = +-0.25
+  tool_links: [unit_3, disc_3_left, disc_3_right, depth_wheel_3]
   depth_control: {mode: float, working_depth: 0.13}     # the depth wheels
   bearing_friction: 0.5
 
 metrics:
-  ridge: {x: [0.3, 0.7], y: [-0.1, 0.1], depth: [-0.3, 0.0]}
-  surface: {x: [0.3, 0.7], y: [-0.38, 0.38], stations: 5, samples: 77, band_threshold: 0.02}
+  ridge: {x: [0.9, 1.3], y: [-0.1, 0.1], depth: [-0.3, 0.0]}
+  surface: {x: [0.9, 1.3], y: [-0.38, 0.38], stations: 5, samples: 77, band_threshold: 0.02}
   steady_fraction: 0.4
 
-run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.3, control_period: 0.01, output_interval: 0.01}
+run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 2.0, control_period: 0.01, output_interval: 0.01}
 
 profiles:
   quick:
-    particles: {count: 16000, radius_mean: 0.011, radius_std: 0.0011}
+    particles: {count: 29000, radius_mean: 0.011, radius_std: 0.0011}
   standard: {}
   fine:
-    particles: {count: 100000, radius_mean: 0.0055, radius_std: 0.00055}
+    particles: {count: 190000, radius_mean: 0.0055, radius_std: 0.00055}

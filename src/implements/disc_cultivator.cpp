@@ -41,7 +41,7 @@ Description generate_disc_cultivator(scene::YamlReader& r) {
   const double adjusting = deg(p.number("adjusting_angle_deg", 52.0, 20.0, 60.0));  // seed 003: 20-60 deg
   const double shaft_angle = deg(p.number("shaft_angle_deg", 120.0, 90.0, 170.0));
   const double depth = p.number("working_depth", 0.13, 0.06, 0.15);              // seed 003: 60-150 mm
-  const double disc_offset = p.number("disc_offset", 0.22, 0.1, 0.4);  // unit centre to disc centre, across
+  const double disc_offset = p.number("disc_offset", 0.15, 0.1, 0.4);  // unit centre to disc centre, across
   const double board_gap = p.number("mouldboard_gap", 0.02, 0.005, 0.05);
   const double wheel_d = p.number("depth_wheel_diameter", 0.35, 0.2, 0.6);
   const double tine_depth = p.number("tine_depth", 0.08, 0.03, 0.15);

@@ -48,6 +48,13 @@ MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir)
   m.tool_material = r.text("tool_material", "steel");
   m.bearing_friction = r.number("bearing_friction", 0.5, 0.0, 1e4);
   m.broad_phase = r.choice("broad_phase", "bullet_bvh", {"bullet_bvh", "grid"});
+  if (r.has("tool_links")) {
+    const YAML::Node n = r.raw("tool_links");
+    if (!n.IsSequence() || n.size() == 0) throw ConfigError(r.path() + ".tool_links: expected a list of URDF link names");
+    for (const auto& x : n) m.tool_links.push_back(x.as<std::string>());
+  } else {
+    r.raw("tool_links");
+  }
   if (!m.drives.empty() && !(m.pto_rpm > 0))
     throw ConfigError(r.path() + ": drives need pto_rpm > 0 (allowed (0, 1200] r/min)");
   return m;

@@ -35,6 +35,9 @@ struct MachineSpec {
   std::string tool_material = "steel";  // material of every tool link
   double bearing_friction = 0.5;        // N m, Coulomb torque of each passive bearing
   std::string broad_phase = "bullet_bvh";  // tool-triangle candidates: bullet_bvh or grid
+  // URDF links that become DEM tools (empty: every link with collision geometry). A bin periodic
+  // across holds one repeat of a machine built of repeats; list that repeat's links.
+  std::vector<std::string> tool_links;
 };
 
 // Reads the scenario's `machine:` section; relative file names are taken from `base_dir`.

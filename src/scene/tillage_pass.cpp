@@ -1,5 +1,6 @@
 #include "scene/tillage_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <unordered_map>
@@ -28,8 +29,17 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     : scenario_(s), sim_(sim), surface_(surface), t0_(sim.time()), next_tick_(sim.time()) {
   external_ = external != nullptr;
   const machine::MachineSpec spec = machine::resolve_start(*s.machine);
-  const std::vector<machine::LinkCollision> links =
+  std::vector<machine::LinkCollision> links =
       machine::load_urdf_collisions(spec.implement_file, "tillage_sim", machine::package_root_of(spec.implement_file));
+  if (!spec.tool_links.empty()) {
+    std::vector<machine::LinkCollision> chosen;
+    for (const auto& name : spec.tool_links) {
+      auto it = std::find_if(links.begin(), links.end(), [&](const machine::LinkCollision& l) { return l.link == name; });
+      if (it == links.end()) throw ConfigError("machine.tool_links: '" + name + "' is not a link with collision geometry in " + spec.implement_file);
+      chosen.push_back(*it);
+    }
+    links = std::move(chosen);
+  }
   machine_ = std::make_shared<machine::MachineKinematics>(machine::MachineKinematics::load(spec));
   reference_ = machine::link_pose_at_zero(spec.implement_file, "depth_reference").translation();
   carrier_ = external ? external : std::make_shared<machine::HitchTrajectory>(machine_, world_from_map(), t0_);

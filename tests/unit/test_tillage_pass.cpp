@@ -59,6 +59,18 @@ TEST(TillagePass, BladeAtDepthMovesTheSoilInItsPathOnly) {
   for (const auto& x : s) EXPECT_NEAR(x.power, x.draft * (x.time > 0 ? 1.0 : 0.0), 1e-9);  // drawbar only
 }
 
+TEST(TillagePass, AnUnknownToolLinkIsRefusedNamingIt) {
+  Scenario s = load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml");
+  s.machine->tool_links = {"blade", "no_such_link"};
+  ScenarioRunner run(s);
+  try {
+    run.prepare();
+    ADD_FAILURE() << "accepted";
+  } catch (const dem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_link"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TillagePass, ScenarioWithoutMachineOrWithAnUnknownLayerIsRefused) {
   const std::string base = "scenario: x\nkind: tillage\nmaterials: [{name: soil, density: 2650, shear_modulus: 1.0e7, poisson: 0.3}]\n"
                            "interactions: [{pair: [soil, soil], restitution: 0.3, friction: 0.5}]\n"
