@@ -104,7 +104,7 @@ LoadSample TillagePass::sample() const {
       l.shaft_torque += ld.shaft_torque;
     }
     if (tools.link(i).spec().joint == dem::JointKind::passive && ld.contacts > 0) {  // links working the soil
-      l.passive_speed += tools.link(i).angular_speed();
+      l.passive_speed += std::fabs(tools.link(i).angular_speed());  // mirrored discs turn opposite ways
       ++passive;
     }
   }

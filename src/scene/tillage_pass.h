@@ -20,7 +20,7 @@ struct LoadSample {
   double depth = 0;                             // m, depth reference below the surface
   double power = 0;                             // W: drawbar (draft x speed) + shafts
   double shaft_torque = 0;                      // N m, soil on the driven shafts (sum)
-  double passive_speed = 0;                     // rad/s, mean over passive joints
+  double passive_speed = 0;                     // rad/s, mean |spin| of passive joints in contact
 };
 
 class TillagePass {
