@@ -87,12 +87,7 @@ HitchPoints read_hitch_points(scene::YamlReader& r) {
 }
 
 Description generate_description(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = scene::load_yaml_file(path);
   if (!root.IsMap()) throw ConfigError(path + ": expected a map of parameters");
   scene::YamlReader r(root, path);
   const std::string kind =

@@ -65,12 +65,7 @@ TractorGeometry read_tractor_geometry(scene::YamlReader& r) {
 }
 
 TractorGeometry load_tractor_geometry(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = scene::load_yaml_file(path);
   scene::YamlReader r(root, path);
   r.text("kind");
   scene::YamlReader t = r.child("tractor");

@@ -39,6 +39,9 @@ class YamlReader {
   std::set<std::string> read_;
 };
 
+// Parses a YAML file; ConfigError naming the file for a missing or malformed one.
+YAML::Node load_yaml_file(const std::string& path);
+
 // Merges `over` onto `base` (maps recursively, everything else replaced) and returns the result.
 YAML::Node merge_yaml(const YAML::Node& base, const YAML::Node& over);
 
