@@ -224,27 +224,33 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
   }
   if (r.has("metrics")) {
     YamlReader m = r.child("metrics");
-    const auto region = [](YamlReader& g) {
+    const auto range = [](YamlReader& g, const std::string& key, double& lo, double& hi) {
+      const std::vector<double> v = g.numbers(key);
+      if (v.size() != 2 || !(v[1] > v[0]) || !std::isfinite(v[0]) || !std::isfinite(v[1]))
+        throw ConfigError(g.path() + "." + key + ": expected [low, high] with low < high (m)");
+      lo = v[0];
+      hi = v[1];
+    };
+    const auto region = [&range](YamlReader& g) {
       RegionSpec rs;
-      const auto pair = [&g](const std::string& key, double& lo, double& hi) {
-        const std::vector<double> v = g.numbers(key);
-        if (v.size() != 2 || !(v[1] > v[0]) || !std::isfinite(v[0]) || !std::isfinite(v[1]))
-          throw ConfigError(g.path() + "." + key + ": expected [low, high] with low < high (m)");
-        lo = v[0];
-        hi = v[1];
-      };
-      pair("x", rs.x_lo, rs.x_hi);
-      pair("y", rs.y_lo, rs.y_hi);
-      pair("depth", rs.top_depth, rs.bottom_depth);
+      range(g, "x", rs.x_lo, rs.x_hi);
+      range(g, "y", rs.y_lo, rs.y_hi);
+      range(g, "depth", rs.top_depth, rs.bottom_depth);
       return rs;
     };
-    if (m.has("soil_fall_rate")) {
-      YamlReader g = m.child("soil_fall_rate");
-      s.metrics.soil_fall_rate = region(g);
+    // A module given by its region alone.
+    const auto region_module = [&](const std::string& key, std::optional<RegionSpec>& out) {
+      if (!m.has(key)) {
+        m.raw(key);
+        return;
+      }
+      YamlReader g = m.child(key);
+      out = region(g);
       g.finish();
-    } else {
-      m.raw("soil_fall_rate");
-    }
+    };
+    region_module("soil_fall_rate", s.metrics.soil_fall_rate);
+    region_module("crushing_rate", s.metrics.crushing_zone);
+    region_module("ridge", s.metrics.ridge);
     if (m.has("inversion")) {
       YamlReader g = m.child("inversion");
       s.metrics.inversion = region(g);
@@ -255,30 +261,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
       m.raw("inversion");
     }
     s.metrics.steady_fraction = m.number("steady_fraction", 0.5, 0.05, 1.0);
-    if (m.has("crushing_rate")) {
-      YamlReader g = m.child("crushing_rate");
-      s.metrics.crushing_zone = region(g);
-      g.finish();
-    } else {
-      m.raw("crushing_rate");
-    }
-    if (m.has("ridge")) {
-      YamlReader g = m.child("ridge");
-      s.metrics.ridge = region(g);
-      g.finish();
-    } else {
-      m.raw("ridge");
-    }
     if (m.has("surface")) {
       YamlReader g = m.child("surface");
       MetricsSpec::Profiles pr;
-      const std::vector<double> x = g.numbers("x"), y = g.numbers("y");
-      if (x.size() != 2 || y.size() != 2 || !(x[1] > x[0]) || !(y[1] > y[0]))
-        throw ConfigError(g.path() + ": x and y must be [low, high] with low < high (m)");
-      pr.x_lo = x[0];
-      pr.x_hi = x[1];
-      pr.y_lo = y[0];
-      pr.y_hi = y[1];
+      range(g, "x", pr.x_lo, pr.x_hi);
+      range(g, "y", pr.y_lo, pr.y_hi);
       pr.stations = g.integer("stations", 5, 1, 1000);
       pr.samples = g.integer("samples", 61, 3, 100000);
       pr.band_threshold = g.number("band_threshold", 0.02, 1e-4, 1.0);
