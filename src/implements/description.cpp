@@ -38,14 +38,7 @@ void DescriptionBuilder::add_link(const std::string& link, std::vector<Part> par
 void DescriptionBuilder::add_frame(const std::string& link) { d_.robot.links.push_back(UrdfLink{link, {}, {}}); }
 
 void DescriptionBuilder::fixed(const std::string& parent, const std::string& child, const Vec3& xyz, const Vec3& rpy) {
-  UrdfJoint j;
-  j.name = child + "_joint";
-  j.type = "fixed";
-  j.parent = parent;
-  j.child = child;
-  j.xyz = xyz;
-  j.rpy = rpy;
-  d_.robot.joints.push_back(j);
+  d_.robot.joints.push_back(make_joint(child + "_joint", "fixed", parent, child, xyz, rpy));
 }
 
 void DescriptionBuilder::hitch_head(const HitchPoints& h) {

@@ -98,24 +98,11 @@ Description generate_disc_cultivator(scene::YamlReader& r) {
     b.fixed("implement_frame", "unit_" + id, Vec3(0, yu, 0));
     for (const auto& [name, pose] : discs) {
       b.add_link(name, {{name, disc}});
-      UrdfJoint j;
-      j.name = name + "_joint";
-      j.type = "continuous";
-      j.parent = "unit_" + id;
-      j.child = name;
-      j.xyz = pose.translation();
-      j.rpy = rpy_of(pose.linear());
-      b.add_joint(j);
+      b.add_joint(make_joint(name + "_joint", "continuous", "unit_" + id, name, pose.translation(), rpy_of(pose.linear())));
     }
     const std::string wheel = "depth_wheel_" + id;
     b.add_link(wheel, {{wheel, cylinder_at(0.5 * wheel_d, 0.1, segments, Eigen::Isometry3d::Identity())}});
-    UrdfJoint w;
-    w.name = wheel + "_joint";
-    w.type = "continuous";
-    w.parent = "unit_" + id;
-    w.child = wheel;
-    w.xyz = Vec3(0.15, 0, surface + 0.5 * wheel_d);
-    b.add_joint(w);
+    b.add_joint(make_joint(wheel + "_joint", "continuous", "unit_" + id, wheel, Vec3(0.15, 0, surface + 0.5 * wheel_d)));
   }
   b.add_frame("depth_reference");
   b.fixed("implement_frame", "depth_reference", Vec3(0, 0, surface - depth));

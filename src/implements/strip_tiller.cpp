@@ -117,13 +117,8 @@ Description generate_strip_tiller(scene::YamlReader& r) {
   b.add_link("rotor", {{"rotor_shaft", cylinder_at(0.5 * shaft_od, shaft_len, 48, Eigen::Isometry3d::Identity()), 0.0, shaft_mass},
                        {"rotor_holders", holders},
                        {"rotor_blades", blades}});
-  UrdfJoint j;
-  j.name = "rotor_joint";
-  j.type = "continuous";
-  j.parent = "implement_frame";
-  j.child = "rotor";
-  j.xyz = Vec3(-0.7, 0, (subsoil_depth - tillage_depth + radius) - frame_z);
-  b.add_joint(j);
+  b.add_joint(make_joint("rotor_joint", "continuous", "implement_frame", "rotor",
+                         Vec3(-0.7, 0, (subsoil_depth - tillage_depth + radius) - frame_z)));
   b.add_frame("depth_reference");
   b.fixed("implement_frame", "depth_reference", Vec3(0.0, 0.0, -frame_z));
   return b.finish();

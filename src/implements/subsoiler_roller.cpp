@@ -92,13 +92,8 @@ Description generate_subsoiler_roller(scene::YamlReader& r) {
   holders.finalize();
   tooth_set.finalize();
   b.add_link("crushing_roller", {{"crushing_shaft", shaft}, {"crushing_holders", holders}, {"crushing_teeth", tooth_set}});
-  UrdfJoint roller;
-  roller.name = "crushing_roller_joint";
-  roller.type = "continuous";
-  roller.parent = "implement_frame";
-  roller.child = "crushing_roller";
-  roller.xyz = Vec3(x_roller, 0, (surface - roller_depth + tip_r) - frame_z);
-  b.add_joint(roller);
+  b.add_joint(make_joint("crushing_roller_joint", "continuous", "implement_frame", "crushing_roller",
+                         Vec3(x_roller, 0, (surface - roller_depth + tip_r) - frame_z)));
 
   TriangleMesh press = cylinder_at(0.5 * press_d - 0.02, width, segments, Eigen::Isometry3d::Identity());
   for (int k = 0; k < press_teeth; ++k) {
@@ -108,11 +103,8 @@ Description generate_subsoiler_roller(scene::YamlReader& r) {
   }
   press.finalize();
   b.add_link("press_roller", {{"press_roller", press}});
-  UrdfJoint pj = roller;
-  pj.name = "press_roller_joint";
-  pj.child = "press_roller";
-  pj.xyz = Vec3(x_press, 0, (surface + 0.5 * press_d - 0.005) - frame_z);
-  b.add_joint(pj);
+  b.add_joint(make_joint("press_roller_joint", "continuous", "implement_frame", "press_roller",
+                         Vec3(x_press, 0, (surface + 0.5 * press_d - 0.005) - frame_z)));
 
   b.add_frame("depth_reference");
   b.fixed("subsoiler_left", "depth_reference", Vec3(0, -0.5 * shank_spacing, 0));

@@ -13,17 +13,6 @@
 namespace tillage::implements {
 
 namespace {
-UrdfJoint joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
-                const Vec3& xyz, const Vec3& axis = Vec3::UnitY()) {
-  UrdfJoint j;
-  j.name = name;
-  j.type = type;
-  j.parent = parent;
-  j.child = child;
-  j.xyz = xyz;
-  j.axis = axis;
-  return j;
-}
 // A bar of `length` from the frame origin along -x.
 TriangleMesh bar(double length, double section) {
   return box_at(Vec3(length, section, section), pose_xyz_rpy(Vec3(-0.5 * length, 0, 0), Vec3::Zero()));
@@ -58,7 +47,7 @@ Description generate_tractor(scene::YamlReader& r) {
     const double rubber = 1100.0;  // kg/m^3 of a tyre's solid equivalent: a cylinder of the tyre's size
     TriangleMesh m = cylinder_at(radius, width, 48, Eigen::Isometry3d::Identity());
     b.add_link(name, {{name, m, 0.0, solid_mass(m, rubber)}});
-    b.add_joint(joint(name + "_joint", "continuous", "base_link", name, Vec3(x, y, radius)));
+    b.add_joint(make_joint(name + "_joint", "continuous", "base_link", name, Vec3(x, y, radius)));
   };
   wheel("rear_wheel_left", 0, 0.5 * t.track, t.rear_wheel_radius, t.rear_wheel_width);
   wheel("rear_wheel_right", 0, -0.5 * t.track, t.rear_wheel_radius, t.rear_wheel_width);
@@ -71,7 +60,7 @@ Description generate_tractor(scene::YamlReader& r) {
     rockshaft.append(box_at(Vec3(h.lift_arm_length, 0.04, 0.06), pose_xyz_rpy(Vec3(-0.5 * h.lift_arm_length, s * y_pin, 0), Vec3::Zero())));
   rockshaft.finalize();
   b.add_link("rockshaft", {{"rockshaft", rockshaft}});
-  UrdfJoint rj = joint("rockshaft_joint", "revolute", "base_link", "rockshaft", Vec3(-h.rockshaft.x, 0, h.rockshaft.z));
+  UrdfJoint rj = make_joint("rockshaft_joint", "revolute", "base_link", "rockshaft", Vec3(-h.rockshaft.x, 0, h.rockshaft.z));
   rj.lower = h.rockshaft_min;
   rj.upper = h.rockshaft_max;
   b.add_joint(rj);
@@ -79,21 +68,21 @@ Description generate_tractor(scene::YamlReader& r) {
   for (const auto& [side, s] : {std::pair<std::string, double>{"left", 1.0}, {"right", -1.0}}) {
     const std::string rod = "lift_rod_" + side, lower = "lower_link_" + side;
     b.add_link(rod, {{rod, bar(h.lift_rod_length, 0.03)}});
-    b.add_joint(joint(rod + "_joint", "continuous", "rockshaft", rod, Vec3(-h.lift_arm_length, s * y_pin, 0)));
+    b.add_joint(make_joint(rod + "_joint", "continuous", "rockshaft", rod, Vec3(-h.lift_arm_length, s * y_pin, 0)));
     b.add_frame(rod + "_end");
     b.fixed(rod, rod + "_end", Vec3(-h.lift_rod_length, 0, 0));
     b.add_link(lower, {{lower, bar(h.lower_link_length, 0.05)}});
-    b.add_joint(joint(lower + "_joint", "continuous", "base_link", lower, Vec3(-h.lower_link_pivot.x, s * y_pin, h.lower_link_pivot.z)));
+    b.add_joint(make_joint(lower + "_joint", "continuous", "base_link", lower, Vec3(-h.lower_link_pivot.x, s * y_pin, h.lower_link_pivot.z)));
     b.add_frame(lower + "_pin");  // the lower hitch point
     b.fixed(lower, lower + "_pin", Vec3(-h.lower_link_length, 0, 0));
   }
   b.add_link("top_link", {{"top_link", bar(h.top_link_length, 0.05)}});
-  b.add_joint(joint("top_link_joint", "continuous", "base_link", "top_link", Vec3(-h.top_link_pivot.x, 0, h.top_link_pivot.z)));
+  b.add_joint(make_joint("top_link_joint", "continuous", "base_link", "top_link", Vec3(-h.top_link_pivot.x, 0, h.top_link_pivot.z)));
   b.add_frame("top_link_pin");  // the upper hitch point
   b.fixed("top_link", "top_link_pin", Vec3(-h.top_link_length, 0, 0));
 
   b.add_link("pto_shaft", {{"pto_shaft", cylinder_at(0.0175, 0.1, 16, pose_xyz_rpy(Vec3(-0.05, 0, 0), Vec3(0, 0, 0.5 * dem::kPi)))}});
-  b.add_joint(joint("pto_joint", "continuous", "base_link", "pto_shaft", Vec3(-t.pto_rear, 0, t.pto_height), Vec3(-1, 0, 0)));
+  b.add_joint(make_joint("pto_joint", "continuous", "base_link", "pto_shaft", Vec3(-t.pto_rear, 0, t.pto_height), Vec3::Zero(), Vec3(-1, 0, 0)));
   return b.finish();
 }
 

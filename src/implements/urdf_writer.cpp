@@ -25,6 +25,19 @@ std::string escape_comment(const std::string& s) {
 }
 }  // namespace
 
+UrdfJoint make_joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
+                     const Vec3& xyz, const Vec3& rpy, const Vec3& axis) {
+  UrdfJoint j;
+  j.name = name;
+  j.type = type;
+  j.parent = parent;
+  j.child = child;
+  j.xyz = xyz;
+  j.rpy = rpy;
+  j.axis = axis;
+  return j;
+}
+
 const UrdfLink* UrdfRobot::link(const std::string& n) const {
   for (const auto& l : links)
     if (l.name == n) return &l;

@@ -25,6 +25,9 @@ struct UrdfJoint {
   double effort = 1e4, velocity = 50.0;
 };
 
+UrdfJoint make_joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
+                     const Vec3& xyz, const Vec3& rpy = Vec3::Zero(), const Vec3& axis = Vec3::UnitY());
+
 struct UrdfRobot {
   std::string name;
   std::vector<std::string> comment_lines;  // provenance: generator and parameters
