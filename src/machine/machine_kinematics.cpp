@@ -84,7 +84,19 @@ MachineKinematics::MachineKinematics(MachineSpec spec, TractorGeometry tractor, 
   motion_.validate();
   spec_.depth.validate();
   // Every mode starts with the implement at its working depth below the ground under the wheels.
-  rockshaft_ = rockshaft_for_point_height(tractor_.hitch, reference_, -spec_.depth.working_depth);
+  set_rockshaft(rockshaft_for_point_height(tractor_.hitch, reference_, -spec_.depth.working_depth));
+}
+
+void MachineKinematics::set_rockshaft(double q) {
+  rockshaft_ = q;
+  hitch_ = solve_hitch(tractor_.hitch, q);
+  implement_in_base_ = implement_pose(hitch_);
+}
+
+Eigen::Isometry3d MachineKinematics::base_in_map(double t) const {
+  Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
+  b.translation() = spec_.start + Vec3(motion_.distance(t), 0, 0);
+  return b;
 }
 
 MachineKinematics MachineKinematics::load(const MachineSpec& spec) {
@@ -96,7 +108,7 @@ MachineKinematics MachineKinematics::load(const MachineSpec& spec) {
 void MachineKinematics::advance(double t, double draft) {
   if (t < time_) throw ConfigError("MachineKinematics::advance: time went backwards");
   const double dt = t - time_;
-  if (spec_.depth.mode == DepthMode::draft) rockshaft_ = spec_.depth.update(tractor_.hitch, rockshaft_, draft, dt);
+  if (spec_.depth.mode == DepthMode::draft) set_rockshaft(spec_.depth.update(tractor_.hitch, rockshaft_, draft, dt));
   time_ = t;
 }
 
@@ -105,9 +117,9 @@ MachineState MachineKinematics::state_at(double t) const {
   s.time = t;
   s.distance = motion_.distance(t);
   s.velocity = motion_.velocity(t);
-  s.base_in_map.translation() = spec_.start + Vec3(s.distance, 0, 0);
-  s.hitch = solve_hitch(tractor_.hitch, rockshaft_);
-  s.implement_in_base = implement_pose(s.hitch);
+  s.base_in_map = base_in_map(t);
+  s.hitch = hitch_;
+  s.implement_in_base = implement_in_base_;
   s.depth = -(s.implement_in_base * reference_).z();
   const HitchGeometry& g = tractor_.hitch;
   const auto angle = [](const Point2& from, const Point2& to) { return std::atan2(to.z - from.z, to.x - from.x); };
@@ -142,11 +154,11 @@ MachineState MachineKinematics::state_at(double t) const {
 }
 
 dem::Pose HitchTrajectory::at(double t) const {
-  const MachineState s = k_->state_at(std::max(0.0, t - t0_));
+  const double tm = std::max(0.0, t - t0_);
   dem::Pose p;
-  p.transform = world_from_map_ * s.base_in_map * s.implement_in_base;
+  p.transform = world_from_map_ * k_->base_in_map(tm) * k_->implement_in_base();
   // The hitch holds still on the tractor between controller ticks: the twist is the travel.
-  p.linear_velocity = world_from_map_.linear() * Vec3(s.velocity, 0, 0);
+  p.linear_velocity = world_from_map_.linear() * Vec3(k_->velocity(tm), 0, 0);
   return p;
 }
 

@@ -43,9 +43,7 @@ void ScenarioRunner::prepare() {
     sim_ = build_simulation(no_particles);
     bed_ = prepare_bed(*sim_, scenario_, bed_cache_);
     if (at_start_) {
-      Eigen::Isometry3d world_from_map = Eigen::Isometry3d::Identity();
-      world_from_map.translation() = dem::Vec3(0, 0, bed_.surface_height);
-      at_start_(sim_->time(), world_from_map);
+      at_start_(sim_->time(), TillagePass::world_from_map_at(bed_.surface_height));
     }
     pass_ = std::make_unique<TillagePass>(scenario_, *sim_, bed_.surface_height, external_);
   } else if (bed.layers.empty() && bed.target_bulk_density == 0.0 && !bed.bonds) {

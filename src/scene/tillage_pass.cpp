@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <unordered_map>
 
-#include "machine/urdf_check.h"
 #include "machine/urdf_collision.h"
 #include "metrics/tillage_metrics.h"
 #include "scene/runner.h"
@@ -19,9 +18,9 @@ metrics::Box region_box(const RegionSpec& r, double surface) {
   return {Vec3(r.x_lo, r.y_lo, surface - r.bottom_depth), Vec3(r.x_hi, r.y_hi, surface - r.top_depth)};
 }
 
-Eigen::Isometry3d TillagePass::world_from_map() const {
+Eigen::Isometry3d TillagePass::world_from_map_at(double surface) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Vec3(0, 0, surface_);
+  t.translation() = Vec3(0, 0, surface);
   return t;
 }
 
@@ -41,7 +40,6 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     links = std::move(chosen);
   }
   machine_ = std::make_shared<machine::MachineKinematics>(machine::MachineKinematics::load(spec));
-  reference_ = machine::link_pose_at_zero(spec.implement_file, "depth_reference").translation();
   carrier_ = external ? external : std::make_shared<machine::HitchTrajectory>(machine_, world_from_map(), t0_);
   double r_max = 0.0;
   for (double r : sim.particles().radius) r_max = std::max(r_max, r);
@@ -112,7 +110,7 @@ LoadSample TillagePass::sample() const {
   l.draft = -f.x();
   l.vertical = f.z();
   l.lateral = f.y();
-  l.depth = surface_ - (pose.transform * reference_).z();
+  l.depth = surface_ - (pose.transform * machine_->depth_reference()).z();
   l.power = l.draft * pose.linear_velocity.x() + shafts;
   return l;
 }

@@ -32,7 +32,8 @@ class TillagePass {
   TillagePass(const Scenario& s, dem::Simulation& sim, double surface,
               std::shared_ptr<const dem::Trajectory> external = nullptr);
   // The DEM world frame of the map frame (z = 0 on the prepared surface).
-  Eigen::Isometry3d world_from_map() const;
+  Eigen::Isometry3d world_from_map() const { return world_from_map_at(surface_); }
+  static Eigen::Isometry3d world_from_map_at(double surface);
   double start_time() const { return t0_; }
   // The pass ends after run.tillage_time, or earlier once the implement's foremost point comes
   // within two particle radii of the front wall (it must not pin soil against it).
@@ -54,7 +55,6 @@ class TillagePass {
   std::shared_ptr<machine::MachineKinematics> machine_;
   std::shared_ptr<const dem::Trajectory> carrier_;
   bool external_ = false;
-  dem::Vec3 reference_;  // depth reference in implement_hitch
   std::vector<std::string> joint_of_link_;
   std::vector<LoadSample> samples_;
   double next_tick_;
