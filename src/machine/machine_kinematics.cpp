@@ -153,13 +153,23 @@ MachineState MachineKinematics::state_at(double t) const {
   return s;
 }
 
-dem::Pose HitchTrajectory::at(double t) const {
-  const double tm = std::max(0.0, t - t0_);
-  dem::Pose p;
-  p.transform = world_from_map_ * k_->base_in_map(tm) * k_->implement_in_base();
-  // The hitch holds still on the tractor between controller ticks: the twist is the travel.
-  p.linear_velocity = world_from_map_.linear() * Vec3(k_->velocity(tm), 0, 0);
-  return p;
+Eigen::Isometry3d as_transmitted(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.rotation());
+  return Eigen::Isometry3d(Eigen::Translation3d(t.translation().x(), t.translation().y(), t.translation().z()) *
+                           Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()));
+}
+
+HitchPose hitch_pose_of(const MachineState& s) { return {as_transmitted(s.base_in_map), as_transmitted(s.implement_in_base)}; }
+
+int64_t period_nanoseconds(double period_s) {
+  if (!(period_s > 0.0) || !(period_s < 1e6)) throw ConfigError("control period must be in (0, 1e6) s, got " + std::to_string(period_s));
+  const double whole = std::floor(period_s);
+  return static_cast<int64_t>(whole) * 1000000000 + static_cast<int64_t>(std::round((period_s - whole) * 1e9));
+}
+
+double tick_seconds(int64_t tick, int64_t period_ns) {
+  const int64_t ns = tick * period_ns;
+  return static_cast<double>(ns / 1000000000) + 1e-9 * static_cast<double>(ns % 1000000000);
 }
 
 }  // namespace tillage::machine

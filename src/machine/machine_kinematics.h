@@ -2,6 +2,7 @@
 // scenario, and the kinematics tractor_hitch_node publishes (poses and joint states). ROS-free.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,18 +100,22 @@ class MachineKinematics {
   double time_ = 0.0;
 };
 
-// The implement_hitch frame in the DEM world as a tool carrier: world_from_map places the map
-// (z = 0 on the soil surface) in the bin, and machine time is world time minus start_time.
-class HitchTrajectory final : public dem::Trajectory {
- public:
-  HitchTrajectory(std::shared_ptr<const MachineKinematics> k, const Eigen::Isometry3d& world_from_map, double start_time)
-      : k_(std::move(k)), world_from_map_(world_from_map), t0_(start_time) {}
-  dem::Pose at(double t) const override;
-
- private:
-  std::shared_ptr<const MachineKinematics> k_;
-  Eigen::Isometry3d world_from_map_;
-  double t0_;
+// The implement_hitch pose at a control tick as TF carries it: the tractor base in map and the
+// hitch in the base, each after the trip through a geometry_msgs/Transform. The soil DEM is
+// carried on these samples whether they come from TF (soil_dem_node) or from the pass's own
+// kinematics (tillage_run), so both paths step the same tool along the same poses.
+struct HitchPose {
+  Eigen::Isometry3d base_in_map = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d implement_in_base = Eigen::Isometry3d::Identity();
 };
+// A transform as the receiver of a geometry_msgs/Transform rebuilds it (translation + unit
+// quaternion, bit for bit what tf2_eigen's conversions give).
+Eigen::Isometry3d as_transmitted(const Eigen::Isometry3d& t);
+HitchPose hitch_pose_of(const MachineState& s);
+
+// Control ticks in whole nanoseconds, with ros::Time's arithmetic (a Duration built from seconds,
+// added k times, read back with toSec), so the core and the nodes name the same instants.
+int64_t period_nanoseconds(double period_s);
+double tick_seconds(int64_t tick, int64_t period_ns);
 
 }  // namespace tillage::machine

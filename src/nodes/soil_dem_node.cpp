@@ -89,45 +89,64 @@ int main(int argc, char** argv) {
   try {
     tillage::scene::ScenarioRunner runner(tillage::scene::load_scenario(scenario_path, profile), bed_cache);
     const bool tillage = runner.scenario().kind == "tillage";
-    std::shared_ptr<tillage::dem::SampledTrajectory> carrier;
-    const auto wait_pose = [&](const ros::Time& stamp) -> Eigen::Isometry3d {
+    const bool from_tf = tillage && follow_tf;
+    // The two TF hops are looked up separately: a direct parent-child lookup at the newest stamp
+    // hands back the published numbers unchanged, so the DEM sees the very poses tillage_run
+    // samples from the same kinematics.
+    const auto hop = [&](const char* parent, const char* child, const ros::Time& stamp) {
+      return tf2::transformToEigen(tf.lookupTransform(parent, child, stamp));
+    };
+    const auto wait_pose = [&](const ros::Time& stamp) -> tillage::machine::HitchPose {
       const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(tf_timeout);
-      while (ros::ok() && !tf.canTransform("map", "implement_hitch", stamp)) {
+      while (ros::ok() && !(tf.canTransform("map", "base_link", stamp) && tf.canTransform("base_link", "implement_hitch", stamp))) {
         if (ros::WallTime::now() > give_up)
-          throw std::runtime_error("no map -> implement_hitch transform for t = " + std::to_string(stamp.toSec()) +
+          throw std::runtime_error("no map -> base_link -> implement_hitch transform for t = " + std::to_string(stamp.toSec()) +
                                    " s within " + std::to_string(tf_timeout) + " s: is tractor_hitch_node running?");
         ros::WallDuration(0.001).sleep();
       }
-      return tf2::transformToEigen(tf.lookupTransform("map", "implement_hitch", stamp));
+      return {hop("map", "base_link", stamp), hop("base_link", "implement_hitch", stamp)};
     };
-    if (tillage && follow_tf) {
-      carrier = std::make_shared<tillage::dem::SampledTrajectory>();
-      // The first pose must be there before the tools are placed, once the bed is ready.
-      runner.set_external_carrier(carrier, [&](double t0, const Eigen::Isometry3d& world_from_map) {
-        rosgraph_msgs::Clock c;
-        c.clock = to_ros_time(0.0);
-        pub.clock.publish(c);
-        carrier->add(t0, world_from_map * wait_pose(ros::Time(0, 0)));
+    rosgraph_msgs::Clock clock;
+    clock.clock = to_ros_time(0.0);
+    if (from_tf) {
+      // tractor_hitch_node answers its first /clock with the pose at time 0 and every later one
+      // with the pose one tick ahead. Time 0 can only be asked for as "the newest", so the stamp
+      // is checked; /clock is repeated only while no pose has come at all (a late subscriber).
+      runner.use_external_hitch([&]() {
+        const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(tf_timeout);
+        ros::WallTime resend = ros::WallTime::now();
+        while (ros::ok() && !tf.canTransform("map", "implement_hitch", ros::Time(0))) {
+          if (ros::WallTime::now() >= resend) {
+            pub.clock.publish(clock);
+            resend += ros::WallDuration(2.0);
+          }
+          if (ros::WallTime::now() > give_up) throw std::runtime_error("no implement pose from TF: is tractor_hitch_node running?");
+          ros::WallDuration(0.001).sleep();
+        }
+        const auto base = tf.lookupTransform("map", "base_link", ros::Time(0));
+        const auto hitch = tf.lookupTransform("base_link", "implement_hitch", ros::Time(0));
+        if (!base.header.stamp.isZero() || !hitch.header.stamp.isZero())
+          throw std::runtime_error("the first implement pose on TF is not for t = 0 (is a second tractor node publishing?)");
+        return tillage::machine::HitchPose{tf2::transformToEigen(base), tf2::transformToEigen(hitch)};
       });
     }
     runner.prepare();
     const double t0 = runner.start_time();
     ROS_INFO("soil_dem_node: %s (profile %s), %zu particles, dt %g s%s", runner.scenario().name.c_str(),
              runner.scenario().profile.c_str(), runner.simulation().particles().size(), runner.simulation().dt(),
-             carrier ? ", implement pose from TF" : "");
-    rosgraph_msgs::Clock clock;
-    clock.clock = to_ros_time(0.0);
+             from_tf ? ", implement pose from TF" : "");
     pub.clock.publish(clock);
     const Eigen::Isometry3d world_from_map = tillage ? runner.pass()->world_from_map() : Eigen::Isometry3d::Identity();
-    // Tick k is at k x control_period in whole nanoseconds, the same arithmetic tractor_hitch_node
-    // uses for "one tick after the clock", so both name the same instants exactly.
-    const ros::Duration tick(control_period);
-    ros::Time stamp(0, 0);
+    // Tick k is at k x control_period in whole nanoseconds, as tractor_hitch_node counts them
+    // (ros::Duration arithmetic) and as the core samples its own kinematics.
+    const int64_t period_ns = tillage::machine::period_nanoseconds(control_period);
+    if (ros::Duration(control_period).toNSec() != period_ns) throw std::logic_error("tick arithmetic differs from ros::Duration");
     double next_cloud = 0.0;
-    while (ros::ok()) {
-      stamp += tick;
-      const double machine_t = stamp.toSec();
-      if (carrier) carrier->add(t0 + machine_t, world_from_map * wait_pose(stamp));
+    for (int64_t k = 1; ros::ok(); ++k) {
+      const double machine_t = tillage::machine::tick_seconds(k, period_ns);
+      ros::Time stamp;
+      stamp.fromNSec(static_cast<uint64_t>(k * period_ns));
+      if (from_tf) runner.add_hitch_pose(machine_t, wait_pose(stamp));
       const bool more = runner.advance_to(t0 + machine_t);
       clock.clock = more ? stamp : to_ros_time(runner.time() - t0);
       if (tillage) publish_tools(pub, pnh, runner, runner.time(), clock.clock);

@@ -3,8 +3,9 @@
 // robot_state_publisher) and the implement's driven joints; reads the draft for draft control.
 //   ~scenario (path)  ~profile  ~control_period (s)
 //   ~publish_clock (bool): standalone, own /clock advanced at ~real_time_factor; otherwise follow
-//   /clock and publish, at each tick t, the pose for t + control_period: the soil node steps the DEM
-//   to that time only once the pose has arrived (lockstep, independent of scheduling).
+//   /clock and publish, at each tick t, the pose for t + control_period (for the first clock, the
+//   pose at its own time): the soil node steps the DEM to that time only once the pose has
+//   arrived (lockstep, independent of scheduling).
 #include <geometry_msgs/WrenchStamped.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -37,11 +38,10 @@ class TractorHitchNode {
     if (!s.implement_joints.names.empty()) implement_joints_.publish(tillage::nodes::to_joint_state(s.implement_joints, stamp));
   }
   void on_clock(const rosgraph_msgs::Clock& c) {
-    if (!started_) {
-      publish_at(c.clock);
-      started_ = true;
-    }
-    publish_at(c.clock + ros::Duration(period_));  // whole-nanosecond tick arithmetic, as the soil node's
+    // The first clock asks for the pose at its own time (the soil node reads it as "the newest"),
+    // every later one for the pose one tick ahead, in whole-nanosecond tick arithmetic.
+    publish_at(started_ ? c.clock + ros::Duration(period_) : c.clock);
+    started_ = true;
   }
   double period() const { return period_; }
 

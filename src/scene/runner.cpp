@@ -42,10 +42,9 @@ void ScenarioRunner::prepare() {
     no_particles.particles.count = 0;
     sim_ = build_simulation(no_particles);
     bed_ = prepare_bed(*sim_, scenario_, bed_cache_);
-    if (at_start_) {
-      at_start_(sim_->time(), TillagePass::world_from_map_at(bed_.surface_height));
-    }
-    pass_ = std::make_unique<TillagePass>(scenario_, *sim_, bed_.surface_height, external_);
+    std::optional<machine::HitchPose> first;
+    if (first_pose_) first = first_pose_();
+    pass_ = std::make_unique<TillagePass>(scenario_, *sim_, bed_.surface_height, first);
   } else if (bed.layers.empty() && bed.target_bulk_density == 0.0 && !bed.bonds) {
     sim_ = build_simulation(scenario_);
     sim_->initialize();
@@ -84,6 +83,7 @@ bool ScenarioRunner::advance_to(double t) {
   const double n = static_cast<double>(sim_->particles().size());
   const double end = std::min(t, end_time());
   while (sim_->time() < end - 0.5 * sim_->dt()) {
+    if (pass_) pass_->before_step();
     sim_->step();
     if (pass_) pass_->after_step();
     if (rig_ && rig_->after_step()) {

@@ -27,15 +27,12 @@ class ScenarioRunner {
  public:
   // bed_cache: folder of prepared beds reused across runs ("" = prepare every time).
   explicit ScenarioRunner(Scenario s, std::string bed_cache = "");
-  // The implement_hitch pose for a tillage pass from outside (soil_dem_node: TF samples) instead
-  // of the pass's own hitch kinematics; set before prepare().
-  // `at_start(t0, world_from_map)` runs once the bed is ready and before the tools are placed, so
-  // the carrier can be given its first pose (at DEM time t0).
-  void set_external_carrier(std::shared_ptr<const dem::Trajectory> c,
-                            std::function<void(double, const Eigen::Isometry3d&)> at_start) {
-    external_ = std::move(c);
-    at_start_ = std::move(at_start);
-  }
+  // Tillage passes: the implement_hitch poses come from outside (soil_dem_node: TF from
+  // tractor_hitch_node) instead of the pass's own kinematics; set before prepare().
+  // `first_pose()` runs once the bed is ready, before the tools are placed, and returns the pose at
+  // machine time 0; later poses go in through add_hitch_pose before advancing to their tick.
+  void use_external_hitch(std::function<machine::HitchPose()> first_pose) { first_pose_ = std::move(first_pose); }
+  void add_hitch_pose(double machine_t, const machine::HitchPose& p) { pass_->add_hitch_pose(machine_t, p); }
   ~ScenarioRunner();
   // Builds the scene (throws ConfigError on bad parameters, before any output is written).
   void prepare();
@@ -61,8 +58,7 @@ class ScenarioRunner {
   std::unique_ptr<dem::Simulation> sim_;
   std::unique_ptr<TillagePass> pass_;
   std::unique_ptr<ReposeRig> rig_;
-  std::shared_ptr<const dem::Trajectory> external_;
-  std::function<void(double, const Eigen::Isometry3d&)> at_start_;
+  std::function<machine::HitchPose()> first_pose_;
   BedReport bed_;
   TimeSeries series_;
   double next_output_ = 0.0;

@@ -24,9 +24,10 @@ Eigen::Isometry3d TillagePass::world_from_map_at(double surface) {
   return t;
 }
 
-TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface, std::shared_ptr<const dem::Trajectory> external)
+TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface, std::optional<machine::HitchPose> external_first)
     : scenario_(s), sim_(sim), surface_(surface), t0_(sim.time()), next_tick_(sim.time()) {
-  external_ = external != nullptr;
+  external_ = external_first.has_value();
+  period_ns_ = machine::period_nanoseconds(s.run.control_period);
   const machine::MachineSpec spec = machine::resolve_start(*s.machine);
   std::vector<machine::LinkCollision> links =
       machine::load_urdf_collisions(spec.implement_file, "tillage_sim", machine::package_root_of(spec.implement_file));
@@ -40,7 +41,9 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     links = std::move(chosen);
   }
   machine_ = std::make_shared<machine::MachineKinematics>(machine::MachineKinematics::load(spec));
-  carrier_ = external ? external : std::make_shared<machine::HitchTrajectory>(machine_, world_from_map(), t0_);
+  carrier_ = std::make_shared<dem::SampledTrajectory>();
+  const machine::HitchPose first = external_ ? *external_first : machine::hitch_pose_of(machine_->state());
+  carrier_->add(t0_, world_from_map() * first.base_in_map * first.implement_in_base);
   double r_max = 0.0;
   for (double r : sim.particles().radius) r_max = std::max(r_max, r);
   dem::ToolSet& tools = sim.enable_tools(spec.broad_phase);
@@ -130,12 +133,33 @@ double TillagePass::front() const {
   return x;
 }
 
+void TillagePass::add_hitch_pose(double machine_t, const machine::HitchPose& p) {
+  if (!(machine_t > last_pose_time_))
+    throw std::runtime_error("tillage pass: implement pose for machine time " + std::to_string(machine_t) +
+                             " s is not after the previous one (" + std::to_string(last_pose_time_) + " s)");
+  carrier_->add(t0_ + machine_t, world_from_map() * p.base_in_map * p.implement_in_base);
+  last_pose_time_ = machine_t;
+}
+
+void TillagePass::before_step() {
+  // The same test as ScenarioRunner::advance_to's loop, so a node that adds the pose for tick k
+  // and then advances to it steps exactly the steps the pass steps on its own.
+  while (!(sim_.time() < t0_ + last_pose_time_ - 0.5 * sim_.dt())) {
+    if (external_)
+      throw std::runtime_error("tillage pass: no implement pose after machine time " + std::to_string(last_pose_time_) +
+                               " s; the DEM does not step ahead of the poses");
+    const double t = machine::tick_seconds(next_pose_tick_++, period_ns_);
+    // The controller hears the draft of the last tick, as tractor_hitch_node hears implement/draft.
+    machine_->advance(t, samples_.back().draft);
+    add_hitch_pose(t, machine::hitch_pose_of(machine_->state()));
+  }
+}
+
 void TillagePass::after_step() {
   if (sim_.time() < next_tick_ - 0.5 * sim_.dt()) return;
   next_tick_ += scenario_.run.control_period;
   if (stopped_at_ < 0 && front() > front_limit_) stopped_at_ = sim_.time();
   samples_.push_back(sample());
-  if (!external_) machine_->advance(sim_.time() - t0_, samples_.back().draft);
 }
 
 std::vector<std::string> TillagePass::modules() const {

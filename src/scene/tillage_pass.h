@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,13 @@ struct LoadSample {
 
 class TillagePass {
  public:
-  // `sim` holds the prepared bed; surface: its height in the bin frame (m). With `external`, the
-  // implement_hitch pose comes from it (world frame, e.g. samples of the TF a tractor node
-  // publishes) and the hitch controller is left to that node; otherwise the pass runs the machine
-  // kinematics itself.
+  // `sim` holds the prepared bed; surface: its height in the bin frame (m). The tools ride on
+  // implement_hitch poses sampled at the control ticks (whole nanoseconds of machine time) and
+  // interpolated between them. With `external_first` (the pose at machine time 0), every later
+  // sample must come through add_hitch_pose (soil_dem_node: TF from tractor_hitch_node, which
+  // also runs the depth controller); otherwise the pass samples its own machine kinematics.
   TillagePass(const Scenario& s, dem::Simulation& sim, double surface,
-              std::shared_ptr<const dem::Trajectory> external = nullptr);
+              std::optional<machine::HitchPose> external_first = std::nullopt);
   // The DEM world frame of the map frame (z = 0 on the prepared surface).
   Eigen::Isometry3d world_from_map() const { return world_from_map_at(surface_); }
   static Eigen::Isometry3d world_from_map_at(double surface);
@@ -38,7 +40,13 @@ class TillagePass {
   // The pass ends after run.tillage_time, or earlier once the implement's foremost point comes
   // within two particle radii of the front wall (it must not pin soil against it).
   double end_time() const { return stopped_at_ >= 0 ? stopped_at_ : t0_ + scenario_.run.tillage_time; }
-  // Called after every DEM step: samples loads and ticks the depth controller on control ticks.
+  // The pose at the next control tick (machine time, s), from outside.
+  void add_hitch_pose(double machine_t, const machine::HitchPose& p);
+  // Called before every DEM step: the step needs the pose of the first tick ahead of it; with its
+  // own kinematics the pass ticks the depth controller and samples it, with external poses a
+  // missing one is an error (the DEM never steps on a pose that has not arrived).
+  void before_step();
+  // Called after every DEM step: samples the loads on control ticks.
   void after_step();
   const std::vector<LoadSample>& samples() const { return samples_; }
   std::vector<Metric> metrics() const;
@@ -53,8 +61,11 @@ class TillagePass {
   dem::Simulation& sim_;
   double surface_, t0_;
   std::shared_ptr<machine::MachineKinematics> machine_;
-  std::shared_ptr<const dem::Trajectory> carrier_;
+  std::shared_ptr<dem::SampledTrajectory> carrier_;
   bool external_ = false;
+  int64_t period_ns_ = 0;
+  int64_t next_pose_tick_ = 1;
+  double last_pose_time_ = 0.0;  // machine time of the newest pose sample
   std::vector<std::string> joint_of_link_;
   std::vector<LoadSample> samples_;
   double next_tick_;

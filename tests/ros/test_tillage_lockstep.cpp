@@ -1,13 +1,15 @@
 // rostest of the node set in lockstep: the blade's depth comes out at the commanded 20 mm (the
 // DEM carried the tool on the poses tractor_hitch_node published), each tick's wrench arrives,
-// the soil state and online metrics are published, and the final draft agrees with a headless
-// tillage_run of the same scenario (same core, same bed; the TF path may round the pose).
+// the soil state and online metrics are published, and every metric agrees with a headless
+// tillage_run of the same scenario to 1e-9 relative (same core, same bed, the same tick-sampled
+// poses: the TF path carries them unchanged).
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -54,7 +56,17 @@ TEST(TillageLockstep, BladePassThroughTheNodeSet) {
   EXPECT_GT(heights, 1);
   EXPECT_GT(online, 30);
 
-  EXPECT_NEAR(draft, j["metrics"]["draft_force_N_mean"].get<double>(), 0.1 * draft);
+  // Everything but the clocks on the wall.
+  const auto node = nlohmann::json::parse(std::ifstream("/tmp/tillage_sim_rostest_blade_pass/metrics.json"));
+  int compared = 0;
+  for (const auto& [key, value] : j["metrics"].items()) {
+    if (key.find("wall") != std::string::npos || key == "real_time_factor" || key == "tool_time_s") continue;
+    ASSERT_TRUE(node["metrics"].contains(key)) << key;
+    const double a = value.get<double>(), b = node["metrics"][key].get<double>();
+    EXPECT_LE(std::fabs(a - b), 1e-9 * std::max(std::fabs(a), 1e-300)) << key << ": headless " << a << ", node set " << b;
+    ++compared;
+  }
+  EXPECT_GE(compared, 10);
   // metrics_node wrote its file when the final metrics arrived.
   for (int i = 0; i < 200 && !std::filesystem::exists("/tmp/tillage_sim_rostest_blade_pass/metrics_ros.json"); ++i) {
     ros::spinOnce();
