@@ -226,4 +226,20 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_tillage_lockstep PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TILLAGE_RUN_BIN="$<TARGET_FILE:tillage_run>")
   add_dependencies(test_tillage_lockstep soil_dem_node tractor_hitch_node soil_state_node metrics_node tillage_run)
+
+  add_rostest_gtest(test_bad_scenario tests/ros/bad_scenario.test tests/ros/test_bad_scenario.cpp)
+  target_include_directories(test_bad_scenario SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_bad_scenario ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(test_bad_scenario PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_bad_scenario soil_dem_node tractor_hitch_node soil_state_node metrics_node)
+
+  # Every scenario through the node set at its ci profile: one test program, one small .test
+  # (and its expectations YAML) per scenario, all including tests/ros/scenario_run.launch.
+  add_rostest_gtest(test_scenario_run tests/ros/scenarios/in_situ_plough.test tests/ros/test_scenario_run.cpp)
+  target_include_directories(test_scenario_run SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_scenario_run nlohmann_json::nlohmann_json ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(test_scenario_run soil_dem_node tractor_hitch_node soil_state_node metrics_node)
+  foreach(s subsoiler_roller strip_tiller disc_cultivator angle_of_repose)
+    add_rostest(tests/ros/scenarios/${s}.test DEPENDENCIES test_scenario_run)
+  endforeach()
 endif()

@@ -7,7 +7,7 @@
   <arg name="implement_urdf" default="$(find tillage_sim)/urdf/$(arg implement).urdf"/>
   <arg name="profile" default=""/>
   <arg name="own_clock" default="false" doc="true: publish /clock here (no soil_dem_node)"/>
-  <arg name="control_period" default="0.01" doc="s of simulated time per control tick"/>
+  <arg name="control_period" default="0" doc="s of simulated time per lockstep tick (0: the scenario's run.control_period)"/>
   <arg name="real_time_factor" default="1.0" doc="with own_clock: simulated seconds per wall second"/>
   <arg name="duration" default="0" doc="with own_clock: stop after this many simulated seconds (0: never)"/>
   <param name="/use_sim_time" value="true"/>

@@ -11,7 +11,7 @@
   <arg name="bed_cache" default="$(env PWD)/results/bed_cache" doc="prepared beds reused across runs"/>
   <arg name="record" default="false" doc="rosbag of /clock, /tf, joint states, wrenches, metrics into out/run.bag"/>
   <arg name="rviz" default="false" doc="open rviz on the soil and the machine"/>
-  <arg name="control_period" default="0.01" doc="s of simulated time per lockstep tick"/>
+  <arg name="control_period" default="0" doc="s of simulated time per lockstep tick (0: the scenario's run.control_period)"/>
   <arg name="cloud_period" default="0.05" doc="s of simulated time between soil point clouds (0: none)"/>
   <arg name="stop_when_done" default="true" doc="shut everything down when the run ends"/>
   <param name="/use_sim_time" value="true"/>
@@ -34,7 +34,7 @@
   <node pkg="tillage_sim" type="metrics_node" name="metrics" output="screen">
     <param name="out" value="$(arg out)"/>
   </node>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
-        args="-O $(arg out)/run.bag -e '/clock|/tf|/tf_static|/joint_states|/implement/.*|/soil/height_map|/soil/bond_breakage|/metrics/online|/soil_dem/.*'"/>
+  <node if="$(arg record)" pkg="tillage_sim" type="record_run.sh" name="recorder"
+        args="$(arg out) -e '/clock|/tf|/tf_static|/joint_states|/implement/.*|/soil/height_map|/soil/bond_breakage|/metrics/online|/soil_dem/.*'"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find tillage_sim)/config/rviz/tillage.rviz"/>
 </launch>

@@ -39,3 +39,11 @@ profiles:
   fine:
     particles: {count: 40000, radius_mean: 0.0012, radius_std: 0.00012}
     funnel: {flow_time: 10.0}
+  ci:                           # rostest size (checks the plumbing, not the paper): the paper's
+    # surface energy holds grains this coarse in the funnel, so this heap is cohesionless
+    particles: {count: 1200, radius_mean: 0.002, radius_std: 0.0002}
+    funnel: {flow_time: 1.0}
+    run: {settle_time: 0.3}
+    interactions:
+      - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051}
+      - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}

@@ -48,3 +48,6 @@ profiles:
   standard: {}
   fine:
     particles: {count: 190000, radius_mean: 0.0055, radius_std: 0.00055}
+  ci:                           # rostest size (checks the plumbing, not the paper)
+    particles: {count: 6000, radius_mean: 0.02, radius_std: 0.002}
+    run: {tillage_time: 0.8}

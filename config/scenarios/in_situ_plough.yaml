@@ -65,3 +65,6 @@ profiles:
   standard: {}
   fine:
     particles: {count: 160000, radius_mean: 0.006, radius_std: 0.0006}
+  ci:                           # rostest size: 40 mm grains, a shorter pass (checks the plumbing, not the paper)
+    particles: {count: 3600, radius_mean: 0.02, radius_std: 0.002}
+    run: {tillage_time: 0.6}

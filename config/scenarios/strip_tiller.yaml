@@ -51,3 +51,7 @@ profiles:
   standard: {}
   fine:
     particles: {count: 75000, radius_mean: 0.0063, radius_std: 0.00063}
+  ci:                           # rostest size, no compaction (checks the plumbing, not the paper)
+    particles: {count: 2600, radius_mean: 0.02, radius_std: 0.002}
+    bed: {compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
+    run: {tillage_time: 0.5}

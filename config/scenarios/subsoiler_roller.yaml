@@ -49,3 +49,6 @@ profiles:
   standard: {}
   fine:
     particles: {count: 60000, radius_mean: 0.0066, radius_std: 0.00066}
+  ci:                           # rostest size (checks the plumbing, not the paper)
+    particles: {count: 2200, radius_mean: 0.02, radius_std: 0.002}
+    run: {tillage_time: 0.5}

@@ -28,7 +28,7 @@ MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir)
   m.start_given = r.has("start") && !r.boolean("auto_start_x", true);
   scene::YamlReader d = r.child("depth_control");
   m.depth.mode = parse_depth_mode(d.choice("mode", "position", {"position", "draft", "float"}));
-  m.depth.working_depth = d.number("working_depth", -0.5, 0.6);
+  m.depth.working_depth = d.number("working_depth", 0.0, 0.6);
   m.depth.draft_set_point = d.number("draft_set_point", 0.0, 0.0, 1e6);
   m.depth.draft_gain = d.number("draft_gain", 0.0, 0.0, 1.0);
   m.depth.max_rate = d.number("max_rate", 0.5, 1e-6, 5.0);

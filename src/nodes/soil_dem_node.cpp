@@ -1,12 +1,14 @@
 // soil_dem_node: owns /clock and advances the DEM core in lockstep control ticks of simulated
 // time. It only reads parameters, calls the core, and converts results to messages.
-//   ~scenario (path)  ~profile  ~out (dir)  ~control_period (s)  ~bed_cache (dir, "" = none)
+//   ~scenario (path)  ~profile  ~out (dir)  ~bed_cache (dir, "" = none)
+//   ~control_period (s; 0 = the scenario's run.control_period, which tillage_run uses too)
 //   ~follow_tf (bool, tillage scenes): take the implement pose from TF (tractor_hitch_node) at every
 //     tick, waiting for it; false: the core's own hitch kinematics  ~tf_timeout (wall s)
 //   ~cloud_period (s of simulated time between soil/particles clouds; 0 = none)
 // Publishes /clock (machine time: 0 when the pass starts), ~metrics (latched, at the end),
 // ~wrench/<link> (soil on each tool link, link frame), implement/draft (total, map axes),
-// implement/joint_states (passive joints), soil/particles (PointCloud2 in map).
+// implement/joint_states (passive joints, and those of the repeats a periodic bin stands for),
+// soil/particles (PointCloud2 in map).
 #include <geometry_msgs/WrenchStamped.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -28,7 +30,7 @@ struct Publishers {
   std::map<std::string, ros::Publisher> wrench;
 };
 
-void publish_tools(Publishers& pub, ros::NodeHandle& pnh, const tillage::scene::ScenarioRunner& run, double sim_t,
+void publish_tools(Publishers& pub, const tillage::scene::ScenarioRunner& run, double sim_t,
                    const ros::Time& stamp) {
   const auto* pass = run.pass();
   const tillage::dem::ToolSet& tools = *run.simulation().tools();
@@ -41,7 +43,6 @@ void publish_tools(Publishers& pub, ros::NodeHandle& pnh, const tillage::scene::
     total += ld.force;
     total_torque += ld.torque;
     auto it = pub.wrench.find(l.name());
-    if (it == pub.wrench.end()) it = pub.wrench.emplace(l.name(), pnh.advertise<geometry_msgs::WrenchStamped>("wrench/" + l.name(), 10)).first;
     const Eigen::Matrix3d r = l.pose(sim_t).transform.linear().transpose();  // world -> link axes
     it->second.publish(tillage::nodes::to_wrench(r * ld.force, r * ld.torque, l.name(), stamp));
     if (l.spec().joint == tillage::dem::JointKind::passive) {
@@ -49,6 +50,11 @@ void publish_tools(Publishers& pub, ros::NodeHandle& pnh, const tillage::scene::
       js.position.push_back(l.angle());
       js.velocity.push_back(l.angular_speed());
     }
+  }
+  for (const auto& r : pass->repeat_joints()) {
+    js.name.push_back(r.joint);
+    js.position.push_back(tools.link(r.link).angle());
+    js.velocity.push_back(tools.link(r.link).angular_speed());
   }
   pub.draft.publish(tillage::nodes::to_wrench(total, total_torque, "map", stamp));
   if (!js.name.empty()) pub.joints.publish(js);
@@ -60,7 +66,7 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "soil_dem_node");
   ros::NodeHandle nh, pnh("~");
   std::string scenario_path, profile, out, bed_cache;
-  double control_period = 0.01, tf_timeout = 30.0, cloud_period = 0.0;
+  double control_period = 0.0, tf_timeout = 30.0, cloud_period = 0.0;
   bool follow_tf = true;
   if (!pnh.getParam("scenario", scenario_path)) {
     ROS_FATAL("soil_dem_node: parameter ~scenario (path of the scenario YAML) is required");
@@ -69,13 +75,13 @@ int main(int argc, char** argv) {
   pnh.param<std::string>("profile", profile, "");
   pnh.param<std::string>("out", out, "results/ros_run");
   pnh.param<std::string>("bed_cache", bed_cache, "");
-  pnh.param("control_period", control_period, 0.01);
+  pnh.param("control_period", control_period, 0.0);
   pnh.param("follow_tf", follow_tf, true);
   pnh.param("tf_timeout", tf_timeout, 30.0);
   pnh.param("cloud_period", cloud_period, 0.0);
-  if (!(control_period > 0.0) || !(tf_timeout > 0.0) || !(cloud_period >= 0.0)) {
-    ROS_FATAL("soil_dem_node: ~control_period (%g) and ~tf_timeout (%g) must be > 0, ~cloud_period (%g) >= 0",
-              control_period, tf_timeout, cloud_period);
+  if (!(control_period >= 0.0) || !(tf_timeout > 0.0) || !(cloud_period >= 0.0)) {
+    ROS_FATAL("soil_dem_node: ~control_period (%g) and ~cloud_period (%g) must be >= 0, ~tf_timeout (%g) > 0",
+              control_period, cloud_period, tf_timeout);
     return 2;
   }
   Publishers pub;
@@ -89,6 +95,10 @@ int main(int argc, char** argv) {
   try {
     tillage::scene::ScenarioRunner runner(tillage::scene::load_scenario(scenario_path, profile), bed_cache);
     const bool tillage = runner.scenario().kind == "tillage";
+    if (control_period == 0.0) control_period = runner.scenario().run.control_period;
+    if (control_period != runner.scenario().run.control_period)
+      ROS_WARN("soil_dem_node: ~control_period %g s differs from the scenario's run.control_period %g s: the metrics will "
+               "not match tillage_run's", control_period, runner.scenario().run.control_period);
     const bool from_tf = tillage && follow_tf;
     // The two TF hops are looked up separately: a direct parent-child lookup at the newest stamp
     // hands back the published numbers unchanged, so the DEM sees the very poses tillage_run
@@ -135,6 +145,13 @@ int main(int argc, char** argv) {
     ROS_INFO("soil_dem_node: %s (profile %s), %zu particles, dt %g s%s", runner.scenario().name.c_str(),
              runner.scenario().profile.c_str(), runner.simulation().particles().size(), runner.simulation().dt(),
              from_tf ? ", implement pose from TF" : "");
+    if (tillage) {
+      // Advertised before the first tick and given a moment, so subscribers get every wrench.
+      const tillage::dem::ToolSet& tools = *runner.simulation().tools();
+      for (size_t i = 0; i < tools.size(); ++i)
+        pub.wrench.emplace(tools.link(i).name(), pnh.advertise<geometry_msgs::WrenchStamped>("wrench/" + tools.link(i).name(), 100));
+      ros::WallDuration(0.5).sleep();
+    }
     pub.clock.publish(clock);
     const Eigen::Isometry3d world_from_map = tillage ? runner.pass()->world_from_map() : Eigen::Isometry3d::Identity();
     // Tick k is at k x control_period in whole nanoseconds, as tractor_hitch_node counts them
@@ -149,7 +166,7 @@ int main(int argc, char** argv) {
       if (from_tf) runner.add_hitch_pose(machine_t, wait_pose(stamp));
       const bool more = runner.advance_to(t0 + machine_t);
       clock.clock = more ? stamp : to_ros_time(runner.time() - t0);
-      if (tillage) publish_tools(pub, pnh, runner, runner.time(), clock.clock);
+      if (tillage) publish_tools(pub, runner, runner.time(), clock.clock);
       if (cloud_period > 0 && machine_t >= next_cloud - 1e-12) {
         pub.cloud.publish(tillage::nodes::to_cloud(runner.simulation(), world_from_map.inverse(), "map", clock.clock));
         next_cloud += cloud_period;

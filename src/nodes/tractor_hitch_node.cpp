@@ -1,7 +1,7 @@
 // tractor_hitch_node: the tractor's travel, the hitch and its depth control on simulated time.
 // Publishes TF map -> base_link -> implement_hitch, the tractor's joint states (for its
 // robot_state_publisher) and the implement's driven joints; reads the draft for draft control.
-//   ~scenario (path)  ~profile  ~control_period (s)
+//   ~scenario (path)  ~profile  ~control_period (s; 0 = the scenario's run.control_period)
 //   ~publish_clock (bool): standalone, own /clock advanced at ~real_time_factor; otherwise follow
 //   /clock and publish, at each tick t, the pose for t + control_period (for the first clock, the
 //   pose at its own time): the soil node steps the DEM to that time only once the pose has
@@ -63,24 +63,25 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "tractor_hitch_node");
   ros::NodeHandle nh, pnh("~");
   std::string scenario_path, profile;
-  double period = 0.01, rtf = 1.0, duration = 0.0;
+  double period = 0.0, rtf = 1.0, duration = 0.0;
   bool own_clock = false;
   if (!pnh.getParam("scenario", scenario_path)) {
     ROS_FATAL("tractor_hitch_node: parameter ~scenario (path of the scenario YAML) is required");
     return 2;
   }
   pnh.param<std::string>("profile", profile, "");
-  pnh.param("control_period", period, 0.01);
+  pnh.param("control_period", period, 0.0);
   pnh.param("publish_clock", own_clock, false);
   pnh.param("real_time_factor", rtf, 1.0);
   pnh.param("duration", duration, 0.0);
-  if (!(period > 0) || !(rtf > 0) || !(duration >= 0)) {
-    ROS_FATAL("tractor_hitch_node: ~control_period (%g) and ~real_time_factor (%g) must be > 0, ~duration (%g) >= 0",
-              period, rtf, duration);
+  if (!(period >= 0) || !(rtf > 0) || !(duration >= 0)) {
+    ROS_FATAL("tractor_hitch_node: ~control_period (%g) and ~duration (%g) must be >= 0, ~real_time_factor (%g) > 0",
+              period, duration, rtf);
     return 2;
   }
   try {
     const tillage::scene::Scenario sc = tillage::scene::load_scenario(scenario_path, profile);
+    if (period == 0.0) period = sc.run.control_period;
     if (!sc.machine) throw tillage::dem::ConfigError(scenario_path + ": no machine: section (tractor, implement, speed_kmh, depth_control)");
     TractorHitchNode node(tillage::machine::MachineKinematics::load(tillage::machine::resolve_start(*sc.machine)), period, nh);
     ROS_INFO("tractor_hitch_node: %s, %.3f m/s, depth %.3f m (%s)", sc.machine->implement_file.c_str(), sc.machine->speed,

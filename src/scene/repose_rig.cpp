@@ -100,11 +100,16 @@ std::vector<Metric> ReposeRig::metrics() const {
                         {"discharged_pct", 100.0 * heap.size() / std::max<size_t>(1, all.size())},
                         {"gate_open_time_s", opened_at_},
                         {"heap_rested", rested_ ? 1.0 : 0.0}};
-  if (heap.size() < 50) {
+  // Too little soil came out to stand as a heap (it arched or stuck in the funnel): the run still
+  // reports what happened, with no angle.
+  metrics::ReposeMeasurement r;
+  try {
+    if (heap.size() < 50) throw dem::ConfigError("fewer than 50 grains left the funnel");
+    r = metrics::measure_repose(heap, axis_, 0.0, s_.funnel.azimuths);
+  } catch (const dem::ConfigError&) {
     m.push_back({"angle_of_repose_deg", std::nan("")});
     return m;
   }
-  const metrics::ReposeMeasurement r = metrics::measure_repose(heap, axis_, 0.0, s_.funnel.azimuths);
   m.push_back({"angle_of_repose_deg", r.angle_deg});
   for (size_t a = 0; a < r.per_azimuth_deg.size(); ++a)
     m.push_back({"angle_of_repose_deg_azimuth_" + std::to_string(a + 1), r.per_azimuth_deg[a]});

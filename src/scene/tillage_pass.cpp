@@ -1,6 +1,7 @@
 #include "scene/tillage_pass.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <unordered_map>
@@ -37,6 +38,17 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
       auto it = std::find_if(links.begin(), links.end(), [&](const machine::LinkCollision& l) { return l.link == name; });
       if (it == links.end()) throw ConfigError("machine.tool_links: '" + name + "' is not a link with collision geometry in " + spec.implement_file);
       chosen.push_back(*it);
+    }
+    // The other repeats of a periodic bin move as the simulated one: their moving joints follow
+    // the simulated link of the same name but for the repeat number (disc_1_left <- disc_3_left).
+    const auto without_digits = [](std::string n) {
+      n.erase(std::remove_if(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c); }), n.end());
+      return n;
+    };
+    for (const auto& l : links) {
+      if (l.joint == "fixed" || std::find(spec.tool_links.begin(), spec.tool_links.end(), l.link) != spec.tool_links.end()) continue;
+      for (size_t c = 0; c < chosen.size(); ++c)
+        if (chosen[c].joint != "fixed" && without_digits(chosen[c].link) == without_digits(l.link)) repeat_joints_.push_back({l.joint_name, c});
     }
     links = std::move(chosen);
   }

@@ -54,6 +54,13 @@ class TillagePass {
   std::vector<std::string> modules() const;
   // URDF joint of each tool link (index as in the ToolSet; "" for fixed links).
   const std::vector<std::string>& joint_of_link() const { return joint_of_link_; }
+  // Moving joints of the machine's other repeats (machine.tool_links picks one in a periodic bin)
+  // and the simulated tool link each one copies.
+  struct RepeatJoint {
+    std::string joint;
+    size_t link;
+  };
+  const std::vector<RepeatJoint>& repeat_joints() const { return repeat_joints_; }
 
  private:
   LoadSample sample() const;
@@ -67,6 +74,7 @@ class TillagePass {
   int64_t next_pose_tick_ = 1;
   double last_pose_time_ = 0.0;  // machine time of the newest pose sample
   std::vector<std::string> joint_of_link_;
+  std::vector<RepeatJoint> repeat_joints_;
   std::vector<LoadSample> samples_;
   double next_tick_;
   double volume_before_ = 0.0;
