@@ -12,6 +12,11 @@ echo "== tool pass: 0.3 m blade 100 mm deep at 1.6 m/s, 50 000 spheres; Bullet B
 "$bin/tillage_bench" --scene tool_pass --particles 50000 --steps 1000 --threads 2 | tee "$root/bench/results/tool_pass_50k.json"
 echo "== tool broad phase on the plough pass (quick profile): Bullet BVH vs our grid, medians of 3"
 bash "$root/bench/plough_broad_phase.sh" | tee "$root/bench/results/plough_broad_phase.json"
+echo "== trimmed scenes against everything switched on (quick profiles, 2000 steps of the run part)"
+for sc in in_situ_plough subsoiler_roller; do
+  "$bin/tillage_bench" --scene trimming --scenario "$root/config/scenarios/$sc.yaml" --profile quick --steps 2000 \
+    --threads 2 --bed-cache "$root/results/bed_cache"
+done | tee "$root/bench/results/trimming.json"
 echo "== scaling of tillage_sim, 2 threads"
 for n in 10000 50000 200000; do
   "$bin/tillage_bench" --scene settled_bed --particles "$n" --steps 500 --threads 2

@@ -1,5 +1,6 @@
 // Throughput benchmark of the DEM core (a benchmark, never a timed test).
-//   tillage_bench [--scene settled_bed] [--particles N] [--steps S] [--threads T]
+//   tillage_bench [--scene settled_bed|tool_pass] [--particles N] [--steps S] [--threads T]
+//   tillage_bench --scene trimming --scenario FILE [--profile P] [--steps S] [--bed-cache DIR]
 // Scene "settled_bed": monodisperse spheres d = 10 mm, 2650 kg/m3, G = 1e6 Pa, nu = 0.3, e = 0.3,
 // mu = 0.6, no rolling friction, no cohesion, gravity, a 0.5 x 0.25 m box with side and bottom
 // walls, dt = 1e-4 s. The bed is settled untimed first, then `--steps` steps are timed.
@@ -88,10 +89,59 @@ ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad
   return {wall, tools.seconds_in_tools, static_cast<double>(sim.particles().size()) * steps / wall, contacts / steps};
 }
 
+// Scene "trimming": a scenario as written (only the sub-models it lists) against the same scenario
+// with every slot switched on - JKR cohesion and rolling resistance where it had none (at zero
+// strength, so the grains move alike), and bonds formed in the bed where it had none - timing the
+// same number of steps of the run part from the same prepared bed. Costs, not metrics, compare.
+void switch_everything_on(tillage::scene::Scenario& s) {
+  auto& m = s.sim.model;
+  if (m.cohesion == "none") m.cohesion = "jkr";
+  if (m.rolling == "none") m.rolling = "constant_torque";
+  if (!s.bed.bonds) s.bed.bonds = true;  // the default parameters: seed 001's bond
+}
+
+nlohmann::ordered_json time_run_part(const tillage::scene::Scenario& s, const std::string& bed_cache, long steps) {
+  tillage::scene::ScenarioRunner r(s, bed_cache);
+  r.prepare();
+  const double dt = r.simulation().dt();
+  const long start_steps = r.simulation().step_count();
+  const auto t0 = std::chrono::steady_clock::now();
+  r.advance_to(r.time() + static_cast<double>(steps) * dt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const long done = r.simulation().step_count() - start_steps;
+  nlohmann::ordered_json j;
+  j["active_modules"] = r.active_modules();
+  j["particles"] = r.simulation().particles().size();
+  j["steps"] = done;
+  j["wall_s"] = wall;
+  j["particle_steps_per_second"] = static_cast<double>(r.simulation().particles().size()) * done / wall;
+  j["core_bytes_per_particle"] = static_cast<double>(r.simulation().bytes()) / r.simulation().particles().size();
+  return j;
+}
+
+int trimming(const std::string& path, const std::string& profile, const std::string& bed_cache, long steps, int threads) {
+  tillage::scene::Scenario trimmed = tillage::scene::load_scenario(path, profile);
+  if (threads > 0) trimmed.run.threads = threads;
+  tillage::scene::Scenario full = trimmed;
+  switch_everything_on(full);
+  nlohmann::ordered_json j;
+  j["scene"] = "trimming";
+  j["scenario"] = trimmed.name;
+  j["profile"] = trimmed.profile;
+  j["trimmed"] = time_run_part(trimmed, bed_cache, steps);
+  j["everything_on"] = time_run_part(full, bed_cache, steps);
+  j["trimmed_speedup"] = j["trimmed"]["particle_steps_per_second"].get<double>() /
+                         j["everything_on"]["particle_steps_per_second"].get<double>();
+  j["peak_rss_bytes"] = peak_rss_bytes();
+  std::cout << j.dump() << std::endl;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scene_name = "settled_bed", broad_phase = "both", lammps_data;
+  std::string scene_name = "settled_bed", broad_phase = "both", lammps_data, scenario_path, profile = "quick",
+              bed_cache = "results/bed_cache";
   int particles = 50000, threads = 0;
   long steps = 1000;
   for (int i = 1; i < argc; ++i) {
@@ -106,13 +156,20 @@ int main(int argc, char** argv) {
     else if (a == "--scene") scene_name = argv[++i];
     else if (a == "--broad-phase") broad_phase = argv[++i];
     else if (a == "--write-lammps-data") lammps_data = argv[++i];
+    else if (a == "--scenario") scenario_path = argv[++i];
+    else if (a == "--profile") profile = argv[++i];
+    else if (a == "--bed-cache") bed_cache = argv[++i];
     else {
       std::cerr << "tillage_bench: unknown option " << a << "\n";
       return 2;
     }
   }
-  if (scene_name != "settled_bed" && scene_name != "tool_pass") {
-    std::cerr << "tillage_bench: unknown scene '" << scene_name << "'; scenes: settled_bed, tool_pass\n";
+  if (scene_name != "settled_bed" && scene_name != "tool_pass" && scene_name != "trimming") {
+    std::cerr << "tillage_bench: unknown scene '" << scene_name << "'; scenes: settled_bed, tool_pass, trimming\n";
+    return 2;
+  }
+  if ((scene_name == "trimming") != !scenario_path.empty()) {
+    std::cerr << "tillage_bench: --scenario FILE goes with --scene trimming (and only with it)\n";
     return 2;
   }
 #ifdef _OPENMP
@@ -122,6 +179,7 @@ int main(int argc, char** argv) {
   threads = 1;
 #endif
   try {
+    if (scene_name == "trimming") return trimming(scenario_path, profile, bed_cache, steps, threads);
     tillage::scene::Scenario s = settled_bed_scene(particles);
     if (scene_name == "tool_pass") {
       s.bin.length = 0.8;
