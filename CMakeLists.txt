@@ -210,6 +210,16 @@ if(CATKIN_ENABLE_TESTING)
     TILLAGE_DOE_BIN="$<TARGET_FILE:tillage_doe>")
   add_dependencies(test_doe_cli tillage_doe tillage_run)
 
+  catkin_add_gtest(test_accuracy_slice tests/unit/test_accuracy_slice.cpp)
+  target_link_libraries(test_accuracy_slice nlohmann_json::nlohmann_json ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_accuracy_slice PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TILLAGE_RUN_BIN="$<TARGET_FILE:tillage_run>")
+  add_dependencies(test_accuracy_slice tillage_run)
+
+  catkin_add_gtest(test_validation_report tests/unit/test_validation_report.cpp)
+  target_link_libraries(test_validation_report ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_validation_report PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
   add_rostest_gtest(test_soil_dem_node tests/ros/soil_dem_node.test tests/ros/test_soil_dem_node.cpp)
   target_include_directories(test_soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_soil_dem_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})

@@ -10,7 +10,7 @@ CATKIN := $(ROSPATH) catkin_make -C $(WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 JOBS ?= 2
 OUT ?= results
 
-.PHONY: deps build demo test bench stability descriptions clean help
+.PHONY: deps build demo test bench stability descriptions validate accuracy clean help
 
 help:
 	@echo "make demo    - install deps, build, run the default scenario headless, print its metrics"
@@ -18,6 +18,8 @@ help:
 	@echo "make bench   - throughput benchmarks (DEM core vs LIGGGHTS)"
 	@echo "make stability - regenerate docs/stability.md (stiff and extreme cases)"
 	@echo "make descriptions - regenerate urdf/ (tractor and implement URDF + STL) from config/"
+	@echo "make validate - run the papers' conditions, write docs/validation.md (about 35 min on 2 cores)"
+	@echo "make accuracy - every scenario at several resolutions, write docs/accuracy.md (hours on 2 cores)"
 
 deps:
 	@bash tools/install_deps.sh
@@ -53,6 +55,16 @@ stability: build
 descriptions: build
 	@find urdf -name '*.urdf' -delete; rm -rf urdf/meshes
 	@$(DEVEL)/tillage_implement_gen config/machine/tractor.yaml config/implements/*.yaml --out urdf
+
+# Runs are kept in results/validation and results/accuracy: a second call only runs what is missing
+# or changed, and the report step alone rewrites the page from the stored outputs.
+validate: build
+	@$(ROSPATH) python3 tools/validate.py run; status=$$?; \
+	  $(ROSPATH) python3 tools/validate.py report || exit 1; exit $$status
+
+accuracy: build
+	@$(ROSPATH) python3 tools/accuracy.py run; status=$$?; \
+	  $(ROSPATH) python3 tools/accuracy.py report || exit 1; exit $$status
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(WS)/src/CMakeLists.txt $(OUT)

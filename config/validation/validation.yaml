@@ -1,0 +1,100 @@
+# make validate: the papers' conditions run headless (tools/validate.py), and docs/validation.md
+# generated from the runs' metrics.json and config/validation/paper_tables.yaml.
+# runs: a scenario, its profile, and overrides - `set`: scenario keys; `implement`: keys of the
+# implement's parameter file (config/implements), regenerated into the run's folder.
+profile: quick
+runs:
+  repose: {scenario: angle_of_repose}
+  plough_optimum: {scenario: in_situ_plough}
+  plough_width_low: {scenario: in_situ_plough, implement: {plough.width: 0.228}}
+  plough_width_high: {scenario: in_situ_plough, implement: {plough.width: 0.312}}
+  plough_share_low: {scenario: in_situ_plough, implement: {plough.share_angle_deg: 35.0}}
+  plough_share_high: {scenario: in_situ_plough, implement: {plough.share_angle_deg: 45.0}}
+  plough_cutting_low: {scenario: in_situ_plough, implement: {plough.cutting_angle_deg: 25.0}}
+  plough_cutting_high: {scenario: in_situ_plough, implement: {plough.cutting_angle_deg: 30.0}}
+  subsoiler_optimum: {scenario: subsoiler_roller}
+  subsoiler_tilt_low: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 27.0}}
+  subsoiler_tilt_high: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 37.0}}
+  subsoiler_speed_low: {scenario: subsoiler_roller, set: {machine.speed_kmh: 3.96}}     # 1.1 m/s
+  subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56}}    # 2.1 m/s
+  strip_double_helix: {scenario: strip_tiller}
+  strip_single_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: single_helix}}
+  strip_one_way_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: one_way_helix}}
+  disc_optimum: {scenario: disc_cultivator}
+  # The paper's coded +-1 levels (table 2: depth 0.06-0.15 m, speed 4-7 km/h, angle 20-60 deg over
+  # +-1.682), one factor at a time about the optimum (0.13 m, 4.6 km/h, 52 deg).
+  disc_depth_low: {scenario: disc_cultivator, set: {machine.depth_control.working_depth: 0.078},
+                   implement: {disc_cultivator.working_depth: 0.078}}
+  disc_depth_high: {scenario: disc_cultivator, set: {machine.depth_control.working_depth: 0.132},
+                    implement: {disc_cultivator.working_depth: 0.132}}
+  disc_speed_low: {scenario: disc_cultivator, set: {machine.speed_kmh: 4.608}}
+  disc_speed_high: {scenario: disc_cultivator, set: {machine.speed_kmh: 6.392}}
+  disc_angle_low: {scenario: disc_cultivator, implement: {disc_cultivator.adjusting_angle_deg: 28.1}}
+  disc_angle_high: {scenario: disc_cultivator, implement: {disc_cultivator.adjusting_angle_deg: 51.9}}
+
+# Our value at the papers' conditions next to theirs. goal: within `tolerance` of `target`
+# (which paper value), or inside `band`.
+headline:
+  - {id: repose_angle, run: repose, metric: angle_of_repose_deg, unit: deg, paper: {measured: 39.0, simulated: 37.75},
+     target: measured, tolerance: 2.0}
+  - {id: plough_fall_rate, run: plough_optimum, metric: soil_fall_rate_pct, unit: "%", paper: {simulated: 81.17, measured: 78.62},
+     target: simulated, tolerance: 5.0}
+  - {id: subsoiler_crushing, run: subsoiler_optimum, metric: crushing_rate_pct, unit: "%", paper: {simulated: 95.0, measured: 98.45},
+     target: simulated, tolerance: 5.0}
+  - {id: strip_crushing, run: strip_double_helix, metric: crushing_rate_pct, unit: "%", paper: {simulated: 93.26, measured: 92.97},
+     target: simulated, tolerance: 5.0}
+  - {id: strip_flatness, run: strip_double_helix, metric: surface_flatness_mm, unit: mm, paper: {simulated: 17.3, measured: 18.4},
+     target: simulated, tolerance: 5.0}
+  - {id: strip_width, run: strip_double_helix, metric: strip_width_mm, unit: mm, paper: {measured: 300.9}, target: measured,
+     tolerance: 5.0}
+  - {id: disc_ridge, run: disc_optimum, metric: ridge_height_mm, unit: mm, paper: {band: [50, 100]}, band: [50, 100]}
+
+# Directions of effects: ours = metric(high) - metric(low); the paper's from its table.
+effects:
+  - {id: plough_width, factor: "plough width 228 -> 312 mm", metric: soil_fall_rate_pct, low: plough_width_low,
+     high: plough_width_high, paper: {table: seed_000_pb_effects, effect: width}}
+  - {id: plough_share, factor: "share angle 35 -> 45 deg", metric: soil_fall_rate_pct, low: plough_share_low,
+     high: plough_share_high, paper: {table: seed_000_pb_effects, effect: share_angle}}
+  - {id: plough_cutting, factor: "cutting angle 25 -> 30 deg", metric: soil_fall_rate_pct, low: plough_cutting_low,
+     high: plough_cutting_high, paper: {table: seed_000_pb_effects, effect: cutting_angle}}
+  - {id: subsoiler_tilt, factor: "tooth end tilt 27 -> 37 deg", metric: crushing_rate_pct, low: subsoiler_tilt_low,
+     high: subsoiler_tilt_high, paper: {table: seed_001_table_5, factor: tilt_deg, low: 27, high: 37, response: crushing_rate_pct}}
+  - {id: subsoiler_speed, factor: "forward speed 1.1 -> 2.1 m/s", metric: crushing_rate_pct, low: subsoiler_speed_low,
+     high: subsoiler_speed_high, paper: {table: seed_001_table_5, factor: speed_m_s, low: 1.1, high: 2.1, response: crushing_rate_pct}}
+  - {id: disc_depth, factor: "depth 78 -> 132 mm", metric: ridge_height_mm, low: disc_depth_low, high: disc_depth_high,
+     paper: {table: seed_003_table_3, factor: X1, low: -1, high: 1, response: ridge_height_m}}
+  - {id: disc_speed, factor: "speed 4.6 -> 6.4 km/h", metric: ridge_height_mm, low: disc_speed_low, high: disc_speed_high,
+     paper: {table: seed_003_table_3, factor: X2, low: -1, high: 1, response: ridge_height_m}}
+  - {id: disc_angle, factor: "adjusting angle 28 -> 52 deg", metric: ridge_height_mm, low: disc_angle_low, high: disc_angle_high,
+     paper: {table: seed_003_table_3, factor: X3, low: -1, high: 1, response: ridge_height_m}}
+
+# Which level is best (the paper's level by the mean of its table's runs at each level).
+best_of:
+  - {id: strip_arrangement_crushing, factor: blade arrangement, metric: crushing_rate_pct, best: max,
+     runs: {single_helix: strip_single_helix, double_helix: strip_double_helix, one_way_helix: strip_one_way_helix},
+     paper: {table: seed_002_table_4, factor: C, response: crushing_rate_pct}}
+  - {id: strip_arrangement_flatness, factor: blade arrangement, metric: surface_flatness_mm, best: min,
+     runs: {single_helix: strip_single_helix, double_helix: strip_double_helix, one_way_helix: strip_one_way_helix},
+     paper: {table: seed_002_table_4, factor: C, response: surface_flatness_mm}}
+
+# Why we think a goal is missed, printed only next to a miss (docs/validation.md says which).
+why_missed:
+  repose_angle: >-
+    With the paper's surface energy (4.19 J/m2) JKR pulls two grains of the sizes we can afford
+    (1.2-1.8 mm radius, to pass the 18 mm outlet) apart only with about 28 times their weight, so
+    the soil arches in the funnel and hardly flows. The paper does not give its grain size; EDEM's
+    JKR with the same numbers would need grains several times larger for the heap to form, which
+    the 18 mm outlet would not pass. We read the printed value as calibrated for EDEM's particle
+    size and do not rescale it by hand.
+  subsoiler_crushing: >-
+    The paper's bond (normal stiffness 4000 N/m3 per area, critical normal stress 4000 Pa) needs
+    4000 / 4000 = 1 m of stretch to break in tension, and 143 rad of relative rotation in bending
+    for a 7 mm bond disc; no bond can break in a 1 s pass when read in SI units. The paper reports
+    95 % of its 86 838 bonds broken, so EDEM's numbers cannot mean what the SI reading gives; we
+    have not found a reading we can justify, and do not pick one to match.
+  strip_crushing: >-
+    Same bond parameters as seed 001 (see the subsoiler-roller row): in SI units the bonds almost
+    never break, so the crushing rate stays near 0.
+  subsoiler_tilt: No bonds break at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
+  subsoiler_speed: No bonds break at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
+  strip_arrangement_crushing: No bonds break (see the crushing rate), so the arrangements tie at 0.

@@ -1,0 +1,215 @@
+#!/usr/bin/python3
+"""make accuracy: error against run time for every scenario (config/accuracy/accuracy.yaml).
+
+  accuracy.py run    [--config C] [--runs DIR] [--bed-cache DIR] [--only SCENARIO ...]
+  accuracy.py report [--config C] [--runs DIR] [--doc FILE] [--csv FILE] [--figures DIR]
+
+`run` runs each level of each scenario headless into DIR/<scenario>/<level>/ (finished levels
+are kept). `report` reads the stored metrics.json files only: for each headline metric, the
+relative error |m - m_ref| / |m_ref| against the finest level, the wall time (bed preparation
+excluded: beds are cached), the observed convergence order in particle size (least-squares slope
+of log error over log radius, the levels at the default time step), and the cheapest level whose
+headline metrics are all within the tolerance - what `standard` should be.
+"""
+import argparse
+import math
+import os
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tillage_cases  # noqa: E402
+
+ROOT = tillage_cases.ROOT
+
+
+def load_yaml(path):
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+def cmd_run(args):
+    cfg = load_yaml(args.config)
+    failed = []
+    for scenario, sc in cfg["scenarios"].items():
+        if args.only and scenario not in args.only:
+            continue
+        for lv in sc["levels"]:
+            spec = {"scenario": scenario, "profile": lv["profile"], "set": lv.get("set") or {}}
+            try:
+                tillage_cases.run_case(os.path.join(args.runs, scenario, lv["name"]), spec, args.bed_cache)
+            except tillage_cases.CaseError as e:
+                print(f"accuracy: {e}", file=sys.stderr)
+                failed.append(f"{scenario}/{lv['name']}")
+    if failed:
+        print(f"accuracy: {len(failed)} level(s) failed: {', '.join(failed)}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def relative_error(v, ref):
+    if v is None or ref is None or math.isnan(v) or math.isnan(ref):
+        return float("nan")
+    if ref == 0.0:
+        return 0.0 if v == 0.0 else float("inf")
+    return abs(v - ref) / abs(ref)
+
+
+def slope(xs, ys):
+    """Least-squares slope of ys over xs (None with fewer than two finite points)."""
+    pts = [(x, y) for x, y in zip(xs, ys) if math.isfinite(x) and math.isfinite(y)]
+    if len(pts) < 2:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    return None if sxx == 0 else sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+
+
+def analyse(sc, scenario_dir):
+    """Rows (one per level that ran) with errors; the reference level's name; orders; choice."""
+    rows = []
+    for lv in sc["levels"]:
+        d = os.path.join(scenario_dir, lv["name"])
+        if not os.path.exists(os.path.join(d, "metrics.json")):
+            continue
+        m = tillage_cases.load_metrics(d)
+        rows.append({"level": lv["name"], "radius": lv["radius"], "half_dt": "time_step" in (lv.get("set") or {}),
+                     "particles": m.get("particles"), "dt": m.get("time_step_s"), "wall": m.get("wall_time_s"),
+                     "values": {k: m.get(k, float("nan")) for k in sc["metrics"]}})
+    if not rows:
+        return rows, None, {}, None
+    ref = rows[-1]
+    for r in rows:
+        r["errors"] = {k: relative_error(r["values"][k], ref["values"][k]) for k in sc["metrics"]}
+    orders = {}
+    size_levels = [r for r in rows[:-1] if not r["half_dt"]]
+    for k in sc["metrics"]:
+        xs = [math.log(r["radius"]) for r in size_levels]
+        ys = [math.log(r["errors"][k]) if r["errors"][k] > 0 else float("nan") for r in size_levels]
+        orders[k] = slope(xs, ys)
+    return rows, ref["level"], orders, None
+
+
+def cheapest_within(rows, metrics, tol):
+    ok = [r for r in rows[:-1] if all(math.isfinite(r["errors"][k]) and r["errors"][k] <= tol for k in metrics)]
+    return min(ok, key=lambda r: r["wall"]) if ok else None
+
+
+def fmt(v, d=3):
+    if v is None:
+        return "-"
+    if isinstance(v, float) and not math.isfinite(v):
+        return "none" if math.isnan(v) else "inf"
+    return f"{v:.{d}g}"
+
+
+def plot(scenario, sc, rows, figures_dir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(figures_dir, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    for k in sc["metrics"]:
+        pts = [(r["wall"], r["errors"][k], r["level"]) for r in rows[:-1] if math.isfinite(r["errors"][k]) and r["errors"][k] > 0]
+        if not pts:
+            continue
+        ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=k)
+        for p in pts:
+            ax.annotate(p[2], (p[0], p[1]), fontsize=6, xytext=(3, 3), textcoords="offset points")
+    ax.axhline(0.05, color="grey", lw=0.8, ls="--")
+    ax.set_xlabel("wall time of the run part (s, 2 cores)")
+    ax.set_ylabel(f"relative error vs {rows[-1]['level']}")
+    ax.set_title(scenario, fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    path = os.path.join(figures_dir, f"accuracy_{scenario}.png")
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
+    tol = cfg.get("within", 0.05)
+    out = ["# Error against run time", "",
+           "Generated by `make accuracy` (tools/accuracy.py, config/accuracy/accuracy.yaml) from the runs in "
+           f"`{os.path.relpath(runs_dir, ROOT)}`; do not edit by hand. Errors are relative to the last (finest) level "
+           "that ran; wall time is the run part on this 2-core machine (prepared beds are cached). The order is the "
+           "least-squares slope of log(error) over log(mean particle radius) across the levels at the default time "
+           "step (the reference excluded); a run-to-run scatter of the metric shows up as a small or negative order.", ""]
+    csv = ["scenario,level,radius_m,particles,time_step_s,wall_time_s,metric,value,relative_error"]
+    for scenario, sc in cfg["scenarios"].items():
+        rows, ref, orders, _ = analyse(sc, os.path.join(runs_dir, scenario))
+        out += [f"## {scenario}", ""]
+        if len(rows) < 2:
+            out += [f"Fewer than two levels have run ({len(rows)} of {len(sc['levels'])}); nothing to compare.", ""]
+            continue
+        missing = [lv["name"] for lv in sc["levels"] if lv["name"] not in {r["level"] for r in rows}]
+        if missing:
+            out += [f"Not run: {', '.join(missing)}; the reference is `{ref}`.", ""]
+        head = "| level | radius (mm) | particles | dt (s) | wall (s) | " + " | ".join(f"{k} (error)" for k in sc["metrics"]) + " |"
+        out += [head, "|" + "---|" * (5 + len(sc["metrics"]))]
+        for r in rows:
+            cells = [f"{fmt(r['values'][k], 4)} ({'ref' if r['level'] == ref else fmt(100 * r['errors'][k], 2) + ' %'})"
+                     for k in sc["metrics"]]
+            out.append(f"| {r['level']} | {1000 * r['radius']:.2f} | {fmt(r['particles'], 6)} | {fmt(r['dt'], 3)} | "
+                       f"{fmt(r['wall'], 3)} | " + " | ".join(cells) + " |")
+            for k in sc["metrics"]:
+                csv.append(f"{scenario},{r['level']},{r['radius']},{r['particles']},{r['dt']},{r['wall']},{k},"
+                           f"{r['values'][k]},{r['errors'][k]}")
+        out += ["", "Observed order in particle size: " +
+                ", ".join(f"`{k}` {fmt(o, 2) if o is not None else 'n/a (fewer than two levels with an error)'}"
+                          for k, o in orders.items()) + "."]
+        best = cheapest_within(rows, sc["metrics"], tol)
+        if best:
+            out.append(f"Cheapest level with every headline metric within {100 * tol:g} % of `{ref}`: `{best['level']}` "
+                       f"({fmt(best['wall'], 3)} s of wall time).")
+        else:
+            out.append(f"No level below `{ref}` has every headline metric within {100 * tol:g} % of it.")
+        if figures_dir:
+            fig = plot(scenario, sc, rows, figures_dir)
+            out += ["", f"![{scenario}]({os.path.relpath(fig, doc_dir or os.path.dirname(figures_dir))})"]
+        out.append("")
+    return "\n".join(out) + "\n", "\n".join(csv) + "\n"
+
+
+def write_atomically(path, text):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def cmd_report(args):
+    cfg = load_yaml(args.config)
+    doc, csv = report(cfg, os.path.abspath(args.runs), args.figures or None, os.path.dirname(os.path.abspath(args.doc)))
+    write_atomically(args.doc, doc)
+    write_atomically(args.csv, csv)
+    print(f"accuracy: wrote {args.doc} and {args.csv}")
+    return 0
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name in ("run", "report"):
+        p = sub.add_parser(name)
+        p.add_argument("--config", default=os.path.join(ROOT, "config", "accuracy", "accuracy.yaml"))
+        p.add_argument("--runs", default=os.path.join(ROOT, "results", "accuracy"))
+    sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
+    sub.choices["run"].add_argument("--only", nargs="*")
+    sub.choices["report"].add_argument("--doc", default=os.path.join(ROOT, "docs", "accuracy.md"))
+    sub.choices["report"].add_argument("--csv", default=os.path.join(ROOT, "docs", "accuracy.csv"))
+    sub.choices["report"].add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
+    args = ap.parse_args(argv)
+    try:
+        return cmd_run(args) if args.cmd == "run" else cmd_report(args)
+    except (tillage_cases.CaseError, KeyError, ValueError, OSError, yaml.YAMLError) as e:
+        print(f"accuracy: {type(e).__name__}: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,136 @@
+"""Scenario variants run headless, one folder each: the shared machinery of validate.py and
+accuracy.py.
+
+A case is a scenario of config/scenarios, one of its profiles, and overrides: `set` (dotted
+scenario keys, applied over the profile) and `implement` (dotted keys of the implement's
+parameter file in config/implements; the URDF and meshes are regenerated into the case folder
+with tillage_implement_gen, which refuses values outside the papers' ranges). Each case folder
+holds scenario.yaml (self-contained: absolute file names), case.json (what was asked) and, once
+run, tillage_run's metrics.json. A case whose metrics.json was made from the same case.json is
+not run again.
+"""
+import copy
+import json
+import os
+import subprocess
+import sys
+import time
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BIN = os.path.join(ROOT, "catkin_ws", "devel", "lib", "tillage_sim")
+
+
+class CaseError(Exception):
+    pass
+
+
+def merge(base, over):
+    """The scenario loader's profile merge: maps merge key by key, anything else replaces."""
+    if not isinstance(base, dict) or not isinstance(over, dict):
+        return copy.deepcopy(over)
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        out[k] = merge(out[k], v) if isinstance(out.get(k), dict) else copy.deepcopy(v)
+    return out
+
+
+def set_dotted(tree, key, value, where):
+    parts = key.split(".")
+    node = tree
+    for p in parts[:-1]:
+        if not isinstance(node, dict):
+            raise CaseError(f"{where}: cannot set '{key}': '{p}' is not a map")
+        node = node.setdefault(p, {})
+    if not isinstance(node, dict):
+        raise CaseError(f"{where}: cannot set '{key}'")
+    node[parts[-1]] = value
+
+
+def scenario_tree(scenario, profile):
+    path = os.path.join(ROOT, "config", "scenarios", scenario + ".yaml")
+    if not os.path.exists(path):
+        raise CaseError(f"no scenario '{scenario}' ({path})")
+    with open(path) as f:
+        tree = yaml.safe_load(f)
+    profiles = tree.pop("profiles", {}) or {}
+    if profile not in ("", "default"):
+        if profile not in profiles:
+            raise CaseError(f"{scenario}: no profile '{profile}' (profiles: {', '.join(profiles) or 'none'})")
+        tree = merge(tree, profiles[profile])
+    machine = tree.get("machine")
+    if machine:
+        for k in ("tractor", "implement"):
+            if k in machine and not os.path.isabs(machine[k]):
+                machine[k] = os.path.normpath(os.path.join(os.path.dirname(path), machine[k]))
+    return tree
+
+
+def generate_implement(tree, overrides, case_dir):
+    urdf = tree["machine"]["implement"]
+    name = os.path.splitext(os.path.basename(urdf))[0]
+    params_path = os.path.join(ROOT, "config", "implements", name + ".yaml")
+    with open(params_path) as f:
+        params = yaml.safe_load(f)
+    for k, v in overrides.items():
+        set_dotted(params, k, v, params_path)
+    os.makedirs(os.path.join(case_dir, "implement"), exist_ok=True)
+    out_params = os.path.join(case_dir, "implement", name + ".yaml")
+    with open(out_params, "w") as f:
+        yaml.safe_dump(params, f, sort_keys=False)
+    gen = subprocess.run([os.path.join(BIN, "tillage_implement_gen"), out_params, "--out", os.path.join(case_dir, "urdf")],
+                         capture_output=True, text=True)
+    if gen.returncode != 0:
+        raise CaseError(f"{case_dir}: implement overrides {overrides} refused: {gen.stderr.strip()}")
+    tree["machine"]["implement"] = os.path.join(case_dir, "urdf", name + ".urdf")
+
+
+def prepare_case(case_dir, spec):
+    """spec: {scenario, profile, set: {...}, implement: {...}}. Writes scenario.yaml and case.json."""
+    case_dir = os.path.abspath(case_dir)
+    os.makedirs(case_dir, exist_ok=True)
+    tree = scenario_tree(spec["scenario"], spec.get("profile", "default"))
+    for k, v in (spec.get("set") or {}).items():
+        set_dotted(tree, k, v, spec["scenario"])
+    if spec.get("implement"):
+        generate_implement(tree, spec["implement"], case_dir)
+    with open(os.path.join(case_dir, "scenario.yaml"), "w") as f:
+        yaml.safe_dump(tree, f, sort_keys=False)
+    return case_dir
+
+
+def case_key(spec):
+    return json.dumps(spec, sort_keys=True)
+
+
+def run_case(case_dir, spec, bed_cache, threads=2, log=sys.stdout):
+    """Runs the case unless its metrics.json is from the same spec. Returns the metrics dict."""
+    case_dir = os.path.abspath(case_dir)
+    metrics_path = os.path.join(case_dir, "metrics.json")
+    stamp_path = os.path.join(case_dir, "case.json")
+    if os.path.exists(metrics_path) and os.path.exists(stamp_path):
+        with open(stamp_path) as f:
+            if f.read() == case_key(spec):
+                return load_metrics(case_dir)
+    for stale in (metrics_path, stamp_path):
+        if os.path.exists(stale):
+            os.remove(stale)
+    prepare_case(case_dir, spec)
+    cmd = [os.path.join(BIN, "tillage_run"), os.path.join(case_dir, "scenario.yaml"), "--out", case_dir, "--bed-cache", bed_cache,
+           "--threads", str(threads), "--quiet"]
+    start = time.time()
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise CaseError(f"{case_dir}: tillage_run failed ({r.returncode}): {r.stderr.strip()}")
+    with open(stamp_path, "w") as f:
+        f.write(case_key(spec))
+    print(f"  {os.path.basename(case_dir)}: {time.time() - start:.0f} s", file=log, flush=True)
+    return load_metrics(case_dir)
+
+
+def load_metrics(case_dir):
+    """metrics.json's metrics (null, i.e. not a number, read as NaN)."""
+    with open(os.path.join(case_dir, "metrics.json")) as f:
+        m = json.load(f)["metrics"]
+    return {k: (float("nan") if v is None else v) for k, v in m.items()}
