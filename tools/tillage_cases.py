@@ -5,9 +5,10 @@ A case is a scenario of config/scenarios, one of its profiles, and overrides: `s
 scenario keys, applied over the profile) and `implement` (dotted keys of the implement's
 parameter file in config/implements; the URDF and meshes are regenerated into the case folder
 with tillage_implement_gen, which refuses values outside the papers' ranges). Each case folder
-holds scenario.yaml (self-contained: absolute file names), case.json (what was asked) and, once
-run, tillage_run's metrics.json. A case whose metrics.json was made from the same case.json is
-not run again.
+holds scenario.yaml (self-contained: absolute file names), case.json (the scenario and implement
+parameters it ran with) and, once run, tillage_run's metrics.json. A case whose metrics.json was
+made from the same scenario and implement parameters is not run again; after a change to the
+code, delete the runs folder to run everything again.
 """
 import copy
 import json
@@ -100,8 +101,17 @@ def prepare_case(case_dir, spec):
     return case_dir
 
 
-def case_key(spec):
-    return json.dumps(spec, sort_keys=True)
+def case_key(case_dir, spec):
+    """What the case runs with: the spec, the written scenario and the implement parameters."""
+    files = ["scenario.yaml"]
+    implement_dir = os.path.join(case_dir, "implement")
+    if os.path.isdir(implement_dir):
+        files += [os.path.join("implement", f) for f in sorted(os.listdir(implement_dir))]
+    texts = {}
+    for rel in files:
+        with open(os.path.join(case_dir, rel)) as f:
+            texts[rel] = f.read()
+    return json.dumps({"spec": spec, "files": texts}, sort_keys=True)
 
 
 def run_case(case_dir, spec, bed_cache, threads=2, log=sys.stdout):
@@ -109,14 +119,15 @@ def run_case(case_dir, spec, bed_cache, threads=2, log=sys.stdout):
     case_dir = os.path.abspath(case_dir)
     metrics_path = os.path.join(case_dir, "metrics.json")
     stamp_path = os.path.join(case_dir, "case.json")
+    prepare_case(case_dir, spec)
+    key = case_key(case_dir, spec)
     if os.path.exists(metrics_path) and os.path.exists(stamp_path):
         with open(stamp_path) as f:
-            if f.read() == case_key(spec):
+            if f.read() == key:
                 return load_metrics(case_dir)
     for stale in (metrics_path, stamp_path):
         if os.path.exists(stale):
             os.remove(stale)
-    prepare_case(case_dir, spec)
     cmd = [os.path.join(BIN, "tillage_run"), os.path.join(case_dir, "scenario.yaml"), "--out", case_dir, "--bed-cache", bed_cache,
            "--threads", str(threads), "--quiet"]
     start = time.time()
@@ -124,7 +135,7 @@ def run_case(case_dir, spec, bed_cache, threads=2, log=sys.stdout):
     if r.returncode != 0:
         raise CaseError(f"{case_dir}: tillage_run failed ({r.returncode}): {r.stderr.strip()}")
     with open(stamp_path, "w") as f:
-        f.write(case_key(spec))
+        f.write(key)
     print(f"  {os.path.basename(case_dir)}: {time.time() - start:.0f} s", file=log, flush=True)
     return load_metrics(case_dir)
 

@@ -3,7 +3,8 @@
 # headline metric's relative error against the wall time of the run.
 # A level is a profile of the scenario plus optional `set` overrides; `radius` is the mean particle
 # radius it runs at (the abscissa of the convergence order). Levels are listed coarse to fine; the
-# last one is the reference.
+# last one is the reference. Scenarios run in this order (the plough's fine level, the longest
+# run, last).
 scenarios:
   subsoiler_roller:
     metrics: [draft_force_N_mean, vertical_force_N_mean, shaft_torque_Nm_mean]
@@ -14,15 +15,6 @@ scenarios:
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.0095}
       - {name: fine, profile: fine, radius: 0.0066}
-  in_situ_plough:
-    metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
-    levels:
-      - {name: coarse, profile: quick, radius: 0.0165,
-         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}}}
-      - {name: quick, profile: quick, radius: 0.011}
-      - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
-      - {name: standard, profile: standard, radius: 0.008}
-      - {name: fine, profile: fine, radius: 0.006}
   disc_cultivator:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
     levels:
@@ -39,6 +31,15 @@ scenarios:
       - {name: quick, profile: quick, radius: 0.0125}
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.009}
+  in_situ_plough:
+    metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
+    levels:
+      - {name: coarse, profile: quick, radius: 0.0165,
+         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}}}
+      - {name: quick, profile: quick, radius: 0.011}
+      - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
+      - {name: standard, profile: standard, radius: 0.008}
+      - {name: fine, profile: fine, radius: 0.006}
 # Not here: angle_of_repose. With the paper's surface energy the soil does not leave the funnel at
 # any grain size the 18 mm outlet passes (docs/validation.md), so its angle is undefined at every
 # resolution and there is no error to measure.

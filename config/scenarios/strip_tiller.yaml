@@ -40,7 +40,8 @@ machine:
 
 metrics:
   crushing_rate: {x: [0.2, 0.5], y: [-0.15, 0.15], depth: [0.0, 0.15]}
-  surface: {x: [0.2, 0.5], y: [-0.3, 0.3], stations: 5, samples: 61, band_threshold: 0.02}
+  # flatness over the worked strip (eq 35); the profile reaches into the gaps for the strip width
+  surface: {x: [0.2, 0.5], y: [-0.3, 0.3], flatness_y: [-0.15, 0.15], stations: 5, samples: 61, band_threshold: 0.02}
   steady_fraction: 0.4
 
 run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.2, control_period: 0.005, output_interval: 0.01, open_rear_wall: true}

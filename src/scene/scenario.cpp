@@ -269,6 +269,14 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
       pr.stations = g.integer("stations", 5, 1, 1000);
       pr.samples = g.integer("samples", 61, 3, 100000);
       pr.band_threshold = g.number("band_threshold", 0.02, 1e-4, 1.0);
+      pr.flat_y_lo = pr.y_lo;
+      pr.flat_y_hi = pr.y_hi;
+      if (g.has("flatness_y")) {
+        range(g, "flatness_y", pr.flat_y_lo, pr.flat_y_hi);
+        if (pr.flat_y_lo < pr.y_lo || pr.flat_y_hi > pr.y_hi)
+          throw ConfigError(g.path() + ".flatness_y: [" + std::to_string(pr.flat_y_lo) + ", " + std::to_string(pr.flat_y_hi) +
+                            "] must lie inside y [" + std::to_string(pr.y_lo) + ", " + std::to_string(pr.y_hi) + "]");
+      }
       g.finish();
       s.metrics.surface = pr;
     } else {

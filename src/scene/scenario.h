@@ -101,6 +101,9 @@ struct MetricsSpec {
     double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
     int stations = 5, samples = 61;
     double band_threshold = 0.02;  // m off the untilled surface counts as worked (strip width)
+    // Flatness (seed 002 eq 35) is over the worked width only; the profile may reach into the
+    // untilled gaps so the band edges (strip width) can be found. Default: the whole profile.
+    double flat_y_lo = 0, flat_y_hi = 0;
   };
   std::optional<Profiles> surface;
   std::optional<RegionSpec> ridge;           // where thrown soil builds the ridge (seed 003)

@@ -241,9 +241,11 @@ std::vector<Metric> TillagePass::metrics() const {
     for (int k = 0; k < pr.stations; ++k) {
       const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
       std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples);
-      std::vector<double> finite;
-      for (double v : h)
-        if (std::isfinite(v)) finite.push_back(v);
+      std::vector<double> finite;  // the worked width's samples
+      for (size_t j = 0; j < h.size(); ++j) {
+        const double y = pr.y_lo + spacing * static_cast<double>(j);
+        if (std::isfinite(h[j]) && y >= pr.flat_y_lo - 1e-9 && y <= pr.flat_y_hi + 1e-9) finite.push_back(h[j]);
+      }
       if (finite.size() >= 2) flat.push_back(metrics::sample_std(finite));
       for (double w : metrics::band_widths(h, spacing, surface_, pr.band_threshold)) widths.push_back(w);
     }

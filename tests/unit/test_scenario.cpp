@@ -77,6 +77,19 @@ TEST(Scenario, MalformedYamlAndUnknownNamesAreRefused) {
   EXPECT_NE(expect_config_error(kMinimal, "fast").find("profile 'fast'"), std::string::npos);
 }
 
+TEST(Scenario, FlatnessWidthDefaultsToTheProfileAndMustLieInsideIt) {
+  const std::string surface = "metrics: {surface: {x: [0.02, 0.08], y: [-0.04, 0.04]";
+  const Scenario whole = parse_scenario(std::string(kMinimal) + surface + "}}\n");
+  EXPECT_DOUBLE_EQ(whole.metrics.surface->flat_y_lo, -0.04);
+  EXPECT_DOUBLE_EQ(whole.metrics.surface->flat_y_hi, 0.04);
+  const Scenario strip = parse_scenario(std::string(kMinimal) + surface + ", flatness_y: [-0.02, 0.02]}}\n");
+  EXPECT_DOUBLE_EQ(strip.metrics.surface->flat_y_lo, -0.02);
+  EXPECT_DOUBLE_EQ(strip.metrics.surface->flat_y_hi, 0.02);
+  const std::string out = expect_config_error(std::string(kMinimal) + surface + ", flatness_y: [-0.05, 0.02]}}\n");
+  EXPECT_NE(out.find("flatness_y"), std::string::npos) << out;
+  EXPECT_NE(out.find("inside y"), std::string::npos) << out;
+}
+
 TEST(Scenario, FailedRunWritesNoCompleteLookingOutput) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tillage_scenario_test_out";
   std::filesystem::remove_all(dir);
