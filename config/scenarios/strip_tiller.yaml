@@ -26,7 +26,9 @@ bed:
     - {name: subsoil, material: soil, depth: [0.15, 1.0]}
   layers_per_batch: 6
   compaction: {target_bulk_density: 1540, plate_speed: 0.01}
-  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007}
+  # Seed 001's bond reading (see config/scenarios/subsoiler_roller.yaml): a bond ends with its contact.
+  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
+          ends_with_contact: true}
 
 machine:
   tractor: ../machine/tractor.yaml

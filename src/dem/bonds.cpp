@@ -63,6 +63,10 @@ void BondEngine::compute(StepContext& ctx) {
       const double dist = d.norm();
       const Vec3 n = d / dist;
       const double li = p.radius[b.i], lj = p.radius[b.j];
+      if (params_.ends_with_contact && dist > params_.formation_ratio * (li + lj)) {
+        broken[bi] = 3;
+        continue;
+      }
       const Vec3 v_rel = p.v[b.i] - p.v[b.j] + (li * p.omega[b.i] + lj * p.omega[b.j]).cross(n);
       const Vec3 w_rel = p.omega[b.i] - p.omega[b.j];
       const double vn = v_rel.dot(n);
@@ -112,8 +116,8 @@ void BondEngine::compute(StepContext& ctx) {
       const Bond& b = bonds_[bi];
       Vec3 d = p.x[b.j] - p.x[b.i];
       d.y() = periodic_.wrap(d.y());
-      breaks_.push_back({p.id[b.i], p.id[b.j], ctx.time, broken[bi] == 1 ? BreakCause::tension : BreakCause::shear,
-                         p.x[b.i] + 0.5 * d});
+      const BreakCause cause = broken[bi] == 1 ? BreakCause::tension : broken[bi] == 2 ? BreakCause::shear : BreakCause::separation;
+      breaks_.push_back({p.id[b.i], p.id[b.j], ctx.time, cause, p.x[b.i] + 0.5 * d});
     } else {
       bonds_[keep++] = bonds_[bi];
     }

@@ -2,7 +2,9 @@
 // particle centres carrying normal and shear force and twisting and bending moment, each built up
 // incrementally from the relative motion with stiffness per unit area. A bond breaks, for good,
 // when the tensile stress -Fn/A + |Mt| R_b / I exceeds the critical normal stress or the shear
-// stress |Ft|/A + |Mn| R_b / J exceeds the critical shear stress.
+// stress |Ft|/A + |Mn| R_b / J exceeds the critical shear stress. With ends_with_contact, a bond
+// also ends when its pair separates beyond the formation range formation_ratio x (ri + rj): in
+// EDEM a bond is a property of a contact found with the contact radius, and goes with it.
 #pragma once
 
 #include <memory>
@@ -21,10 +23,11 @@ struct BondParameters {
   double critical_shear_stress = 9000;   // Pa
   double disc_radius = 0.0;              // m; 0: the smaller of the two particle radii
   double formation_ratio = 1.0;          // bond pairs with centre distance < ratio * (ri + rj)
+  bool ends_with_contact = false;        // also break beyond that distance (EDEM's contact radius)
   void validate() const;
 };
 
-enum class BreakCause : uint8_t { tension, shear };
+enum class BreakCause : uint8_t { tension, shear, separation };
 
 struct BondBreak {
   uint32_t id_i, id_j;  // stable particle ids

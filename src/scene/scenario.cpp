@@ -184,6 +184,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
       s.bed.bond.critical_shear_stress = c.number("critical_shear_stress", 0.0, 1e12);
       s.bed.bond.disc_radius = c.number("disc_radius", 0.0, 0.0, 1.0);
       s.bed.bond.formation_ratio = c.number("formation_ratio", 1.0, 0.5, 3.0);
+      s.bed.bond.ends_with_contact = c.boolean("ends_with_contact", false);
       c.finish();
     } else {
       b.raw("bonds");

@@ -133,6 +133,23 @@ TEST(Bond, ShearStiffnessAndShearBreak) {
   EXPECT_NEAR(b.engine->breaks()[0].time * u / 5e-4, 1.0, 0.02);
 }
 
+TEST(Bond, EndsWithItsContactBeyondTheFormationRange) {
+  // Formed at 2r with range 1.01 x 2r = 2.02 r: pulled apart at u, the bond ends once the gap
+  // passes 0.02 r (t = 0.02 r / u), long before the stress limit (1 m of stretch) - and without
+  // ends_with_contact it holds on.
+  const double r = 0.003, u = 0.01;
+  dem::BondParameters bp = seed001_bond();
+  bp.ends_with_contact = true;
+  BondPair b(bp, r);
+  while (b.engine->bonds().size() == 1 && b.step < 100000) b.move(Vec3(u, 0, 0));
+  ASSERT_EQ(b.engine->breaks().size(), 1u);
+  EXPECT_EQ(b.engine->breaks()[0].cause, dem::BreakCause::separation);
+  EXPECT_NEAR(b.engine->breaks()[0].time, 0.02 * r / u, 2 * b.dt);
+  BondPair held(seed001_bond(), r);
+  for (int k = 0; k < 2000; ++k) held.move(Vec3(u, 0, 0));  // 0.2 mm: 3x the range
+  EXPECT_EQ(held.engine->bonds().size(), 1u);
+}
+
 TEST(Bond, FormsOnlyWithinTheFormationDistance) {
   dem::Particles p;
   p.add_sphere(Vec3(0, 0, 0), 0.003, 2650, 0);
