@@ -5,7 +5,8 @@ A case is a scenario of config/scenarios, one of its profiles, and overrides: `s
 scenario keys, applied over the profile) and `implement` (dotted keys of the implement's
 parameter file in config/implements; the URDF and meshes are regenerated into the case folder
 with tillage_implement_gen, which refuses values outside the papers' ranges). Each case folder
-holds scenario.yaml (self-contained: absolute file names), case.json (the scenario and implement
+holds scenario.yaml (self-contained: absolute file names), particles.csv (the final state, for
+looking at a result afterwards), case.json (the scenario and implement
 parameters it ran with) and, once run, tillage_run's metrics.json. A case whose metrics.json was
 made from the same scenario and implement parameters is not run again; after a change to the
 code, delete the runs folder to run everything again.
@@ -129,7 +130,7 @@ def run_case(case_dir, spec, bed_cache, threads=2, log=sys.stdout):
         if os.path.exists(stale):
             os.remove(stale)
     cmd = [os.path.join(BIN, "tillage_run"), os.path.join(case_dir, "scenario.yaml"), "--out", case_dir, "--bed-cache", bed_cache,
-           "--threads", str(threads), "--quiet"]
+           "--threads", str(threads), "--quiet", "--particles"]
     start = time.time()
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:

@@ -83,6 +83,28 @@ std::vector<double> surface_profile(const dem::Particles& p, double x, double ha
   return h;
 }
 
+std::vector<double> worked_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count,
+                                   double top_z) {
+  if (count < 2) throw dem::ConfigError("worked_profile: at least two samples");
+  const double spacing = (y_hi - y_lo) / (count - 1);
+  std::vector<std::vector<double>> moved(count);
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (std::fabs(p.x0[i].x() - x) > half_width || p.x0[i].z() + p.radius[i] < top_z) continue;
+    const long k = std::lround((p.x0[i].y() - y_lo) / spacing);
+    if (k < 0 || k >= count || std::fabs(p.x0[i].y() - (y_lo + k * spacing)) > 0.5 * spacing) continue;
+    moved[k].push_back((p.x[i] - p.x0[i]).norm());
+  }
+  std::vector<double> out(count, std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < count; ++k) {
+    auto& m = moved[k];
+    if (m.empty()) continue;
+    std::sort(m.begin(), m.end());
+    const size_t n = m.size();
+    out[k] = n % 2 ? m[n / 2] : 0.5 * (m[n / 2 - 1] + m[n / 2]);
+  }
+  return out;
+}
+
 std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold) {
   std::vector<double> widths;
   int run = 0;

@@ -38,6 +38,14 @@ std::vector<double> surface_profile(const dem::Particles& p, double x, double ha
 // more than `threshold` (tilled strips dip or heave, ridges rise), for samples `spacing` apart.
 std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold);
 
+// How far the surface soil at `count` equally spaced points along y at fixed x was moved: the
+// median displacement |x - x0| of the spheres that started within +-half_width of x, in the
+// sample's y bin, with their top at or above top_z (NaN where none started). Tilled strips stand
+// out against untilled ground by metres of motion against none, whatever the grain size, where
+// the height profile of coarse grains is noisy by a radius.
+std::vector<double> worked_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count,
+                                   double top_z);
+
 // Surface height map: the highest sphere top in each square cell of side `cell` (NaN: empty).
 struct HeightGrid {
   double x0 = 0, y0 = 0, cell = 0;  // lower corner of cell (0, 0)

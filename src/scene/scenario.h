@@ -100,7 +100,9 @@ struct MetricsSpec {
   struct Profiles {
     double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
     int stations = 5, samples = 61;
-    double band_threshold = 0.02;  // m off the untilled surface counts as worked (strip width)
+    // Strip width: the surface soil (tops within band_depth of the prepared surface, starting
+    // within +-band_window of the station) counts as worked where it moved more than band_threshold.
+    double band_threshold = 0.02, band_depth = 0.05, band_window = 0.05;  // m
     // Flatness (seed 002 eq 35) is over the worked width only; the profile may reach into the
     // untilled gaps so the band edges (strip width) can be found. Default: the whole profile.
     double flat_y_lo = 0, flat_y_hi = 0;

@@ -247,7 +247,9 @@ std::vector<Metric> TillagePass::metrics() const {
         if (std::isfinite(h[j]) && y >= pr.flat_y_lo - 1e-9 && y <= pr.flat_y_hi + 1e-9) finite.push_back(h[j]);
       }
       if (finite.size() >= 2) flat.push_back(metrics::sample_std(finite));
-      for (double w : metrics::band_widths(h, spacing, surface_, pr.band_threshold)) widths.push_back(w);
+      // Worked bands: where the surface soil moved more than band_threshold (see worked_profile).
+      const std::vector<double> moved = metrics::worked_profile(p, x, pr.band_window, pr.y_lo, pr.y_hi, pr.samples, surface_ - pr.band_depth);
+      for (double w : metrics::band_widths(moved, spacing, 0.0, pr.band_threshold)) widths.push_back(w);
     }
     if (!flat.empty()) m.push_back({"surface_flatness_mm", 1000.0 * metrics::mean(flat)});
     if (!widths.empty()) {

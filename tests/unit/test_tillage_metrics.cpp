@@ -84,5 +84,25 @@ TEST(TillageMetrics, TrenchWidthFromTheSurfaceProfile) {
   EXPECT_NEAR(sample_std({h.begin(), h.begin() + 30}), 0.0, 1e-12);  // flat untilled surface
 }
 
+TEST(TillageMetrics, WorkedStripFromTheSurfaceSoilsMotion) {
+  // The same 1 m bed; the top layer's spheres with |y0| < 0.15 m were thrown 0.1 m forward (and
+  // one deep sphere under the gap too - below top_z it does not count): the worked profile is
+  // 0.1 m over the strip, 0 elsewhere, and its band is 0.30 m wide.
+  dem::Particles p;
+  const double r = 0.005;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 2; ++k) p.add_sphere(dem::Vec3((2 * i + 1) * r, -0.5 + (2 * j + 1) * r, (2 * k + 1) * r), r, 2650, 0);
+  p.x0 = p.x;
+  for (size_t i = 0; i < p.size(); ++i)
+    if ((p.x0[i].z() > 0.01 && std::fabs(p.x0[i].y()) < 0.15) || (p.x0[i].z() < 0.01 && i == 0)) p.x[i].x() += 0.1;
+  const std::vector<double> w = worked_profile(p, 0.02, 0.02, -0.495, 0.495, 100, 0.015);
+  EXPECT_NEAR(w[0], 0.0, 1e-12);
+  EXPECT_NEAR(w[50], 0.1, 1e-12);
+  const std::vector<double> bands = band_widths(w, 0.01, 0.0, 0.02);
+  ASSERT_EQ(bands.size(), 1u);
+  EXPECT_NEAR(bands[0], 0.30, 0.01);
+}
+
 }  // namespace
 }  // namespace tillage::metrics
