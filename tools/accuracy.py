@@ -11,7 +11,6 @@ excluded: beds are cached), the observed convergence order in particle size (lea
 of log error over log radius, the levels at the default time step), and the cheapest level whose
 headline metrics are all within the tolerance - what `standard` should be.
 """
-import argparse
 import math
 import os
 import sys
@@ -22,11 +21,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tillage_cases  # noqa: E402
 
 ROOT = tillage_cases.ROOT
-
-
-def load_yaml(path):
-    with open(path) as f:
-        return yaml.safe_load(f)
+load_yaml = tillage_cases.load_yaml
+write_atomically = tillage_cases.write_atomically
 
 
 def cmd_run(args):
@@ -174,14 +170,6 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
     return "\n".join(out) + "\n", "\n".join(csv) + "\n"
 
 
-def write_atomically(path, text):
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    tmp = path + ".partial"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
-
-
 def cmd_report(args):
     cfg = load_yaml(args.config)
     doc, csv = report(cfg, os.path.abspath(args.runs), args.figures or None, os.path.dirname(os.path.abspath(args.doc)))
@@ -192,17 +180,11 @@ def cmd_report(args):
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    for name in ("run", "report"):
-        p = sub.add_parser(name)
-        p.add_argument("--config", default=os.path.join(ROOT, "config", "accuracy", "accuracy.yaml"))
-        p.add_argument("--runs", default=os.path.join(ROOT, "results", "accuracy"))
-    sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
-    sub.choices["run"].add_argument("--only", nargs="*")
-    sub.choices["report"].add_argument("--doc", default=os.path.join(ROOT, "docs", "accuracy.md"))
-    sub.choices["report"].add_argument("--csv", default=os.path.join(ROOT, "docs", "accuracy.csv"))
-    sub.choices["report"].add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
+    ap, report_args = tillage_cases.run_report_cli(__doc__, os.path.join(ROOT, "config", "accuracy", "accuracy.yaml"),
+                                                   os.path.join(ROOT, "results", "accuracy"))
+    report_args.add_argument("--doc", default=os.path.join(ROOT, "docs", "accuracy.md"))
+    report_args.add_argument("--csv", default=os.path.join(ROOT, "docs", "accuracy.csv"))
+    report_args.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
     args = ap.parse_args(argv)
     try:
         return cmd_run(args) if args.cmd == "run" else cmd_report(args)

@@ -146,3 +146,32 @@ def load_metrics(case_dir):
     with open(os.path.join(case_dir, "metrics.json")) as f:
         m = json.load(f)["metrics"]
     return {k: (float("nan") if v is None else v) for k, v in m.items()}
+
+
+def load_yaml(path):
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+def write_atomically(path, text):
+    """Writes under a temporary name and renames: a failed report leaves no complete-looking page."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def run_report_cli(doc, config, runs):
+    """The argument parser both tools share: `run` (--config --runs --bed-cache --only) and
+    `report` (--config --runs, each tool adds its outputs)."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name in ("run", "report"):
+        p = sub.add_parser(name)
+        p.add_argument("--config", default=config)
+        p.add_argument("--runs", default=runs)
+    sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
+    sub.choices["run"].add_argument("--only", nargs="*")
+    return ap, sub.choices["report"]

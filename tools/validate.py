@@ -9,7 +9,6 @@ DIR/<run id>/. `report` reads only the stored metrics.json files and the papers'
 page can be regenerated (and tested) without simulating anything. A run that is missing or
 failed shows as "not run" and counts as a miss.
 """
-import argparse
 import math
 import os
 import sys
@@ -20,11 +19,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tillage_cases  # noqa: E402
 
 ROOT = tillage_cases.ROOT
-
-
-def load_yaml(path):
-    with open(path) as f:
-        return yaml.safe_load(f)
+load_yaml = tillage_cases.load_yaml
+write_atomically = tillage_cases.write_atomically
 
 
 def cmd_run(args):
@@ -214,14 +210,6 @@ def headline_figure(cfg, runs_dir, figures_dir):
     return path
 
 
-def write_atomically(path, text):
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    tmp = path + ".partial"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
-
-
 def cmd_report(args):
     cfg = load_yaml(args.config)
     tables = load_yaml(args.tables)
@@ -233,17 +221,11 @@ def cmd_report(args):
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    for name in ("run", "report"):
-        p = sub.add_parser(name)
-        p.add_argument("--config", default=os.path.join(ROOT, "config", "validation", "validation.yaml"))
-        p.add_argument("--runs", default=os.path.join(ROOT, "results", "validation"))
-    sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
-    sub.choices["run"].add_argument("--only", nargs="*")
-    sub.choices["report"].add_argument("--tables", default=os.path.join(ROOT, "config", "validation", "paper_tables.yaml"))
-    sub.choices["report"].add_argument("--doc", default=os.path.join(ROOT, "docs", "validation.md"))
-    sub.choices["report"].add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
+    ap, report_args = tillage_cases.run_report_cli(__doc__, os.path.join(ROOT, "config", "validation", "validation.yaml"),
+                                                   os.path.join(ROOT, "results", "validation"))
+    report_args.add_argument("--tables", default=os.path.join(ROOT, "config", "validation", "paper_tables.yaml"))
+    report_args.add_argument("--doc", default=os.path.join(ROOT, "docs", "validation.md"))
+    report_args.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
     args = ap.parse_args(argv)
     try:
         return cmd_run(args) if args.cmd == "run" else cmd_report(args)
