@@ -116,6 +116,8 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
         ours = our_value(runs_dir, h["run"], h["metric"])
         p = h["paper"]
         unit = h.get("unit", "")
+        if unit == "%":
+            unit = "pp"  # differences of percentages are percentage points
         if "band" in h:
             lo, hi = h["band"]
             met = ours is not None and not math.isnan(ours) and lo <= ours <= hi

@@ -38,7 +38,7 @@ runs:
   disc_angle_low: {scenario: disc_cultivator, implement: {disc_cultivator.adjusting_angle_deg: 28.1}}
   disc_angle_high: {scenario: disc_cultivator, implement: {disc_cultivator.adjusting_angle_deg: 51.9}}
 
-# Our value at the papers' conditions next to theirs. goal: within `tolerance` of `target`
+# Our value at the papers' conditions next to theirs. goal: within `tolerance` (percentage points for % metrics) of `target`
 # (which paper value), or inside `band`.
 headline:
   - {id: repose_angle, run: repose, metric: angle_of_repose_deg, unit: deg, paper: {measured: 39.0, simulated: 37.75},
@@ -107,3 +107,15 @@ why_missed:
   strip_crushing: >-
     As for the subsoiler-roller: seed 001's bond read with EDEM's contact rule; the strip tiller's
     paper gives no bond parameters of its own that we could use (0-200 N/m, 0-150 Pa as ranges).
+  strip_flatness: >-
+    The flatness is the standard deviation of the highest grain top along the worked strip, so it
+    cannot fall much below the grain radius (12.5 mm at the quick profile) plus the clods the rotor
+    leaves, which are several grains across at this size; the paper's 17.3 mm comes from grains
+    under 40 mm in size and 12 s of work. docs/accuracy.md shows it against grain size.
+  disc_ridge: >-
+    Our ridge is the heap that the neighbouring units' discs throw from two 130 mm deep furrows onto
+    a flat bed: that cross-section on a 0.2 m band stands about 0.2-0.26 m high, and so does ours.
+    The paper's 50-100 mm is measured in the field (seed 003 has no DEM) on existing potato ridges
+    at the first inter-row pass, where the soil spreads over the ridge flanks, and with the units'
+    S-tines and mouldboards (20 mm gap) that our one-repeat model carries only as the discs and
+    depth wheel. The bed would need the ridged profile to compare like with like.
