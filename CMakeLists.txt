@@ -216,9 +216,9 @@ if(CATKIN_ENABLE_TESTING)
     TILLAGE_RUN_BIN="$<TARGET_FILE:tillage_run>")
   add_dependencies(test_accuracy_slice tillage_run)
 
-  catkin_add_gtest(test_validation_report tests/unit/test_validation_report.cpp)
-  target_link_libraries(test_validation_report ${GTEST_MAIN_LIBRARIES})
-  target_compile_definitions(test_validation_report PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catkin_add_gtest(test_reports tests/unit/test_reports.cpp)
+  target_link_libraries(test_reports ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_reports PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_rostest_gtest(test_soil_dem_node tests/ros/soil_dem_node.test tests/ros/test_soil_dem_node.cpp)
   target_include_directories(test_soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -1,4 +1,5 @@
-// The validation table generator (tools/validate.py report) on stored run outputs: a five-goal
+// The report generators on stored run outputs.
+// tools/validate.py report: a five-goal
 // config whose verdicts are worked out by hand reproduces tests/unit/fixtures/validation/expected.md:
 //  - draft 10.5 N against the paper's simulated 10.0 N within 1 N: met, +0.50 N;
 //  - ridge 120 mm against the 50-100 mm band: missed, +20.00 mm above;
@@ -35,6 +36,26 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
   EXPECT_NE(got.find("| +0.50 N |"), std::string::npos);
   EXPECT_NE(got.find("+20.00 mm above"), std::string::npos);
   EXPECT_NE(got.find("-3.00 (-) | +2.5 (+)"), std::string::npos);
+}
+
+// tools/accuracy.py report on a toy ladder (radius 4, 2, 1.5 at half dt, 1 mm; values 140, 110,
+// 97, 100; wall 10, 80, 300, 640 s): errors 40 %, 10 %, 3 % against the 1 mm reference; the order
+// over the default-dt levels is log(0.4 / 0.1) / log(4 / 2) = 2; the cheapest level within 5 % is
+// the 1.5 mm one (300 s).
+TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
+  const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
+  const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
+  std::remove(doc.c_str());
+  const std::string cmd = "/usr/bin/python3 " + src + "/tools/accuracy.py report --config " + f + "/accuracy.yaml --runs " + f +
+                          "/runs --doc " + doc + " --csv " + csv + " --figures '' > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string got = slurp(doc);
+  EXPECT_NE(got.find("| r4 | 4.00 | 100 | 0.0004 | 10 | 140 (40 %) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("| r2 | 2.00 | 800 | 0.0002 | 80 | 110 (10 %) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("| r15 | 1.50 | 800 | 0.0001 | 300 | 97 (3 %) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("`draft_force_N_mean` 2."), std::string::npos) << got;
+  EXPECT_NE(got.find("within 5 % of `r1`: `r15` (300 s"), std::string::npos) << got;
+  EXPECT_NE(slurp(csv).find("toy,r2,0.002,800,0.0002,80.0,draft_force_N_mean,110.0,0.1\n"), std::string::npos);
 }
 
 TEST(ValidationReport, AMissingConfigFailsWithoutWritingThePage) {
