@@ -16,7 +16,9 @@ interactions:
   - {pair: [soil, steel], restitution: 0.6, friction: 0.6, rolling_friction: 0.05}
 contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
 time_step: {max_impact_speed: 7.0}   # blade tips: 240 r/min x 0.25 m = 6.3 m/s
-guard: {max_overlap_fraction: 0.4}
+# The rotor throws grains into the soil face at 6 m/s tip speed and presses some to 41 % of the
+# radius for a step or two; the guard stops beyond 50 %.
+guard: {max_overlap_fraction: 0.5}
 
 bin: {length: 1.0, width: 0.6, depth: 0.4, wall_material: steel}
 particles: {material: soil, count: 27000, radius_mean: 0.009, radius_std: 0.0009, seed: 17}
@@ -26,9 +28,9 @@ bed:
     - {name: subsoil, material: soil, depth: [0.15, 1.0]}
   layers_per_batch: 6
   compaction: {target_bulk_density: 1540, plate_speed: 0.01}
-  # Seed 001's bond reading (see config/scenarios/subsoiler_roller.yaml): a bond ends with its contact.
-  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
-          ends_with_contact: true}
+  # Seed 001's bond as printed (see config/scenarios/subsoiler_roller.yaml for why
+  # ends_with_contact stays off).
+  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007}
 
 machine:
   tractor: ../machine/tractor.yaml

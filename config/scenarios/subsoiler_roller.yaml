@@ -25,12 +25,13 @@ bed:
     - {name: topsoil, material: soil, depth: [0.0, 0.2]}
     - {name: plough_pan, material: soil, depth: [0.2, 1.0]}
   layers_per_batch: 6
-  # The printed bond read in SI units needs 1 m of stretch (4000 Pa / 4000 N/m3) to break by stress.
-  # In EDEM a bond belongs to a contact and ends with it (ends_with_contact); the paper gives no
-  # contact radius, so contacts are the touching pairs. Independent check: in the subsoiler quick
-  # pass 94.2 % of the bonds end, against 95.0 % (82 496 of 86 838) reported by seed 001.
-  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
-          ends_with_contact: true}
+  # Read in SI units the printed bond (4000 N/m3 per area, 4000 Pa) needs 1 m of stretch to break,
+  # so no bond breaks in a pass. EDEM's rule that a bond ends with its contact
+  # (ends_with_contact: true) ends 94 % of the bonds in a quick pass - seed 001 reports 95 % - but,
+  # with the contacts at the touching pairs (the paper gives no contact radius), 53 % also end
+  # with the machine standing still and the work zone then shows 94 % "crushing" with no tool at
+  # all: it measures the bed settling, not the teeth. Off until a contact radius can be justified.
+  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007}
 
 machine:
   tractor: ../machine/tractor.yaml

@@ -23,9 +23,7 @@ runs:
   subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, guard: {max_overlap_fraction: 0.5}}}
   strip_double_helix: {scenario: strip_tiller}
   strip_single_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: single_helix}}
-  # The one-way helix presses grains to 40.2 % overlap; the guard is let up to 50 % for this run.
-  strip_one_way_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: one_way_helix},
-                        set: {guard: {max_overlap_fraction: 0.5}}}
+  strip_one_way_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: one_way_helix}}
   disc_optimum: {scenario: disc_cultivator}
   # The paper's coded +-1 levels (table 2: depth 0.06-0.15 m, speed 4-7 km/h, angle 20-60 deg over
   # +-1.682), one factor at a time about the optimum (0.13 m, 4.6 km/h, 52 deg).
@@ -100,13 +98,20 @@ why_missed:
     of the repose row, not a hand tune of this number; docs/accuracy.md shows how the fall rate
     moves with grain size at fixed gamma.
   subsoiler_crushing: >-
-    Read in SI units the printed bond breaks by stress only after 1 m of stretch; the scenario
-    uses EDEM's rule that a bond ends with its contact (bonds.ends_with_contact), which ends about
-    95 % of the bonds as seed 001 reports. If this row is missed, the work zone crushes more or
-    less than the paper's ~95 % with that rule at this grain size.
+    No bond breaks. Read in SI units the printed bond (4000 N/m3 per area, critical 4000 Pa) needs
+    4000 / 4000 = 1 m of stretch to break in tension and 143 rad of relative rotation in bending for
+    a 7 mm bond disc. EDEM's rule that a bond ends with its contact (bonds.ends_with_contact) ends
+    94 % of our bonds in the quick pass, close to the 95 % (82 496 of 86 838) seed 001 reports - but
+    with the contacts at the touching pairs it also ends 53 % of them with the machine standing
+    still, and the work zone then reads 94 % "crushed" with no tool at all. That reading measures
+    the bed settling, so we keep it off; a contact radius above the physical one (which the paper
+    does not give) is what would make it measure the teeth.
   strip_crushing: >-
-    As for the subsoiler-roller: seed 001's bond read with EDEM's contact rule; the strip tiller's
-    paper gives no bond parameters of its own that we could use (0-200 N/m, 0-150 Pa as ranges).
+    Seed 001's bond as printed (seed 002 gives only ranges, 0-200 N/m and 0-150 Pa): no bond breaks,
+    for the reasons in the subsoiler-roller row.
+  subsoiler_tilt: No bond breaks at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
+  subsoiler_speed: No bond breaks at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
+  strip_arrangement_crushing: No bond breaks (see the strip tiller's crushing rate), so the arrangements tie at 0.
   strip_flatness: >-
     The flatness is the standard deviation of the highest grain top along the worked strip, so it
     cannot fall much below the grain radius (12.5 mm at the quick profile) plus the clods the rotor
