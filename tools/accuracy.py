@@ -28,10 +28,15 @@ write_atomically = tillage_cases.write_atomically
 def cmd_run(args):
     cfg = load_yaml(args.config)
     failed = []
-    for scenario, sc in cfg["scenarios"].items():
-        if args.only and scenario not in args.only:
-            continue
-        for lv in sc["levels"]:
+    # Level by level across the scenarios, so the cheap levels of every scenario are done before
+    # the expensive finest ones (an interrupted run still reports every scenario).
+    chosen = [(name, sc) for name, sc in cfg["scenarios"].items() if not args.only or name in args.only]
+    depth = max((len(sc["levels"]) for _, sc in chosen), default=0)
+    for k in range(depth):
+        for scenario, sc in chosen:
+            if k >= len(sc["levels"]):
+                continue
+            lv = sc["levels"][k]
             spec = {"scenario": scenario, "profile": lv["profile"], "set": lv.get("set") or {}}
             try:
                 tillage_cases.run_case(os.path.join(args.runs, scenario, lv["name"]), spec, args.bed_cache)

@@ -124,3 +124,18 @@ why_missed:
     at the first inter-row pass, where the soil spreads over the ridge flanks, and with the units'
     S-tines and mouldboards (20 mm gap) that our one-repeat model carries only as the discs and
     depth wheel. The bed would need the ridged profile to compare like with like.
+  strip_width: >-
+    The surface soil's motion has no sharp edge at 25 mm grains: the rotor's outer blades drag the
+    untilled grains beside the strip by 10-60 mm, so the width depends on the 20 mm threshold, and
+    the last station (x = 0.5 m) is only partly worked when the pass stops at the front wall. The
+    worked band there is about 240 mm, at x = 0.35 m over 300 mm (results/validation/
+    strip_double_helix/particles.csv); the mean over the five stations is the number in the table.
+  disc_angle: >-
+    Not understood yet. In our generator a larger adjusting angle turns each disc's concave face
+    further across the travel, which widens the furrow it cuts and throws more soil onto the ridge;
+    the field trend of seed 003 (a lower ridge at a larger angle) may come from the soil spreading
+    over the existing ridge's flanks, which our flat bed does not have (see the ridge height row).
+  strip_arrangement_flatness: >-
+    At 25 mm grains the flatness is set by the grain size: the three arrangements give 50-56 mm,
+    within 6 mm of each other, against the paper's 18.5-26 mm; an order among values this close is
+    within the noise of this resolution.
