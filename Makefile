@@ -18,7 +18,7 @@ help:
 	@echo "make bench   - throughput benchmarks (DEM core vs LIGGGHTS)"
 	@echo "make stability - regenerate docs/stability.md (stiff and extreme cases)"
 	@echo "make descriptions - regenerate urdf/ (tractor and implement URDF + STL) from config/"
-	@echo "make validate - run the papers' conditions, write docs/validation.md (about 35 min on 2 cores)"
+	@echo "make validate - run the papers' conditions, write docs/validation.md (about 25 min on 2 cores, beds cached)"
 	@echo "make accuracy - every scenario at several resolutions, write docs/accuracy.md (hours on 2 cores)"
 
 deps:
