@@ -6,6 +6,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,7 +33,10 @@ class ScenarioRunner {
   // `first_pose()` runs once the bed is ready, before the tools are placed, and returns the pose at
   // machine time 0; later poses go in through add_hitch_pose before advancing to their tick.
   void use_external_hitch(std::function<machine::HitchPose()> first_pose) { first_pose_ = std::move(first_pose); }
-  void add_hitch_pose(double machine_t, const machine::HitchPose& p) { pass_->add_hitch_pose(machine_t, p); }
+  void add_hitch_pose(double machine_t, const machine::HitchPose& p) {
+    if (!pass_) throw std::logic_error("add_hitch_pose: the scenario has no tillage pass (or prepare() was not called)");
+    pass_->add_hitch_pose(machine_t, p);
+  }
   ~ScenarioRunner();
   // Builds the scene (throws ConfigError on bad parameters, before any output is written).
   void prepare();
