@@ -20,5 +20,5 @@ metric_ranges:
   crushing_rate_pct: [0, 100]
   surface_flatness_mm: [0, 300]
   strip_width_mm: [0, 600]
-  strip_width_stability_pct: [0, 100]
+  strip_width_stability_pct: [-1000, 100]   # U = (1 - S/mean) x 100: below 0 when the widths scatter more than their mean
   shaft_torque_Nm_mean: [-1.0e+4, 1.0e+4]
