@@ -79,16 +79,12 @@ class MachineKinematics {
   MachineState state() const { return state_at(time_); }
   // The state at time t with the rockshaft where the controller last left it.
   MachineState state_at(double t) const;
-  // Just the tractor's base in map at time t (tool carriers ask this every DEM step; the hitch
-  // pose only changes when the controller moves the rockshaft, in advance()).
-  Eigen::Isometry3d base_in_map(double t) const;
-  const Eigen::Isometry3d& implement_in_base() const { return implement_in_base_; }
-  double velocity(double t) const { return motion_.velocity(t); }
   const dem::Vec3& depth_reference() const { return reference_; }
   double rockshaft() const { return rockshaft_; }
   const MachineSpec& spec() const { return spec_; }
 
  private:
+  Eigen::Isometry3d base_in_map(double t) const;
   void set_rockshaft(double q);
   MachineSpec spec_;
   TractorGeometry tractor_;

@@ -19,9 +19,9 @@ metrics::Box region_box(const RegionSpec& r, double surface) {
   return {Vec3(r.x_lo, r.y_lo, surface - r.bottom_depth), Vec3(r.x_hi, r.y_hi, surface - r.top_depth)};
 }
 
-Eigen::Isometry3d TillagePass::world_from_map_at(double surface) {
+Eigen::Isometry3d TillagePass::world_from_map() const {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Vec3(0, 0, surface);
+  t.translation() = Vec3(0, 0, surface_);
   return t;
 }
 

@@ -34,8 +34,7 @@ class TillagePass {
   TillagePass(const Scenario& s, dem::Simulation& sim, double surface,
               std::optional<machine::HitchPose> external_first = std::nullopt);
   // The DEM world frame of the map frame (z = 0 on the prepared surface).
-  Eigen::Isometry3d world_from_map() const { return world_from_map_at(surface_); }
-  static Eigen::Isometry3d world_from_map_at(double surface);
+  Eigen::Isometry3d world_from_map() const;
   double start_time() const { return t0_; }
   // The pass ends after run.tillage_time, or earlier once the implement's foremost point comes
   // within two particle radii of the front wall (it must not pin soil against it).
