@@ -68,6 +68,20 @@ double stability_pct(const std::vector<double>& v) {
   return 100.0 * (1.0 - sample_std(v) / std::fabs(m));
 }
 
+double batch_means_sem(const std::vector<double>& v, int batches) {
+  if (batches < 2) throw dem::ConfigError("batch_means_sem: at least two batches, got " + std::to_string(batches));
+  const size_t b = v.size() / static_cast<size_t>(batches);
+  if (b == 0)
+    throw dem::ConfigError("batch_means_sem: " + std::to_string(v.size()) + " samples do not fill " + std::to_string(batches) + " batches");
+  const size_t skip = v.size() - b * batches;
+  std::vector<double> means(batches, 0.0);
+  for (int k = 0; k < batches; ++k) {
+    for (size_t j = 0; j < b; ++j) means[k] += v[skip + k * b + j];
+    means[k] /= static_cast<double>(b);
+  }
+  return sample_std(means) / std::sqrt(static_cast<double>(batches));
+}
+
 std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count) {
   if (count < 2) throw dem::ConfigError("surface_profile: at least two samples");
   const double spacing = (y_hi - y_lo) / (count - 1);

@@ -29,6 +29,12 @@ double mean(const std::vector<double>& v);
 double sample_std(const std::vector<double>& v);
 // Seed 002 eqs 38-41 (and the depth stability of the field tests): U = (1 - S / mean) x 100.
 double stability_pct(const std::vector<double>& v);
+// Standard error of the mean of a correlated series by batch means: the last batches * b values
+// (b = n / batches, the first n mod batches dropped) in `batches` consecutive batches, the sample
+// standard deviation of the batch means over sqrt(batches). A run's time average of a load that
+// rises and falls with each blade or soil wedge has no error bar otherwise; with batches longer
+// than those cycles the batch means are nearly independent.
+double batch_means_sem(const std::vector<double>& v, int batches = 5);
 
 // Surface heights sampled at `count` equally spaced points along y at fixed x (the highest
 // sphere top within +-half_width in x and +-spacing/2 in y; NaN where no particle is found).

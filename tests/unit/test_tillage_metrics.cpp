@@ -63,6 +63,22 @@ TEST(TillageMetrics, SampleStatistics) {
   EXPECT_THROW(sample_std({1.0}), dem::ConfigError);
 }
 
+TEST(TillageMetrics, BatchMeansErrorOfACycleAndOfStepBatches) {
+  // A load that swings +-1 about 3 with every blade (period 2 samples) averages out inside each
+  // batch of even length: the batch means are all 3 and the error of the mean is zero.
+  std::vector<double> cycle;
+  for (int i = 0; i < 40; ++i) cycle.push_back(3.0 + (i % 2 ? 1.0 : -1.0));
+  EXPECT_NEAR(batch_means_sem(cycle, 5), 0.0, 1e-14);
+  // Batches of four at levels 1..5 after three leading samples that are dropped (23 = 5 x 4 + 3):
+  // batch means 1..5, their sample variance 2.5, the error sqrt(2.5 / 5) = 0.7071.
+  std::vector<double> steps{100.0, -100.0, 100.0};
+  for (int k = 1; k <= 5; ++k)
+    for (int j = 0; j < 4; ++j) steps.push_back(k + (j % 2 ? 0.5 : -0.5));
+  EXPECT_NEAR(batch_means_sem(steps, 5), std::sqrt(0.5), 1e-14);
+  EXPECT_THROW(batch_means_sem({1.0, 2.0, 3.0}, 5), dem::ConfigError);
+  EXPECT_THROW(batch_means_sem(steps, 1), dem::ConfigError);
+}
+
 TEST(TillageMetrics, TrenchWidthFromTheSurfaceProfile) {
   // A bed 1 m wide in y (spheres of 5 mm), two layers deep, with a 300 mm strip dug one layer
   // down: the profile finds a band of 0.3 m within one sample spacing.
