@@ -39,6 +39,9 @@ metrics:
   ridge: {x: [0.9, 1.3], y: [-0.1, 0.1], depth: [-0.3, 0.0]}
   surface: {x: [0.9, 1.3], y: [-0.38, 0.38], stations: 5, samples: 77, band_threshold: 0.02}
   steady_fraction: 0.4
+  # Loads are averaged until the front is one working depth short of the front wall: the soil a
+  # tool fails reaches about a depth ahead of it, and the wall would hold it (the discs' working depth).
+  wall_clearance: 0.13
 
 run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 2.0, control_period: 0.01, output_interval: 0.01}
 

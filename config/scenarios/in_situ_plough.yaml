@@ -51,6 +51,9 @@ metrics:
   soil_fall_rate: {x: [0.10, 0.38], y: [-0.179, 0.099], depth: [-0.2, 0.2]}
   inversion: {layer: topsoil, x: [0.10, 0.38], y: [-0.179, 0.099], depth: [0.0, 0.1], inverted_below: 0.1}
   steady_fraction: 0.4
+  # Loads are averaged until the front is one working depth short of the front wall: the soil a
+  # tool fails reaches about a depth ahead of it, and the wall would hold it (the share's working depth).
+  wall_clearance: 0.2
 
 run:
   settle_time: 1.5

@@ -47,6 +47,9 @@ metrics:
   # flatness over the worked strip (eq 35); the profile reaches into the gaps for the strip width
   surface: {x: [0.2, 0.5], y: [-0.3, 0.3], flatness_y: [-0.15, 0.15], stations: 5, samples: 61, band_threshold: 0.02}
   steady_fraction: 0.4
+  # Loads are averaged until the front is one working depth short of the front wall: the soil a
+  # tool fails reaches about a depth ahead of it, and the wall would hold it (the rotor's working depth).
+  wall_clearance: 0.15
 
 run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.2, control_period: 0.005, output_interval: 0.01, open_rear_wall: true}
 

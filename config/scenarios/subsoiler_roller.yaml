@@ -46,6 +46,9 @@ machine:
 metrics:
   crushing_rate: {x: [0.2, 0.5], y: [-0.2, 0.2], depth: [0.0, 0.12]}
   steady_fraction: 0.4
+  # Loads are averaged until the front is one working depth short of the front wall: the soil a
+  # tool fails reaches about a depth ahead of it, and the wall would hold it (the tine's working depth).
+  wall_clearance: 0.22
 
 run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.0, control_period: 0.005, output_interval: 0.01, open_rear_wall: true}
 

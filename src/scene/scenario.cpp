@@ -262,6 +262,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
       m.raw("inversion");
     }
     s.metrics.steady_fraction = m.number("steady_fraction", 0.5, 0.05, 1.0);
+    s.metrics.wall_clearance = m.number("wall_clearance", 0.1, 0.0, 10.0);
     if (m.has("surface")) {
       YamlReader g = m.child("surface");
       MetricsSpec::Profiles pr;

@@ -95,6 +95,7 @@ struct MetricsSpec {
   std::string inversion_layer;               // its name in bed.layers
   double inversion_depth = 0.1;              // counted inverted once deeper than this
   double steady_fraction = 0.5;              // loads averaged over this last share of the pass
+  double wall_clearance = 0.1;               // m: ... while the implement's front is this far from the front wall
   std::optional<RegionSpec> crushing_zone;   // seeds 001/002: broken-bond particles / particles here
   // Surface profiles across y at `stations` x positions (seed 002 eqs 35, 38-41; seed 003 ridges).
   struct Profiles {

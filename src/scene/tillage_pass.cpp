@@ -15,6 +15,12 @@ namespace tillage::scene {
 using dem::ConfigError;
 using dem::Vec3;
 
+namespace {
+// Batches for the errors of the time-averaged loads: five spans of the steady window, each about
+// 0.1 s in the papers' scenes - longer than a blade pass or a soil wedge's build-up and failure.
+constexpr int kLoadBatches = 5;
+}  // namespace
+
 metrics::Box region_box(const RegionSpec& r, double surface) {
   return {Vec3(r.x_lo, r.y_lo, surface - r.bottom_depth), Vec3(r.x_hi, r.y_hi, surface - r.top_depth)};
 }
@@ -127,6 +133,7 @@ LoadSample TillagePass::sample() const {
   l.lateral = f.y();
   l.depth = surface_ - (pose.transform * machine_->depth_reference()).z();
   l.power = l.draft * pose.linear_velocity.x() + shafts;
+  l.front = front();
   return l;
 }
 
@@ -170,8 +177,8 @@ void TillagePass::before_step() {
 void TillagePass::after_step() {
   if (sim_.time() < next_tick_ - 0.5 * sim_.dt()) return;
   next_tick_ += scenario_.run.control_period;
-  if (stopped_at_ < 0 && front() > front_limit_) stopped_at_ = sim_.time();
   samples_.push_back(sample());
+  if (stopped_at_ < 0 && samples_.back().front > front_limit_) stopped_at_ = sim_.time();
 }
 
 std::vector<std::string> TillagePass::modules() const {
@@ -189,11 +196,17 @@ std::vector<std::string> TillagePass::modules() const {
 }
 
 std::vector<Metric> TillagePass::metrics() const {
-  // Loads: averaged over the last steady_fraction of the pass, when the implement is in the soil.
+  // Loads: averaged over the last steady_fraction of the pass, when the implement is in the soil,
+  // until its front comes within wall_clearance of the front wall: the soil it pushes ahead of it
+  // is then held by the wall, and the draft rises by half or more in the last tenth of a metre.
   const double from = (1.0 - scenario_.metrics.steady_fraction) * scenario_.run.tillage_time;
+  const double until_front = scenario_.bin.length - scenario_.metrics.wall_clearance;
   std::vector<double> draft, vertical, lateral, depth, power, torque, spin;
+  double window_start = 0.0, window_end = 0.0;
   for (const auto& s : samples_) {
-    if (s.time < from - 1e-12) continue;
+    if (s.time < from - 1e-12 || s.front > until_front) continue;
+    if (draft.empty()) window_start = s.time;
+    window_end = s.time;
     torque.push_back(s.shaft_torque);
     spin.push_back(s.passive_speed);
     draft.push_back(s.draft);
@@ -202,10 +215,18 @@ std::vector<Metric> TillagePass::metrics() const {
     depth.push_back(s.depth);
     power.push_back(s.power);
   }
-  if (draft.size() < 2) throw ConfigError("tillage pass: fewer than two load samples in the steady window");
+  if (draft.size() < 2 * kLoadBatches)
+    throw ConfigError("tillage pass: " + std::to_string(draft.size()) + " load samples in the steady window (after " +
+                      std::to_string(from) + " s of the pass, metrics.steady_fraction = " + std::to_string(scenario_.metrics.steady_fraction) +
+                      ", front of the implement short of x = " + std::to_string(until_front) + " m, metrics.wall_clearance = " +
+                      std::to_string(scenario_.metrics.wall_clearance) + " m); at least " + std::to_string(2 * kLoadBatches) +
+                      " are needed: raise run.tillage_time or steady_fraction, or lower wall_clearance");
   std::vector<Metric> m{{"draft_force_N_mean", metrics::mean(draft)},
+                        {"draft_force_N_sem", metrics::batch_means_sem(draft, kLoadBatches)},
                         {"vertical_force_N_mean", metrics::mean(vertical)},
+                        {"vertical_force_N_sem", metrics::batch_means_sem(vertical, kLoadBatches)},
                         {"lateral_force_N_mean", metrics::mean(lateral)},
+                        {"load_window_s", window_end - window_start},
                         {"tillage_depth_mm_mean", 1000.0 * metrics::mean(depth)},
                         {"tillage_depth_stability_pct", metrics::stability_pct(depth)},
                         {"power_kW_mean", 1e-3 * metrics::mean(power)},
@@ -218,8 +239,14 @@ std::vector<Metric> TillagePass::metrics() const {
     driven = driven || tools.link(i).spec().joint == dem::JointKind::driven;
     passive = passive || tools.link(i).spec().joint == dem::JointKind::passive;
   }
-  if (driven) m.push_back({"shaft_torque_Nm_mean", -metrics::mean(torque)});  // the drive's torque
-  if (passive) m.push_back({"passive_spin_rad_s_mean", metrics::mean(spin)});
+  if (driven) {
+    m.push_back({"shaft_torque_Nm_mean", -metrics::mean(torque)});  // the drive's torque
+    m.push_back({"shaft_torque_Nm_sem", metrics::batch_means_sem(torque, kLoadBatches)});
+  }
+  if (passive) {
+    m.push_back({"passive_spin_rad_s_mean", metrics::mean(spin)});
+    m.push_back({"passive_spin_rad_s_sem", metrics::batch_means_sem(spin, kLoadBatches)});
+  }
   const dem::Particles& p = sim_.particles();
   if (scenario_.metrics.crushing_zone) {
     if (!sim_.bonds()) throw ConfigError("metrics.crushing_rate needs bed.bonds");
@@ -251,9 +278,13 @@ std::vector<Metric> TillagePass::metrics() const {
       const std::vector<double> moved = metrics::worked_profile(p, x, pr.band_window, pr.y_lo, pr.y_hi, pr.samples, surface_ - pr.band_depth);
       for (double w : metrics::band_widths(moved, spacing, 0.0, pr.band_threshold)) widths.push_back(w);
     }
+    // Their errors: the scatter between stations over the root of their number.
+    const auto station_sem = [](const std::vector<double>& v) { return metrics::sample_std(v) / std::sqrt(static_cast<double>(v.size())); };
     if (!flat.empty()) m.push_back({"surface_flatness_mm", 1000.0 * metrics::mean(flat)});
+    if (flat.size() >= 2) m.push_back({"surface_flatness_mm_sem", 1000.0 * station_sem(flat)});
     if (!widths.empty()) {
       m.push_back({"strip_width_mm", 1000.0 * metrics::mean(widths)});
+      if (widths.size() >= 2) m.push_back({"strip_width_mm_sem", 1000.0 * station_sem(widths)});
       if (widths.size() >= 2) m.push_back({"strip_width_stability_pct", metrics::stability_pct(widths)});
     }
   }
@@ -270,6 +301,8 @@ std::vector<Metric> TillagePass::metrics() const {
       if (top > -1e8) tops.push_back(top - surface_);
     }
     if (!tops.empty()) m.push_back({"ridge_height_mm", 1000.0 * metrics::mean(tops)});
+    // Neighbouring 20 mm cells share grains: batches along the ridge, not cells, are independent.
+    if (tops.size() >= 2 * kLoadBatches) m.push_back({"ridge_height_mm_sem", 1000.0 * metrics::batch_means_sem(tops, kLoadBatches)});
   }
   if (scenario_.metrics.soil_fall_rate) {
     const double after = metrics::particle_volume_in_box(p, region_box(*scenario_.metrics.soil_fall_rate, surface_));

@@ -22,6 +22,7 @@ struct LoadSample {
   double power = 0;                             // W: drawbar (draft x speed) + shafts
   double shaft_torque = 0;                      // N m, soil on the driven shafts (sum)
   double passive_speed = 0;                     // rad/s, mean |spin| of passive joints in contact
+  double front = 0;                             // m, bin x of the foremost soil-working point
 };
 
 class TillagePass {
@@ -37,7 +38,9 @@ class TillagePass {
   Eigen::Isometry3d world_from_map() const;
   double start_time() const { return t0_; }
   // The pass ends after run.tillage_time, or earlier once the implement's foremost point comes
-  // within two particle radii of the front wall (it must not pin soil against it).
+  // within two particle radii of the front wall (it must not pin soil against it). The loads are
+  // averaged over the samples after the steady_fraction start whose front is at least
+  // metrics.wall_clearance short of the front wall.
   double end_time() const { return stopped_at_ >= 0 ? stopped_at_ : t0_ + scenario_.run.tillage_time; }
   // The pose at the next control tick (machine time, s), from outside.
   void add_hitch_pose(double machine_t, const machine::HitchPose& p);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "scene/runner.h"
 
@@ -57,6 +58,48 @@ TEST(TillagePass, BladeAtDepthMovesTheSoilInItsPathOnly) {
   EXPECT_GT(draft, 0.5);  // the soil resists the blade
   const auto& s = run.pass()->samples();
   for (const auto& x : s) EXPECT_NEAR(x.power, x.draft * (x.time > 0 ? 1.0 : 0.0), 1e-9);  // drawbar only
+}
+
+TEST(TillagePass, LoadsAreAveragedUntilTheFrontIsWallClearanceShortOfTheWall) {
+  // The blade's front starts at x = -0.01 and moves at 1 m/s. With the 0.3 m bin and a clearance
+  // of 0.16 m the window closes when the front passes x = 0.14, at 0.15 s; it opens at half the
+  // 0.2 s pass (the default steady_fraction), so the draft is the mean of the samples in
+  // [0.10, 0.15] s: the ticks of 5 ms in it (a sample is taken on the step nearest its tick, so
+  // the first or last may fall a fraction of a step outside - 10 or 11 of them).
+  Scenario s = load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml");
+  s.metrics.wall_clearance = 0.16;
+  ScenarioRunner run(s);
+  run.prepare();
+  while (run.advance_to(run.end_time())) {
+  }
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& x : run.pass()->samples()) {
+    EXPECT_NEAR(x.front, -0.01 + x.time, 1e-9);
+    if (x.time >= 0.1 - 1e-12 && -0.01 + x.time <= 0.14) {
+      sum += x.draft;
+      ++n;
+    }
+  }
+  ASSERT_GE(n, 10);
+  ASSERT_LE(n, 11);
+  std::map<std::string, double> m;
+  for (const auto& k : run.metrics()) m[k.key] = k.value;
+  EXPECT_NEAR(m.at("draft_force_N_mean"), sum / n, 1e-9 * std::fabs(sum / n));
+  EXPECT_NEAR(m.at("load_window_s"), 0.005 * (n - 1), run.simulation().dt());
+  EXPECT_GT(m.at("draft_force_N_sem"), 0.0);  // the draft of a blade in grains is not constant
+  // A clearance that leaves fewer than ten samples is refused, naming the keys to change.
+  s.metrics.wall_clearance = 0.19;
+  ScenarioRunner short_window(s);
+  short_window.prepare();
+  while (short_window.advance_to(short_window.end_time())) {
+  }
+  try {
+    short_window.metrics();
+    ADD_FAILURE() << "accepted a window of a few samples";
+  } catch (const dem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("metrics.wall_clearance"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TillagePass, AnUnknownToolLinkIsRefusedNamingIt) {
