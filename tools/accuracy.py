@@ -10,6 +10,12 @@ relative error |m - m_ref| / |m_ref| against the finest level, the wall time (be
 excluded: beds are cached), the observed convergence order in particle size (least-squares slope
 of log error over log radius, the levels at the default time step), and the cheapest level whose
 headline metrics are all within the tolerance - what `standard` should be.
+
+A run's metric carries its own statistical error where the run reports one (`<metric>_sem`, with
+a trailing `_mean` dropped: the batch-means error of a time-averaged load, the scatter between
+stations of a surface metric). A difference from the reference smaller than twice the combined
+error sqrt(sem^2 + sem_ref^2) is marked as within noise, and where the reference's own 2-sigma
+band is wider than the tolerance the choice of `standard` cannot be decided from the runs.
 """
 import math
 import os
@@ -57,6 +63,18 @@ def relative_error(v, ref):
     return abs(v - ref) / abs(ref)
 
 
+def sem_key(metric):
+    """Where a run stores the statistical error of `metric`."""
+    return (metric[:-len("_mean")] if metric.endswith("_mean") else metric) + "_sem"
+
+
+def noise_2sigma(sem, sem_ref, ref):
+    """Twice the combined standard error of a difference from the reference, relative to it."""
+    if sem is None or sem_ref is None or ref is None or not ref or math.isnan(sem) or math.isnan(sem_ref):
+        return float("nan")
+    return 2.0 * math.hypot(sem, sem_ref) / abs(ref)
+
+
 def slope(xs, ys):
     """Least-squares slope of ys over xs (None with fewer than two finite points)."""
     pts = [(x, y) for x, y in zip(xs, ys) if math.isfinite(x) and math.isfinite(y)]
@@ -78,12 +96,16 @@ def analyse(sc, scenario_dir):
         m = tillage_cases.load_metrics(d)
         rows.append({"level": lv["name"], "radius": lv["radius"], "half_dt": "time_step" in (lv.get("set") or {}),
                      "particles": m.get("particles"), "dt": m.get("time_step_s"), "wall": m.get("wall_time_s"),
-                     "values": {k: m.get(k, float("nan")) for k in sc["metrics"]}})
+                     "values": {k: m.get(k, float("nan")) for k in sc["metrics"]},
+                     "sems": {k: m.get(sem_key(k)) for k in sc["metrics"]}})
     if not rows:
         return rows, None, {}, None
     ref = rows[-1]
     for r in rows:
         r["errors"] = {k: relative_error(r["values"][k], ref["values"][k]) for k in sc["metrics"]}
+        r["noise"] = {k: noise_2sigma(r["sems"][k], ref["sems"][k], ref["values"][k]) for k in sc["metrics"]}
+    ref["own_noise"] = {k: (2.0 * ref["sems"][k] / abs(ref["values"][k]) if ref["sems"][k] is not None and ref["values"][k]
+                            else float("nan")) for k in sc["metrics"]}
     orders = {}
     size_levels = [r for r in rows[:-1] if not r["half_dt"]]
     for k in sc["metrics"]:
@@ -96,6 +118,28 @@ def analyse(sc, scenario_dir):
 def cheapest_within(rows, metrics, tol):
     ok = [r for r in rows[:-1] if all(math.isfinite(r["errors"][k]) and r["errors"][k] <= tol for k in metrics)]
     return min(ok, key=lambda r: r["wall"]) if ok else None
+
+
+def cheapest_within_noise(rows, metrics, tol):
+    """The cheapest level whose every metric is within the tolerance or within the noise."""
+    def fine(r, k):
+        e, n = r["errors"][k], r["noise"][k]
+        return math.isfinite(e) and (e <= tol or (math.isfinite(n) and e <= n))
+    ok = [r for r in rows[:-1] if all(fine(r, k) for k in metrics)]
+    return min(ok, key=lambda r: r["wall"]) if ok else None
+
+
+def cell(r, k, ref):
+    v = fmt(r["values"][k], 4)
+    if r["sems"][k] is not None:
+        v += f" ±{fmt(r['sems'][k], 2)}"
+    if r["level"] == ref:
+        return f"{v} (ref)"
+    e, n = r["errors"][k], r["noise"][k]
+    err = fmt(100 * e, 2) + " %"
+    if math.isfinite(n):
+        err += f", 2σ {fmt(100 * n, 2)} %" + (" : noise" if e <= n else "")
+    return f"{v} ({err})"
 
 
 def fmt(v, d=3):
@@ -138,8 +182,11 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
            f"`{os.path.relpath(runs_dir, ROOT)}`; do not edit by hand. Errors are relative to the last (finest) level "
            "that ran; wall time is the run part on this 2-core machine (prepared beds are cached). The order is the "
            "least-squares slope of log(error) over log(mean particle radius) across the levels at the default time "
-           "step (the reference excluded); a run-to-run scatter of the metric shows up as a small or negative order.", ""]
-    csv = ["scenario,level,radius_m,particles,time_step_s,wall_time_s,metric,value,relative_error"]
+           "step (the reference excluded); a run-to-run scatter of the metric shows up as a small or negative order. "
+           "`±` is the run's own standard error of the metric (batch means of a time-averaged load over five spans of "
+           "its window; the scatter between stations of a surface metric); `2σ` is twice the combined error of the "
+           "difference from the reference, relative to it, and `: noise` marks an error smaller than that.", ""]
+    csv = ["scenario,level,radius_m,particles,time_step_s,wall_time_s,metric,value,relative_error,sem,noise_2sigma"]
     for scenario, sc in cfg["scenarios"].items():
         rows, ref, orders, _ = analyse(sc, os.path.join(runs_dir, scenario))
         out += [f"## {scenario}", ""]
@@ -152,13 +199,14 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
         head = "| level | radius (mm) | particles | dt (s) | wall (s) | " + " | ".join(f"{k} (error)" for k in sc["metrics"]) + " |"
         out += [head, "|" + "---|" * (5 + len(sc["metrics"]))]
         for r in rows:
-            cells = [f"{fmt(r['values'][k], 4)} ({'ref' if r['level'] == ref else fmt(100 * r['errors'][k], 2) + ' %'})"
-                     for k in sc["metrics"]]
+            cells = [cell(r, k, ref) for k in sc["metrics"]]
             out.append(f"| {r['level']} | {1000 * r['radius']:.2f} | {fmt(r['particles'], 6)} | {fmt(r['dt'], 3)} | "
                        f"{fmt(r['wall'], 3)} | " + " | ".join(cells) + " |")
             for k in sc["metrics"]:
+                sem = "" if r["sems"][k] is None else r["sems"][k]
+                noise = "" if r["level"] == ref or not math.isfinite(r["noise"][k]) else r["noise"][k]
                 csv.append(f"{scenario},{r['level']},{r['radius']},{r['particles']},{r['dt']},{r['wall']},{k},"
-                           f"{r['values'][k]},{r['errors'][k]}")
+                           f"{r['values'][k]},{r['errors'][k]},{sem},{noise}")
         out += ["", "Observed order in particle size: " +
                 ", ".join(f"`{k}` {fmt(o, 2) if o is not None else 'n/a (fewer than two levels with an error)'}"
                           for k, o in orders.items()) + "."]
@@ -168,6 +216,15 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
                        f"({fmt(best['wall'], 3)} s of wall time).")
         else:
             out.append(f"No level below `{ref}` has every headline metric within {100 * tol:g} % of it.")
+            within_noise = cheapest_within_noise(rows, sc["metrics"], tol)
+            if within_noise:
+                out.append(f"The cheapest level whose every miss is within the noise is `{within_noise['level']}` "
+                           f"({fmt(within_noise['wall'], 3)} s).")
+        wide = [k for k in sc["metrics"] if math.isfinite(rows[-1]["own_noise"][k]) and rows[-1]["own_noise"][k] > tol]
+        if wide:
+            out.append("The reference's own 2σ band is wider than the tolerance for " +
+                       ", ".join(f"`{k}` (±{fmt(100 * rows[-1]['own_noise'][k], 2)} %)" for k in wide) +
+                       f": these runs cannot decide which level is within {100 * tol:g} % of the converged value.")
         if figures_dir:
             fig = plot(scenario, sc, rows, figures_dir)
             out += ["", f"![{scenario}]({os.path.relpath(fig, doc_dir or os.path.dirname(figures_dir))})"]

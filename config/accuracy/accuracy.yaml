@@ -7,7 +7,9 @@
 # coarse level first, the finest levels last).
 scenarios:
   subsoiler_roller:
-    metrics: [draft_force_N_mean, vertical_force_N_mean, shaft_torque_Nm_mean]
+    # Not the vertical force: the tine's downward pull and the rollers' support nearly cancel
+    # (-38 to +58 N against a 400-750 N draft), so its relative error measures nothing.
+    metrics: [draft_force_N_mean, shaft_torque_Nm_mean]
     levels:
       # 19 mm grains settle into the bed with 43 % overlap: the guard is let up to 50 % here.
       - {name: coarse, profile: quick, radius: 0.01875,

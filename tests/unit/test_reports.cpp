@@ -41,7 +41,9 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // tools/accuracy.py report on a toy ladder (radius 4, 2, 1.5 at half dt, 1 mm; values 140, 110,
 // 97, 100; wall 10, 80, 300, 640 s): errors 40 %, 10 %, 3 % against the 1 mm reference; the order
 // over the default-dt levels is log(0.4 / 0.1) / log(4 / 2) = 2; the cheapest level within 5 % is
-// the 1.5 mm one (300 s).
+// the 1.5 mm one (300 s). Their standard errors 4, 2, 1.5 and 1 N give 2-sigma bands of 8.2, 4.5
+// and 3.6 %: r15's 3 % is within the noise. A second, noisy ladder (120 +-10 against 100 +-8) misses
+// by 20 % inside its 25.6 % band, and its reference's own band (16 %) is wider than 5 %.
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -50,12 +52,17 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
                           "/runs --doc " + doc + " --csv " + csv + " --figures '' > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string got = slurp(doc);
-  EXPECT_NE(got.find("| r4 | 4.00 | 100 | 0.0004 | 10 | 140 (40 %) |"), std::string::npos) << got;
-  EXPECT_NE(got.find("| r2 | 2.00 | 800 | 0.0002 | 80 | 110 (10 %) |"), std::string::npos) << got;
-  EXPECT_NE(got.find("| r15 | 1.50 | 800 | 0.0001 | 300 | 97 (3 %) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("| r4 | 4.00 | 100 | 0.0004 | 10 | 140 ±4 (40 %, 2σ 8.2 %) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("| r2 | 2.00 | 800 | 0.0002 | 80 | 110 ±2 (10 %, 2σ 4.5 %) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("| r15 | 1.50 | 800 | 0.0001 | 300 | 97 ±1.5 (3 %, 2σ 3.6 % : noise) |"), std::string::npos) << got;
   EXPECT_NE(got.find("`draft_force_N_mean` 2."), std::string::npos) << got;
   EXPECT_NE(got.find("within 5 % of `r1`: `r15` (300 s"), std::string::npos) << got;
-  EXPECT_NE(slurp(csv).find("toy,r2,0.002,800,0.0002,80.0,draft_force_N_mean,110.0,0.1\n"), std::string::npos);
+  EXPECT_NE(got.find("| n2 | 2.00 | 100 | 0.0001 | 10 | 120 ±10 (20 %, 2σ 26 % : noise) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("every miss is within the noise is `n2`"), std::string::npos) << got;
+  EXPECT_NE(got.find("`draft_force_N_mean` (±16 %): these runs cannot decide"), std::string::npos) << got;
+  EXPECT_EQ(got.find("cannot decide"), got.rfind("cannot decide")) << "the toy ladder's reference (2 %) is not too noisy";
+  EXPECT_NE(slurp(csv).find("toy,r2,0.002,800,0.0002,80.0,draft_force_N_mean,110.0,0.1,2.0,0.04472135"),
+            std::string::npos) << slurp(csv);
 }
 
 TEST(ValidationReport, AMissingConfigFailsWithoutWritingThePage) {
