@@ -14,7 +14,12 @@ materials:
 interactions:
   - {pair: [soil, soil], restitution: 0.6, friction: 0.6, rolling_friction: 0.4}
   - {pair: [soil, steel], restitution: 0.6, friction: 0.6, rolling_friction: 0.05}
-contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
+# Rolling: the elastic-plastic spring (epsd), not EDEM's constant torque. With this soil's mu_r of
+# 0.4 the constant torque, which flips sign every step in a grain at rest, lets grains creep by a
+# distance proportional to the time step (test_friction_rolling: a 10 deg slope it should hold);
+# measured here, halving dt raised the quick strip tiller's draft from 521 +-59 to 833 +-106 N with
+# it and moved it only from 597 +-143 to 634 +-30 N with epsd. Both resist rolling with mu_r F_n R.
+contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangential: mindlin, rolling: epsd}
 time_step: {max_impact_speed: 8.0}   # tooth tips: 294 r/min x 0.25 m = 7.7 m/s
 guard: {max_overlap_fraction: 0.4}
 

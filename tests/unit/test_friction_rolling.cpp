@@ -101,5 +101,49 @@ TEST(RollingFriction, NoRollingResistanceKeepsRolling) {
   EXPECT_NEAR(p.v[0].x() / v0, 1.0, 1e-3);
 }
 
+// A sphere resting on a plane tilted by theta: the rolling torque about the contact point is
+// m g sin(theta) R against at most mu_r m g cos(theta) R, so for tan(theta) < mu_r it must stay.
+// Returns how far it moved down the slope in `seconds` after settling.
+double slope_creep(const std::string& model, double theta_deg, double mu_r, double dt, double seconds) {
+  dem::PairParameters pp;
+  pp.restitution = 0.6;
+  pp.friction = 0.6;
+  pp.rolling_friction = mu_r;
+  const double th = theta_deg * dem::kPi / 180.0;
+  dem::SimulationConfig c = config("hertz_mindlin", "mindlin", dt, Vec3(kGrav * std::sin(th), 0, -kGrav * std::cos(th)));
+  c.model.rolling = model;
+  c.time_step.allow_unsafe = true;  // the larger steps are the point of the comparison
+  dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), c);
+  auto& p = sim.particles();
+  p.add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
+  dem::PlaneWall w;
+  w.material = 1;
+  sim.walls().add(w);
+  sim.run(static_cast<long>(0.02 / dt));
+  const double x0 = p.x[0].x();
+  sim.run(static_cast<long>(seconds / dt));
+  return p.x[0].x() - x0;
+}
+
+// Seeds 001/002's soil has mu_r = 0.4: a 10 deg slope (tan = 0.18) is well inside what it holds.
+TEST(RollingFriction, EpsdHoldsASlopeBelowTheRollingAngleAtAnyStep) {
+  const double coarse = slope_creep("epsd", 10.0, 0.4, 4e-5, 0.25), fine = slope_creep("epsd", 10.0, 0.4, 1e-5, 0.25);
+  EXPECT_LT(std::fabs(coarse), 1e-3 * kR);  // the elastic give of the rolling spring only (0.6 um)
+  EXPECT_LT(std::fabs(fine), 1e-3 * kR);
+  EXPECT_NEAR(coarse, fine, 2e-4 * kR);
+}
+
+// Why the seeds 001/002 scenes use epsd: the constant torque flips sign every step while the
+// sphere should stand still (it only knows the direction of the spin), and each flip lets the
+// sphere turn by a step's worth of the gravity torque - it creeps down a slope it should hold, by
+// a distance proportional to the time step. In a bed this is a step-dependent softening (see
+// docs/accuracy.md, strip tiller).
+TEST(RollingFriction, ConstantTorqueCreepsDownAHeldSlopeInProportionToTheStep) {
+  const double coarse = slope_creep("constant_torque", 10.0, 0.4, 4e-5, 0.25), fine = slope_creep("constant_torque", 10.0, 0.4, 1e-5, 0.25);
+  // Each step's turn is ~ (torque / inertia) dt^2 and there are seconds / dt steps: creep ~ dt.
+  EXPECT_GT(coarse, 5e-3 * kR);  // 44 um in 0.25 s, 70 times epsd's elastic give
+  EXPECT_NEAR(coarse / fine, 4.0, 0.4);
+}
+
 }  // namespace
 }  // namespace tillage::test
