@@ -55,7 +55,11 @@ metrics:
   # tool fails reaches about a depth ahead of it, and the wall would hold it (the tine's working depth).
   wall_clearance: 0.22
 
-run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.0, control_period: 0.005, output_interval: 0.01, open_rear_wall: true}
+# The pass ends where the load window does: a working depth short of the front wall. Nearer, the
+# 220 mm deep tine at 1.6 m/s presses the soil ahead of it into the wall, and at 12.5 mm grains one
+# grain was squeezed to 96 % of its radius there (stability guard).
+run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.0, control_period: 0.005, output_interval: 0.01, open_rear_wall: true,
+      stop_before_wall: 0.22}
 
 profiles:
   quick:

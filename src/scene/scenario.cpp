@@ -203,6 +203,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     s.run.tillage_time = run.number("tillage_time", s.run.tillage_time, 1e-3, 1e3);
     s.run.control_period = run.number("control_period", s.run.control_period, 1e-5, 1.0);
     s.run.open_rear_wall = run.boolean("open_rear_wall", false);
+    s.run.stop_before_wall = run.number("stop_before_wall", 0.0, 0.0, 10.0);
     s.run.threads = run.integer("threads", 0, 0, 256);
     run.finish();
   } else {

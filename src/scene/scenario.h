@@ -67,6 +67,8 @@ struct RunSpec {
   double tillage_time = 1.0;          // s of machine travel (kind tillage)
   double control_period = 0.01;       // s between hitch-controller ticks and load samples
   bool open_rear_wall = false;        // remove the bin's rear wall when the pass starts (rotors)
+  double stop_before_wall = 0.0;      // m: the pass ends once the implement's front is this close to
+                                      // the front wall (at least two particle radii)
   double rest_kinetic_energy = 1e-6;  // J per particle: settled below this mean kinetic energy
   double output_interval = 0.01;      // s between time-series rows
   int threads = 0;                    // 0: OpenMP default

@@ -102,7 +102,7 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     for (size_t w = 0; w < sim.walls().size(); ++w)
       if (sim.walls().wall(w).name == "rear") sim.walls().wall(w).point.x() = -1e3;
   if (sim.bonds()) breaks_before_ = sim.bonds()->breaks().size();
-  front_limit_ = s.bin.length - 2.0 * r_max;
+  front_limit_ = s.bin.length - std::max(2.0 * r_max, s.run.stop_before_wall);
   samples_.push_back(sample());
   sim.reset_max_overlap();
 }
@@ -220,7 +220,9 @@ std::vector<Metric> TillagePass::metrics() const {
                       std::to_string(from) + " s of the pass, metrics.steady_fraction = " + std::to_string(scenario_.metrics.steady_fraction) +
                       ", front of the implement short of x = " + std::to_string(until_front) + " m, metrics.wall_clearance = " +
                       std::to_string(scenario_.metrics.wall_clearance) + " m); at least " + std::to_string(2 * kLoadBatches) +
-                      " are needed: raise run.tillage_time or steady_fraction, or lower wall_clearance");
+                      " are needed; the pass ran " + std::to_string(end_time() - t0_) + " s of run.tillage_time = " +
+                      std::to_string(scenario_.run.tillage_time) + " s: raise steady_fraction, lower wall_clearance, or set the " +
+                      "tillage_time to the pass the bin allows");
   std::vector<Metric> m{{"draft_force_N_mean", metrics::mean(draft)},
                         {"draft_force_N_sem", metrics::batch_means_sem(draft, kLoadBatches)},
                         {"vertical_force_N_mean", metrics::mean(vertical)},
