@@ -20,7 +20,9 @@ runs:
   subsoiler_tilt_high: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 37.0}}
   subsoiler_speed_low: {scenario: subsoiler_roller, set: {machine.speed_kmh: 3.96}}     # 1.1 m/s
   # At 2.1 m/s the teeth press grains to 42 % overlap; the guard is let up to 50 % for this run.
-  subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, guard: {max_overlap_fraction: 0.5}}}
+  # The pass is shortened by 1.6 / 2.1 so that its steady window starts at the same place in the
+  # bin (at 1.0 s the tine reached the end of the bin before 60 % of the pass).
+  subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, run.tillage_time: 0.76, guard: {max_overlap_fraction: 0.5}}}
   strip_double_helix: {scenario: strip_tiller}
   strip_single_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: single_helix}}
   strip_one_way_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: one_way_helix}}
@@ -101,7 +103,8 @@ why_missed:
     No bond breaks. Read in SI units the printed bond (4000 N/m3 per area, critical 4000 Pa) needs
     4000 / 4000 = 1 m of stretch to break in tension and 143 rad of relative rotation in bending for
     a 7 mm bond disc. EDEM's rule that a bond ends with its contact (bonds.ends_with_contact) ends
-    94 % of our bonds in the quick pass, close to the 95 % (82 496 of 86 838) seed 001 reports - but
+    94 % of our bonds in the quick pass (measured with the constant-torque rolling model that the
+    scene used until 2026-12-14), close to the 95 % (82 496 of 86 838) seed 001 reports - but
     with the contacts at the touching pairs it also ends 53 % of them with the machine standing
     still, and the work zone then reads 94 % "crushed" with no tool at all. That reading measures
     the bed settling, so we keep it off; a contact radius above the physical one (which the paper
@@ -128,14 +131,15 @@ why_missed:
     The surface soil's motion has no sharp edge at 25 mm grains: the rotor's outer blades drag the
     untilled grains beside the strip by 10-60 mm, so the width depends on the 20 mm threshold, and
     the last station (x = 0.5 m) is only partly worked when the pass stops at the front wall. The
-    worked band there is about 240 mm, at x = 0.35 m over 300 mm (results/validation/
-    strip_double_helix/particles.csv); the mean over the five stations is the number in the table.
+    five stations' widths scatter by +-66 mm about their mean (strip_width_mm_sem in
+    results/validation/strip_double_helix/metrics.json), and at the standard profile's 9 mm grains
+    the mean is 355 +-86 mm (docs/accuracy.md): the number moves with the grain size.
   disc_angle: >-
     Not understood yet. In our generator a larger adjusting angle turns each disc's concave face
     further across the travel, which widens the furrow it cuts and throws more soil onto the ridge;
     the field trend of seed 003 (a lower ridge at a larger angle) may come from the soil spreading
     over the existing ridge's flanks, which our flat bed does not have (see the ridge height row).
   strip_arrangement_flatness: >-
-    At 25 mm grains the flatness is set by the grain size: the three arrangements give 50-56 mm,
-    within 6 mm of each other, against the paper's 18.5-26 mm; an order among values this close is
-    within the noise of this resolution.
+    At 25 mm grains the flatness is set by the grain size: the three arrangements give 52.2-52.5 mm,
+    0.3 mm apart with a scatter of +-4.5-6.0 mm between stations, against the paper's 18.5-26 mm;
+    an order among values this close is not resolved by these runs.
