@@ -225,6 +225,8 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
             out.append("The reference's own 2σ band is wider than the tolerance for " +
                        ", ".join(f"`{k}` (±{fmt(100 * rows[-1]['own_noise'][k], 2)} %)" for k in wide) +
                        f": these runs cannot decide which level is within {100 * tol:g} % of the converged value.")
+        if sc.get("note"):
+            out += ["", " ".join(str(sc["note"]).split())]
         if figures_dir:
             fig = plot(scenario, sc, rows, figures_dir)
             out += ["", f"![{scenario}]({os.path.relpath(fig, doc_dir or os.path.dirname(figures_dir))})"]

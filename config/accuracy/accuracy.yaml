@@ -4,12 +4,23 @@
 # A level is a profile of the scenario plus optional `set` overrides; `radius` is the mean particle
 # radius it runs at (the abscissa of the convergence order). Levels are listed coarse to fine; the
 # last one is the reference. They run level by level across the scenarios (every scenario's
-# coarse level first, the finest levels last).
+# coarse level first, the finest levels last). `note` is printed under the scenario's table: what
+# the numbers show and why, written from the runs it cites.
 scenarios:
   subsoiler_roller:
     # Not the vertical force: the tine's downward pull and the rollers' support nearly cancel
-    # (-38 to +58 N against a 400-750 N draft), so its relative error measures nothing.
-    metrics: [draft_force_N_mean, shaft_torque_Nm_mean]
+    # (-38 to +58 N against a 400-750 N draft), so its relative error measures nothing. Nor the
+    # crushing roller's torque: the roller is barely in the soil by the end of the load window
+    # (0 to 5 N m, +-100 % or more), and no bond breaks (crushing rate 0, docs/validation.md).
+    metrics: [draft_force_N_mean]
+    note: >-
+      The 1 m bin is short for this 1.6 m/s machine: the load window between 60 % of the pass and
+      the tine's working depth (0.22 m) short of the front wall is 0.11 s, 22 control ticks, so
+      the draft's batch-means error is 7-17 % of its value at every level. The pass ends there
+      too (run.stop_before_wall): nearer the wall the tine pressed a 12.5 mm grain to 96 % of its
+      radius. Halving the time step moves the draft by less than its noise (389 +-56 and
+      456 +-78 N) since the soil rolls with epsd rather than the constant torque (see strip
+      tiller). A bin long enough for a 2.5 % error would need a window about 20 times longer.
     levels:
       # 19 mm grains settle into the bed with 43 % overlap: the guard is let up to 50 % here.
       - {name: coarse, profile: quick, radius: 0.01875,
@@ -20,6 +31,11 @@ scenarios:
       - {name: fine, profile: fine, radius: 0.0066}
   disc_cultivator:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
+    note: >-
+      The ridge height agrees within its noise at every level (222-236 mm, +-13-15 mm between
+      batches of the ridge's length) and with the time step halved. The draft falls with the grain
+      size (1027, 825, 720 N; order about 2.6) beyond its noise; the disc spin is within noise.
+      The fine level (190 000 spheres, about 50 minutes with its bed) has not run yet.
     levels:
       - {name: coarse, profile: quick, radius: 0.0165,
          set: {particles: {count: 8600, radius_mean: 0.0165, radius_std: 0.00165}}}
@@ -28,6 +44,17 @@ scenarios:
       - {name: standard, profile: standard, radius: 0.008}
   strip_tiller:
     metrics: [draft_force_N_mean, shaft_torque_Nm_mean, surface_flatness_mm, strip_width_mm]
+    note: >-
+      Halving the time step at the quick size used to raise the draft from 521 +-59 N to
+      833 +-106 N (2.6 sigma) with EDEM's constant-torque rolling: with this soil's rolling
+      friction of 0.4 the torque flips sign every step in a grain at rest and lets it creep by a
+      distance proportional to the step (test_friction_rolling). With the epsd rolling model, the
+      same limit mu_r F_n R without the flip, the draft moves by less than its noise. The rotor's
+      loads swing by a factor of two with every blade; over the 0.3 s window of the 1 m bin their
+      batch-means errors are 8-20 %, and the strip width's scatter between the five stations is
+      +-24-34 % at 12.5 mm and finer, so no level can be shown within 5 % of the reference with these runs. The
+      flatness falls with the grain size (62, 52, 39 mm at 19, 12.5, 9 mm grains), as expected of
+      a roughness bounded by the grain.
     levels:
       - {name: coarse, profile: quick, radius: 0.01875,
          set: {particles: {count: 2800, radius_mean: 0.01875, radius_std: 0.001875}}}
@@ -36,6 +63,15 @@ scenarios:
       - {name: standard, profile: standard, radius: 0.009}
   in_situ_plough:
     metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
+    note: >-
+      The pass does not reach the front wall, and the soil metrics are read once from the tilled
+      bed, so they carry no batch error here. The fall rate converges (51.3, 57.1, 60.6, 61.7 % from
+      16.5 to 6 mm grains, order about 3; standard is 1.8 % from fine); halving the time step at
+      the quick size moves it by 1.7 points. The draft does not converge yet: it keeps falling
+      (898, 679, 583, 502 N, order about 2.2), and standard is 16 % above fine, just outside the
+      2-sigma band - so by the 5 % rule only fine itself qualifies, and a finer reference would be
+      needed to say where the draft settles. The inversion scatters between 22 and 31 % with no
+      trend past 11 mm grains.
     levels:
       - {name: coarse, profile: quick, radius: 0.0165,
          set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}}}
