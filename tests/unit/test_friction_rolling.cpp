@@ -3,7 +3,10 @@
 //    a = g (sin theta - mu cos theta) for tan(theta) > mu.
 //  - A sphere rolling without slip with the constant rolling torque mu_r F_n R decelerates at
 //    a = 5/7 mu_r g (I = 2/5 m R^2), so it stops after s = 7 v0^2 / (10 mu_r g).
+//  - A sphere on a plane tilted by theta with tan(theta) < mu_r must not roll at all.
 #include <gtest/gtest.h>
+
+#include <memory>
 
 #include "dem/clumps.h"
 #include "dem_fixtures.h"
@@ -49,6 +52,16 @@ TEST(Friction, ClumpSlidesExactlyAboveTheFrictionAngle) {
   EXPECT_NEAR(a / (kGrav * (std::sin(th) - mu * std::cos(th))), 1.0, 0.05);
 }
 
+// One sphere of radius kR touching the plane z = 0, with pair parameters pp for sphere and plane.
+std::unique_ptr<dem::Simulation> sphere_on_plane(const dem::PairParameters& pp, const dem::SimulationConfig& c) {
+  auto sim = std::make_unique<dem::Simulation>(one_material(kG, kNu, kRho, pp, true), c);
+  sim->particles().add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
+  dem::PlaneWall w;
+  w.material = 1;
+  sim->walls().add(w);
+  return sim;
+}
+
 double rolling_stop_distance(const std::string& model, double mu_r, double v0) {
   dem::PairParameters pp;
   pp.restitution = 0.3;
@@ -56,12 +69,9 @@ double rolling_stop_distance(const std::string& model, double mu_r, double v0) {
   pp.rolling_friction = mu_r;
   dem::SimulationConfig c = config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -kGrav));
   c.model.rolling = model;
-  dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), c);
+  const auto owner = sphere_on_plane(pp, c);
+  dem::Simulation& sim = *owner;
   auto& p = sim.particles();
-  p.add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
-  dem::PlaneWall w;
-  w.material = 1;
-  sim.walls().add(w);
   sim.run(2000);  // rest on the plane
   p.v[0] = Vec3(v0, 0, 0);
   p.omega[0] = Vec3(0, v0 / kR, 0);
@@ -88,12 +98,9 @@ TEST(RollingFriction, NoRollingResistanceKeepsRolling) {
   dem::PairParameters pp;
   pp.restitution = 0.3;
   pp.friction = 0.8;
-  dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -kGrav)));
+  const auto owner = sphere_on_plane(pp, config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -kGrav)));
+  dem::Simulation& sim = *owner;
   auto& p = sim.particles();
-  p.add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
-  dem::PlaneWall w;
-  w.material = 1;
-  sim.walls().add(w);
   sim.run(2000);
   p.v[0] = Vec3(v0, 0, 0);
   p.omega[0] = Vec3(0, v0 / kR, 0);
@@ -113,12 +120,9 @@ double slope_creep(const std::string& model, double theta_deg, double mu_r, doub
   dem::SimulationConfig c = config("hertz_mindlin", "mindlin", dt, Vec3(kGrav * std::sin(th), 0, -kGrav * std::cos(th)));
   c.model.rolling = model;
   c.time_step.allow_unsafe = true;  // the larger steps are the point of the comparison
-  dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), c);
+  const auto owner = sphere_on_plane(pp, c);
+  dem::Simulation& sim = *owner;
   auto& p = sim.particles();
-  p.add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
-  dem::PlaneWall w;
-  w.material = 1;
-  sim.walls().add(w);
   sim.run(static_cast<long>(0.02 / dt));
   const double x0 = p.x[0].x();
   sim.run(static_cast<long>(seconds / dt));
