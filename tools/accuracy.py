@@ -104,8 +104,7 @@ def analyse(sc, scenario_dir):
     for r in rows:
         r["errors"] = {k: relative_error(r["values"][k], ref["values"][k]) for k in sc["metrics"]}
         r["noise"] = {k: noise_2sigma(r["sems"][k], ref["sems"][k], ref["values"][k]) for k in sc["metrics"]}
-    ref["own_noise"] = {k: (2.0 * ref["sems"][k] / abs(ref["values"][k]) if ref["sems"][k] is not None and ref["values"][k]
-                            else float("nan")) for k in sc["metrics"]}
+    ref["own_noise"] = {k: noise_2sigma(ref["sems"][k], 0.0, ref["values"][k]) for k in sc["metrics"]}
     orders = {}
     size_levels = [r for r in rows[:-1] if not r["half_dt"]]
     for k in sc["metrics"]:
@@ -115,17 +114,12 @@ def analyse(sc, scenario_dir):
     return rows, ref["level"], orders, None
 
 
-def cheapest_within(rows, metrics, tol):
-    ok = [r for r in rows[:-1] if all(math.isfinite(r["errors"][k]) and r["errors"][k] <= tol for k in metrics)]
-    return min(ok, key=lambda r: r["wall"]) if ok else None
-
-
-def cheapest_within_noise(rows, metrics, tol):
-    """The cheapest level whose every metric is within the tolerance or within the noise."""
-    def fine(r, k):
+def cheapest_within(rows, metrics, tol, or_noise=False):
+    """The cheapest level whose every metric is within the tolerance (or_noise: or within its noise)."""
+    def close(r, k):
         e, n = r["errors"][k], r["noise"][k]
-        return math.isfinite(e) and (e <= tol or (math.isfinite(n) and e <= n))
-    ok = [r for r in rows[:-1] if all(fine(r, k) for k in metrics)]
+        return math.isfinite(e) and (e <= tol or (or_noise and math.isfinite(n) and e <= n))
+    ok = [r for r in rows[:-1] if all(close(r, k) for k in metrics)]
     return min(ok, key=lambda r: r["wall"]) if ok else None
 
 
@@ -216,7 +210,7 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
                        f"({fmt(best['wall'], 3)} s of wall time).")
         else:
             out.append(f"No level below `{ref}` has every headline metric within {100 * tol:g} % of it.")
-            within_noise = cheapest_within_noise(rows, sc["metrics"], tol)
+            within_noise = cheapest_within(rows, sc["metrics"], tol, or_noise=True)
             if within_noise:
                 out.append(f"The cheapest level whose every miss is within the noise is `{within_noise['level']}` "
                            f"({fmt(within_noise['wall'], 3)} s).")

@@ -68,6 +68,8 @@ double stability_pct(const std::vector<double>& v) {
   return 100.0 * (1.0 - sample_std(v) / std::fabs(m));
 }
 
+double standard_error(const std::vector<double>& v) { return sample_std(v) / std::sqrt(static_cast<double>(v.size())); }
+
 double batch_means_sem(const std::vector<double>& v, int batches) {
   if (batches < 2) throw dem::ConfigError("batch_means_sem: at least two batches, got " + std::to_string(batches));
   const size_t b = v.size() / static_cast<size_t>(batches);
@@ -79,7 +81,7 @@ double batch_means_sem(const std::vector<double>& v, int batches) {
     for (size_t j = 0; j < b; ++j) means[k] += v[skip + k * b + j];
     means[k] /= static_cast<double>(b);
   }
-  return sample_std(means) / std::sqrt(static_cast<double>(batches));
+  return standard_error(means);
 }
 
 std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count) {

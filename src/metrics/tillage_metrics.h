@@ -29,6 +29,8 @@ double mean(const std::vector<double>& v);
 double sample_std(const std::vector<double>& v);
 // Seed 002 eqs 38-41 (and the depth stability of the field tests): U = (1 - S / mean) x 100.
 double stability_pct(const std::vector<double>& v);
+// Standard error of the mean of independent samples: sample_std / sqrt(n).
+double standard_error(const std::vector<double>& v);
 // Standard error of the mean of a correlated series by batch means: the last batches * b values
 // (b = n / batches, the first n mod batches dropped) in `batches` consecutive batches, the sample
 // standard deviation of the batch means over sqrt(batches). A run's time average of a load that

@@ -281,13 +281,14 @@ std::vector<Metric> TillagePass::metrics() const {
       for (double w : metrics::band_widths(moved, spacing, 0.0, pr.band_threshold)) widths.push_back(w);
     }
     // Their errors: the scatter between stations over the root of their number.
-    const auto station_sem = [](const std::vector<double>& v) { return metrics::sample_std(v) / std::sqrt(static_cast<double>(v.size())); };
     if (!flat.empty()) m.push_back({"surface_flatness_mm", 1000.0 * metrics::mean(flat)});
-    if (flat.size() >= 2) m.push_back({"surface_flatness_mm_sem", 1000.0 * station_sem(flat)});
+    if (flat.size() >= 2) m.push_back({"surface_flatness_mm_sem", 1000.0 * metrics::standard_error(flat)});
     if (!widths.empty()) {
       m.push_back({"strip_width_mm", 1000.0 * metrics::mean(widths)});
-      if (widths.size() >= 2) m.push_back({"strip_width_mm_sem", 1000.0 * station_sem(widths)});
-      if (widths.size() >= 2) m.push_back({"strip_width_stability_pct", metrics::stability_pct(widths)});
+      if (widths.size() >= 2) {
+        m.push_back({"strip_width_mm_sem", 1000.0 * metrics::standard_error(widths)});
+        m.push_back({"strip_width_stability_pct", metrics::stability_pct(widths)});
+      }
     }
   }
   if (scenario_.metrics.ridge) {

@@ -39,9 +39,8 @@ class TillagePass {
   double start_time() const { return t0_; }
   // The pass ends after run.tillage_time, or earlier once the implement's foremost point comes
   // within run.stop_before_wall (at least two particle radii) of the front wall (it must not pin
-  // soil against it). The loads are
-  // averaged over the samples after the steady_fraction start whose front is at least
-  // metrics.wall_clearance short of the front wall.
+  // soil against it). The loads are averaged over the samples after the steady_fraction start
+  // whose front is at least metrics.wall_clearance short of the front wall.
   double end_time() const { return stopped_at_ >= 0 ? stopped_at_ : t0_ + scenario_.run.tillage_time; }
   // The pose at the next control tick (machine time, s), from outside.
   void add_hitch_pose(double machine_t, const machine::HitchPose& p);

@@ -60,6 +60,7 @@ TEST(TillageMetrics, SampleStatistics) {
   EXPECT_DOUBLE_EQ(mean(v), 5.0);
   EXPECT_NEAR(sample_std(v), std::sqrt(32.0 / 7.0), 1e-14);
   EXPECT_NEAR(stability_pct(v), 100.0 * (1.0 - std::sqrt(32.0 / 7.0) / 5.0), 1e-12);
+  EXPECT_NEAR(standard_error(v), std::sqrt(32.0 / 7.0 / 8.0), 1e-14);
   EXPECT_THROW(sample_std({1.0}), dem::ConfigError);
 }
 
