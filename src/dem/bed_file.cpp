@@ -94,7 +94,7 @@ uint64_t material_hash(const MaterialTable& t) {
   return h;
 }
 
-void save_bed(const Simulation& sim, const std::string& path) {
+std::string encode_bed(const Simulation& sim) {
   const Particles& p = sim.particles();
   const Clumps& c = sim.clumps();
   Writer w;
@@ -129,11 +129,16 @@ void save_bed(const Simulation& sim, const std::string& path) {
   w.put_vector(bonds ? bonds->bonds() : std::vector<Bond>{});
   const uint64_t sum = fnv1a(w.bytes().data(), w.bytes().size());
   w.put<uint64_t>(sum);
+  return std::move(w.bytes());
+}
+
+void save_bed(const Simulation& sim, const std::string& path) {
+  const std::string bytes = encode_bed(sim);
   const std::string tmp = path + ".partial";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw ConfigError("cannot write bed file " + tmp);
-    out.write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     if (!out) throw ConfigError("write failed: " + tmp);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ConfigError("cannot rename " + tmp + " to " + path);
@@ -143,6 +148,10 @@ void load_bed(Simulation& sim, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot open bed file " + path);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  decode_bed(sim, data, path);
+}
+
+void decode_bed(Simulation& sim, const std::string& data, const std::string& path) {
   if (data.size() < 8 + 4 || std::memcmp(data.data(), kMagic, 8) != 0)
     throw ConfigError("bed file " + path + " is not a tillage_sim bed (bad magic)");
   Reader r(data, path);

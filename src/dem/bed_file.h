@@ -23,5 +23,8 @@ void save_bed(const Simulation& sim, const std::string& path);
 // Throws ConfigError if the file is missing, truncated, corrupted, of another format version,
 // or made with other materials.
 void load_bed(Simulation& sim, const std::string& path);
+// The same in memory; `source` names the bytes in error messages.
+std::string encode_bed(const Simulation& sim);
+void decode_bed(Simulation& sim, const std::string& bytes, const std::string& source);
 
 }  // namespace tillage::dem

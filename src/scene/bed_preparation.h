@@ -3,6 +3,7 @@
 // is cached as a bed file keyed by every parameter it depends on.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "scene/scenario.h"
@@ -25,5 +26,14 @@ std::string bed_cache_key(const Scenario& s);
 // Prepares the bed in `sim` (which must have its walls but no particles). With s.bed.cache and a
 // non-empty cache_dir, loads <cache_dir>/bed_<key>.tsbed when present, and writes it otherwise.
 BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string& cache_dir);
+
+// The scene (walls, tools to come) with its prepared bed in exactly the state a bed file holds -
+// clock at 0, no contact histories, no compaction plate - whether the bed came from the cache or
+// was prepared just now, so a first run on a new bed gives the numbers every later run on it gives.
+struct SceneWithBed {
+  std::unique_ptr<dem::Simulation> sim;
+  BedReport report;
+};
+SceneWithBed scene_with_bed(const Scenario& s, const std::string& cache_dir);
 
 }  // namespace tillage::scene

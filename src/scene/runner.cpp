@@ -38,10 +38,9 @@ void ScenarioRunner::prepare() {
     rig_ = std::make_unique<ReposeRig>(scenario_, *sim_);
     sim_->initialize();
   } else if (scenario_.kind == "tillage") {
-    Scenario no_particles = scenario_;
-    no_particles.particles.count = 0;
-    sim_ = build_simulation(no_particles);
-    bed_ = prepare_bed(*sim_, scenario_, bed_cache_);
+    SceneWithBed scene = scene_with_bed(scenario_, bed_cache_);
+    sim_ = std::move(scene.sim);
+    bed_ = scene.report;
     std::optional<machine::HitchPose> first;
     if (first_pose_) first = first_pose_();
     pass_ = std::make_unique<TillagePass>(scenario_, *sim_, bed_.surface_height, first);

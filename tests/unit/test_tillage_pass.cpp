@@ -3,7 +3,10 @@
 // the loads it reports are those the soil puts on it.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "scene/runner.h"
@@ -99,6 +102,49 @@ TEST(TillagePass, LoadsAreAveragedUntilTheFrontIsWallClearanceShortOfTheWall) {
     ADD_FAILURE() << "accepted a window of a few samples";
   } catch (const dem::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("metrics.wall_clearance"), std::string::npos) << e.what();
+  }
+}
+
+// What a pass reports apart from how long it took and where its bed came from.
+std::map<std::string, double> physics_metrics(const ScenarioRunner& run) {
+  std::map<std::string, double> m;
+  for (const auto& x : run.metrics())
+    if (x.key.find("wall_time") == std::string::npos && x.key.find("wall_s") == std::string::npos &&
+        x.key != "real_time_factor" && x.key != "tool_time_s" && x.key != "bed_from_cache")
+      m[x.key] = x.value;
+  return m;
+}
+
+std::map<std::string, double> run_pass(const Scenario& s, const std::string& bed_cache, bool* from_cache) {
+  ScenarioRunner run(s, bed_cache);
+  run.prepare();
+  *from_cache = run.bed().from_cache;
+  while (run.advance_to(run.end_time())) {
+  }
+  return physics_metrics(run);
+}
+
+TEST(TillagePass, AFirstPassOnANewBedEqualsEveryLaterPassOnItFromTheCache) {
+  // A freshly prepared bed carries a clock, contact histories and the withdrawn compaction plate
+  // that a bed read back from its file does not; the pass must not see the difference.
+  Scenario s = load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml");
+  s.bed.cache = true;
+  s.run.tillage_time = 0.1;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("tillage_pass_cache_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  bool cached_first = true, cached_second = false, cached_none = true;
+  const auto first = run_pass(s, dir.string(), &cached_first);
+  const auto second = run_pass(s, dir.string(), &cached_second);
+  const auto uncached = run_pass(s, "", &cached_none);
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(cached_first);
+  EXPECT_TRUE(cached_second);
+  EXPECT_FALSE(cached_none);
+  ASSERT_GT(first.at("draft_force_N_mean"), 0.5);
+  for (const auto& [key, value] : first) {
+    EXPECT_EQ(value, second.at(key)) << key << ": fresh bed vs the same bed from the cache";
+    EXPECT_EQ(value, uncached.at(key)) << key << ": fresh bed with and without a cache folder";
   }
 }
 
