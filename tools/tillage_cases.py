@@ -7,10 +7,12 @@ parameter file in config/implements; the URDF and meshes are regenerated into th
 with tillage_implement_gen, which refuses values outside the papers' ranges). Each case folder
 holds scenario.yaml (self-contained: absolute file names), particles.csv (the final state, for
 looking at a result afterwards), case.json (the scenario and implement
-parameters it ran with) and, once run, tillage_run's metrics.json. A case whose metrics.json was
-made from the same scenario and implement parameters is not run again; after a change to the
-code, delete the runs folder to run everything again.
+parameters it ran with, and the build that ran it) and, once run, tillage_run's metrics.json. A
+case whose metrics.json was made from the same scenario and implement parameters by the same
+build (the bytes of tillage_run, tillage_implement_gen and the tillage libraries) is not run
+again; any rebuild that changes those runs it again.
 """
+import hashlib
 import copy
 import json
 import os
@@ -102,8 +104,26 @@ def prepare_case(case_dir, spec):
     return case_dir
 
 
+_build = None
+
+
+def build_id():
+    """sha256 of the programs and libraries a case runs: a result from another build is stale."""
+    global _build
+    if _build is None:
+        lib = os.path.dirname(BIN)
+        files = [os.path.join(BIN, "tillage_run"), os.path.join(BIN, "tillage_implement_gen")]
+        files += sorted(os.path.join(lib, f) for f in os.listdir(lib) if f.startswith("libtillage_") and f.endswith(".so"))
+        h = hashlib.sha256()
+        for path in files:
+            with open(path, "rb") as f:
+                h.update(f.read())
+        _build = h.hexdigest()[:16]
+    return _build
+
+
 def case_key(case_dir, spec):
-    """What the case runs with: the spec, the written scenario and the implement parameters."""
+    """What the case runs with: the spec, the written scenario, the implement parameters, the build."""
     files = ["scenario.yaml"]
     implement_dir = os.path.join(case_dir, "implement")
     if os.path.isdir(implement_dir):
@@ -112,7 +132,7 @@ def case_key(case_dir, spec):
     for rel in files:
         with open(os.path.join(case_dir, rel)) as f:
             texts[rel] = f.read()
-    return json.dumps({"spec": spec, "files": texts}, sort_keys=True)
+    return json.dumps({"spec": spec, "files": texts, "build": build_id()}, sort_keys=True)
 
 
 def run_case(case_dir, spec, bed_cache, threads=2, log=sys.stdout):

@@ -4,9 +4,28 @@
 # A level is a profile of the scenario plus optional `set` overrides; `radius` is the mean particle
 # radius it runs at (the abscissa of the convergence order). Levels are listed coarse to fine; the
 # last one is the reference. They run level by level across the scenarios (every scenario's
-# coarse level first, the finest levels last). `note` is printed under the scenario's table: what
+# coarse level first, the finest levels last, in the order listed here: cheapest finest level
+# first). `note` is printed under the scenario's table: what
 # the numbers show and why, written from the runs it cites.
 scenarios:
+  in_situ_plough:
+    metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
+    note: >-
+      The pass does not reach the front wall, and the soil metrics are read once from the tilled
+      bed, so they carry no batch error here. The fall rate converges (51.3, 57.1, 60.6, 61.7 % from
+      16.5 to 6 mm grains, order about 3; standard is 1.8 % from fine); halving the time step at
+      the quick size moves it by 1.7 points. The draft does not converge yet: it keeps falling
+      (898, 679, 583, 502 N, order about 2.2), and standard is 16 % above fine, just outside the
+      2-sigma band - so by the 5 % rule only fine itself qualifies, and a finer reference would be
+      needed to say where the draft settles. The inversion scatters between 22 and 31 % with no
+      trend past 11 mm grains.
+    levels:
+      - {name: coarse, profile: quick, radius: 0.0165,
+         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}}}
+      - {name: quick, profile: quick, radius: 0.011}
+      - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
+      - {name: standard, profile: standard, radius: 0.008}
+      - {name: fine, profile: fine, radius: 0.006}
   subsoiler_roller:
     # Not the vertical force: the tine's downward pull and the rollers' support nearly cancel
     # (-38 to +58 N against a 400-750 N draft), so its relative error measures nothing. Nor the
@@ -29,19 +48,6 @@ scenarios:
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.0095}
       - {name: fine, profile: fine, radius: 0.0066}
-  disc_cultivator:
-    metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
-    note: >-
-      The ridge height agrees within its noise at every level (222-236 mm, +-13-15 mm between
-      batches of the ridge's length) and with the time step halved. The draft falls with the grain
-      size (1027, 825, 720 N; order about 2.6) beyond its noise; the disc spin is within noise.
-      The fine level (190 000 spheres, about 50 minutes with its bed) has not run yet.
-    levels:
-      - {name: coarse, profile: quick, radius: 0.0165,
-         set: {particles: {count: 8600, radius_mean: 0.0165, radius_std: 0.00165}}}
-      - {name: quick, profile: quick, radius: 0.011}
-      - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
-      - {name: standard, profile: standard, radius: 0.008}
   strip_tiller:
     metrics: [draft_force_N_mean, shaft_torque_Nm_mean, surface_flatness_mm, strip_width_mm]
     note: >-
@@ -61,24 +67,21 @@ scenarios:
       - {name: quick, profile: quick, radius: 0.0125}
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.009}
-  in_situ_plough:
-    metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
+      - {name: fine, profile: fine, radius: 0.0063}
+  disc_cultivator:
+    metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
     note: >-
-      The pass does not reach the front wall, and the soil metrics are read once from the tilled
-      bed, so they carry no batch error here. The fall rate converges (51.3, 57.1, 60.6, 61.7 % from
-      16.5 to 6 mm grains, order about 3; standard is 1.8 % from fine); halving the time step at
-      the quick size moves it by 1.7 points. The draft does not converge yet: it keeps falling
-      (898, 679, 583, 502 N, order about 2.2), and standard is 16 % above fine, just outside the
-      2-sigma band - so by the 5 % rule only fine itself qualifies, and a finer reference would be
-      needed to say where the draft settles. The inversion scatters between 22 and 31 % with no
-      trend past 11 mm grains.
+      The ridge height agrees within its noise at every level (222-236 mm, +-13-15 mm between
+      batches of the ridge's length) and with the time step halved. The draft falls with the grain
+      size (1027, 825, 720 N; order about 2.6) beyond its noise; the disc spin is within noise.
+      The fine level (190 000 spheres, about 50 minutes with its bed) has not run yet.
     levels:
       - {name: coarse, profile: quick, radius: 0.0165,
-         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}}}
+         set: {particles: {count: 8600, radius_mean: 0.0165, radius_std: 0.00165}}}
       - {name: quick, profile: quick, radius: 0.011}
       - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.008}
-      - {name: fine, profile: fine, radius: 0.006}
+      - {name: fine, profile: fine, radius: 0.0055}
 # Not here: angle_of_repose. With the paper's surface energy the soil does not leave the funnel at
 # any grain size the 18 mm outlet passes (docs/validation.md), so its angle is undefined at every
 # resolution and there is no error to measure.

@@ -70,7 +70,9 @@ double stability_pct(const std::vector<double>& v) {
 
 double standard_error(const std::vector<double>& v) { return sample_std(v) / std::sqrt(static_cast<double>(v.size())); }
 
-double batch_means_sem(const std::vector<double>& v, int batches) {
+namespace {
+// Means of the last batches * (n / batches) values in `batches` consecutive batches.
+std::vector<double> batch_means(const std::vector<double>& v, int batches) {
   if (batches < 2) throw dem::ConfigError("batch_means_sem: at least two batches, got " + std::to_string(batches));
   const size_t b = v.size() / static_cast<size_t>(batches);
   if (b == 0)
@@ -81,7 +83,37 @@ double batch_means_sem(const std::vector<double>& v, int batches) {
     for (size_t j = 0; j < b; ++j) means[k] += v[skip + k * b + j];
     means[k] /= static_cast<double>(b);
   }
-  return standard_error(means);
+  return means;
+}
+}  // namespace
+
+double batch_means_sem(const std::vector<double>& v, int batches) { return standard_error(batch_means(v, batches)); }
+
+double trend_slope(const std::vector<double>& t, const std::vector<double>& v) {
+  if (t.size() != v.size() || t.size() < 2)
+    throw dem::ConfigError("trend_slope: " + std::to_string(t.size()) + " times for " + std::to_string(v.size()) + " values");
+  const double tm = mean(t), vm = mean(v);
+  double stt = 0.0, stv = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    stt += (t[i] - tm) * (t[i] - tm);
+    stv += (t[i] - tm) * (v[i] - vm);
+  }
+  if (stt == 0.0) throw dem::ConfigError("trend_slope: all samples at one time");
+  return stv / stt;
+}
+
+double batch_means_sem_about_trend(const std::vector<double>& t, const std::vector<double>& v, int batches) {
+  if (batches < 3) throw dem::ConfigError("batch_means_sem_about_trend: at least three batches, got " + std::to_string(batches));
+  if (t.size() != v.size())
+    throw dem::ConfigError("batch_means_sem_about_trend: " + std::to_string(t.size()) + " times for " + std::to_string(v.size()) + " values");
+  const std::vector<double> tau = batch_means(t, batches), m = batch_means(v, batches);
+  const double slope = trend_slope(tau, m), tm = mean(tau), mm = mean(m);
+  double ss = 0.0;
+  for (int k = 0; k < batches; ++k) {
+    const double r = m[k] - (mm + slope * (tau[k] - tm));
+    ss += r * r;
+  }
+  return std::sqrt(ss / ((batches - 2.0) * batches));
 }
 
 std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count) {

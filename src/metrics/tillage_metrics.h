@@ -37,6 +37,12 @@ double standard_error(const std::vector<double>& v);
 // rises and falls with each blade or soil wedge has no error bar otherwise; with batches longer
 // than those cycles the batch means are nearly independent.
 double batch_means_sem(const std::vector<double>& v, int batches = 5);
+// The same about the batch means' least-squares line over time (t: the samples' times), with
+// batches - 2 degrees of freedom: a load that rises through the whole window - soil piling up
+// ahead of the tool - spreads its batch means by that rise, which is the signal, not noise.
+double batch_means_sem_about_trend(const std::vector<double>& t, const std::vector<double>& v, int batches = 5);
+// Least-squares slope of v over t (at least two distinct times).
+double trend_slope(const std::vector<double>& t, const std::vector<double>& v);
 
 // Surface heights sampled at `count` equally spaced points along y at fixed x (the highest
 // sphere top within +-half_width in x and +-spacing/2 in y; NaN where no particle is found).

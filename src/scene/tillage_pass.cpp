@@ -201,12 +201,13 @@ std::vector<Metric> TillagePass::metrics() const {
   // is then held by the wall, and the draft rises by half or more in the last tenth of a metre.
   const double from = (1.0 - scenario_.metrics.steady_fraction) * scenario_.run.tillage_time;
   const double until_front = scenario_.bin.length - scenario_.metrics.wall_clearance;
-  std::vector<double> draft, vertical, lateral, depth, power, torque, spin;
+  std::vector<double> times, draft, vertical, lateral, depth, power, torque, spin;
   double window_start = 0.0, window_end = 0.0;
   for (const auto& s : samples_) {
     if (s.time < from - 1e-12 || s.front > until_front) continue;
     if (draft.empty()) window_start = s.time;
     window_end = s.time;
+    times.push_back(s.time);
     torque.push_back(s.shaft_torque);
     spin.push_back(s.passive_speed);
     draft.push_back(s.draft);
@@ -223,10 +224,15 @@ std::vector<Metric> TillagePass::metrics() const {
                       " are needed; the pass ran " + std::to_string(end_time() - t0_) + " s of run.tillage_time = " +
                       std::to_string(scenario_.run.tillage_time) + " s: raise steady_fraction, lower wall_clearance, or set the " +
                       "tillage_time to the pass the bin allows");
+  // The loads' errors are taken about their trend: in the papers' bins the draft still rises through
+  // the window (by 200-400 N in the plough and disc scenes) as soil piles up ahead of the tool;
+  // that rise, reported as draft_force_N_rise, would otherwise read as noise.
+  const auto sem = [&](const std::vector<double>& v) { return metrics::batch_means_sem_about_trend(times, v, kLoadBatches); };
   std::vector<Metric> m{{"draft_force_N_mean", metrics::mean(draft)},
-                        {"draft_force_N_sem", metrics::batch_means_sem(draft, kLoadBatches)},
+                        {"draft_force_N_sem", sem(draft)},
+                        {"draft_force_N_rise", metrics::trend_slope(times, draft) * (window_end - window_start)},
                         {"vertical_force_N_mean", metrics::mean(vertical)},
-                        {"vertical_force_N_sem", metrics::batch_means_sem(vertical, kLoadBatches)},
+                        {"vertical_force_N_sem", sem(vertical)},
                         {"lateral_force_N_mean", metrics::mean(lateral)},
                         {"load_window_s", window_end - window_start},
                         {"tillage_depth_mm_mean", 1000.0 * metrics::mean(depth)},
@@ -243,11 +249,11 @@ std::vector<Metric> TillagePass::metrics() const {
   }
   if (driven) {
     m.push_back({"shaft_torque_Nm_mean", -metrics::mean(torque)});  // the drive's torque
-    m.push_back({"shaft_torque_Nm_sem", metrics::batch_means_sem(torque, kLoadBatches)});
+    m.push_back({"shaft_torque_Nm_sem", sem(torque)});
   }
   if (passive) {
     m.push_back({"passive_spin_rad_s_mean", metrics::mean(spin)});
-    m.push_back({"passive_spin_rad_s_sem", metrics::batch_means_sem(spin, kLoadBatches)});
+    m.push_back({"passive_spin_rad_s_sem", sem(spin)});
   }
   const dem::Particles& p = sim_.particles();
   if (scenario_.metrics.crushing_zone) {

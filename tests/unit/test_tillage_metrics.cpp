@@ -80,6 +80,26 @@ TEST(TillageMetrics, BatchMeansErrorOfACycleAndOfStepBatches) {
   EXPECT_THROW(batch_means_sem(steps, 1), dem::ConfigError);
 }
 
+TEST(TillageMetrics, BatchMeansErrorAboutTheTrendIgnoresASteadyRise) {
+  // Batches of four samples 0.01 s apart, batch k at 1 + (-1)^k about a rise of 500 N/s: the
+  // batch means about their line are 0.8, -1.2, 0.8, -1.2, 0.8 (the alternation has no slope
+  // over k = 0..4), so the error is sqrt(4.8 / (3 x 5)) whatever the rise; a pure ramp has none.
+  std::vector<double> t, ramp, load;
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 4; ++j) {
+      t.push_back(0.01 * (4 * k + j));
+      ramp.push_back(300.0 + 500.0 * t.back());
+      load.push_back(ramp.back() + (k % 2 ? -1.0 : 1.0));
+    }
+  EXPECT_NEAR(batch_means_sem_about_trend(t, ramp, 5), 0.0, 1e-9);
+  EXPECT_NEAR(batch_means_sem_about_trend(t, load, 5), std::sqrt(0.32), 1e-9);
+  EXPECT_GT(batch_means_sem(load, 5), 10.0);  // about the mean, the rise reads as a 10+ N error
+  EXPECT_NEAR(trend_slope(t, ramp), 500.0, 1e-9);
+  EXPECT_THROW(batch_means_sem_about_trend(t, load, 2), dem::ConfigError);
+  EXPECT_THROW(batch_means_sem_about_trend({0.0, 1.0}, load, 5), dem::ConfigError);
+  EXPECT_THROW(trend_slope({1.0, 1.0}, {2.0, 3.0}), dem::ConfigError);
+}
+
 TEST(TillageMetrics, TrenchWidthFromTheSurfaceProfile) {
   // A bed 1 m wide in y (spheres of 5 mm), two layers deep, with a 300 mm strip dug one layer
   // down: the profile finds a band of 0.3 m within one sample spacing.

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 
+#include "metrics/tillage_metrics.h"
 #include "scene/runner.h"
 
 namespace tillage::scene {
@@ -77,11 +78,14 @@ TEST(TillagePass, LoadsAreAveragedUntilTheFrontIsWallClearanceShortOfTheWall) {
   }
   double sum = 0.0;
   int n = 0;
+  std::vector<double> times, drafts;
   for (const auto& x : run.pass()->samples()) {
     EXPECT_NEAR(x.front, -0.01 + x.time, 1e-9);
     if (x.time >= 0.1 - 1e-12 && -0.01 + x.time <= 0.14) {
       sum += x.draft;
       ++n;
+      times.push_back(x.time);
+      drafts.push_back(x.draft);
     }
   }
   ASSERT_GE(n, 10);
@@ -91,6 +95,9 @@ TEST(TillagePass, LoadsAreAveragedUntilTheFrontIsWallClearanceShortOfTheWall) {
   EXPECT_NEAR(m.at("draft_force_N_mean"), sum / n, 1e-9 * std::fabs(sum / n));
   EXPECT_NEAR(m.at("load_window_s"), 0.005 * (n - 1), run.simulation().dt());
   EXPECT_GT(m.at("draft_force_N_sem"), 0.0);  // the draft of a blade in grains is not constant
+  // Its error and rise are those of the same samples, about their trend.
+  EXPECT_NEAR(m.at("draft_force_N_sem"), metrics::batch_means_sem_about_trend(times, drafts, 5), 1e-12);
+  EXPECT_NEAR(m.at("draft_force_N_rise"), metrics::trend_slope(times, drafts) * (times.back() - times.front()), 1e-9);
   // A clearance that leaves fewer than ten samples is refused, naming the keys to change.
   s.metrics.wall_clearance = 0.19;
   ScenarioRunner short_window(s);
