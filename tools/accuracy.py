@@ -29,6 +29,7 @@ import tillage_cases  # noqa: E402
 ROOT = tillage_cases.ROOT
 load_yaml = tillage_cases.load_yaml
 write_atomically = tillage_cases.write_atomically
+sem_key = tillage_cases.sem_key
 
 
 def cmd_run(args):
@@ -49,10 +50,91 @@ def cmd_run(args):
             except tillage_cases.CaseError as e:
                 print(f"accuracy: {e}", file=sys.stderr)
                 failed.append(f"{scenario}/{lv['name']}")
+    # The seed check after the ladder: the level again on other beds.
+    for scenario, sc in chosen:
+        for name, spec in replica_specs(scenario, sc):
+            try:
+                tillage_cases.run_case(os.path.join(args.runs, scenario, name), spec, args.bed_cache)
+            except tillage_cases.CaseError as e:
+                print(f"accuracy: {e}", file=sys.stderr)
+                failed.append(f"{scenario}/{name}")
     if failed:
         print(f"accuracy: {len(failed)} level(s) failed: {', '.join(failed)}", file=sys.stderr)
         return 1
     return 0
+
+
+def replica_specs(scenario, sc):
+    """(folder name, case spec) of each seed of the scenario's `replicas: {level, seeds}`."""
+    rep = sc.get("replicas")
+    if not rep:
+        return []
+    levels = {lv["name"]: lv for lv in sc["levels"]}
+    if rep.get("level") not in levels:
+        raise tillage_cases.CaseError(f"{scenario}: replicas.level '{rep.get('level')}' is not one of its levels "
+                                      f"({', '.join(levels)})")
+    lv = levels[rep["level"]]
+    out = []
+    for seed in rep.get("seeds") or []:
+        if not isinstance(seed, int) or seed < 0:
+            raise tillage_cases.CaseError(f"{scenario}: replicas.seeds must be non-negative integers, got {seed!r}")
+        over = tillage_cases.merge(lv.get("set") or {}, {"particles": {"seed": seed}})
+        out.append((f"{lv['name']}_seed{seed}", {"scenario": scenario, "profile": lv["profile"], "set": over}))
+    return out
+
+
+def rep_radius(sc):
+    return next(lv["radius"] for lv in sc["levels"] if lv["name"] == sc["replicas"]["level"])
+
+
+def sample_std(v):
+    return math.sqrt(sum((x - sum(v) / len(v)) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
+
+
+def seed_check(scenario, sc, scenario_dir, ref):
+    """Lines of the page comparing the replicas' scatter with the runs' own errors, and CSV rows of
+    the replicas (errors against the reference row `ref`)."""
+    rep = sc.get("replicas")
+    if not rep:
+        return [], []
+    base = rep["level"]
+    runs = [(base, os.path.join(scenario_dir, base))] + [(n, os.path.join(scenario_dir, n)) for n, _ in replica_specs(scenario, sc)]
+    done = [(n, d) for n, d in runs if os.path.exists(os.path.join(d, "metrics.json"))]
+    if len(done) < 2:
+        return [f"Seed check: {len(done)} of the {len(runs)} beds of `{base}` have run; nothing to compare.", ""], []
+    rows, csv = [], []
+    seeds = {n: spec["set"]["particles"]["seed"] for n, spec in replica_specs(scenario, sc)}
+    for n, d in done:
+        scenario_yaml = os.path.join(d, "scenario.yaml")
+        seed = seeds.get(n) if n != base else (
+            load_yaml(scenario_yaml)["particles"].get("seed", 1) if os.path.exists(scenario_yaml) else f"as {base}")
+        m = tillage_cases.load_metrics(d)
+        rows.append((n, seed, {k: m.get(k, float("nan")) for k in sc["metrics"]}, {k: m.get(sem_key(k)) for k in sc["metrics"]}))
+        if n != base:
+            for k in sc["metrics"]:
+                e = m.get(sem_key(k))
+                noise = noise_2sigma(e, ref["sems"][k], ref["values"][k])
+                csv.append(f"{scenario},{n},{rep_radius(sc)},{m.get('particles')},{m.get('time_step_s')},{m.get('wall_time_s')},{k},"
+                           f"{m.get(k, float('nan'))},{relative_error(m.get(k, float('nan')), ref['values'][k])},"
+                           f"{'' if e is None else e},{'' if not math.isfinite(noise) else noise}")
+    out = [f"Seed check: `{base}` on {len(rows)} beds (particle seeds {', '.join(str(r[1]) for r in rows)}), "
+           "the run-to-run scatter that `±` estimates from one run:", "",
+           "| seed | " + " | ".join(sc["metrics"]) + " |", "|" + "---|" * (1 + len(sc["metrics"]))]
+    for _, seed, v, e in rows:
+        out.append(f"| {seed} | " + " | ".join(fmt(v[k], 4) + (f" ±{fmt(e[k], 2)}" if e[k] is not None else "") for k in sc["metrics"]) + " |")
+    parts = []
+    for k in sc["metrics"]:
+        vals = [r[2][k] for r in rows if math.isfinite(r[2][k])]
+        sems = [r[3][k] for r in rows if r[3][k] is not None and math.isfinite(r[3][k])]
+        sd = sample_std(vals)
+        mean = sum(vals) / len(vals) if vals else float("nan")
+        text = f"`{k}` {fmt(sd, 2)} ({fmt(100 * sd / abs(mean), 2) if mean else 'inf'} % of the mean)"
+        own = math.sqrt(sum(x * x for x in sems) / len(sems)) if sems else None
+        if own is not None:
+            text += f" against ±{fmt(own, 2)} from each run"
+        parts.append(text)
+    out += ["", "Sample standard deviation between the beds: " + "; ".join(parts) + ".", ""]
+    return out, csv
 
 
 def relative_error(v, ref):
@@ -61,11 +143,6 @@ def relative_error(v, ref):
     if ref == 0.0:
         return 0.0 if v == 0.0 else float("inf")
     return abs(v - ref) / abs(ref)
-
-
-def sem_key(metric):
-    """Where a run stores the statistical error of `metric`."""
-    return (metric[:-len("_mean")] if metric.endswith("_mean") else metric) + "_sem"
 
 
 def noise_2sigma(sem, sem_ref, ref):
@@ -145,9 +222,7 @@ def fmt(v, d=3):
 
 
 def plot(scenario, sc, rows, figures_dir):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = tillage_cases.pyplot()
     os.makedirs(figures_dir, exist_ok=True)
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     for k in sc["metrics"]:
@@ -219,6 +294,10 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
             out.append("The reference's own 2σ band is wider than the tolerance for " +
                        ", ".join(f"`{k}` (±{fmt(100 * rows[-1]['own_noise'][k], 2)} %)" for k in wide) +
                        f": these runs cannot decide which level is within {100 * tol:g} % of the converged value.")
+        check, check_csv = seed_check(scenario, sc, os.path.join(runs_dir, scenario), rows[-1])
+        if check:
+            out += [""] + check[:-1]
+            csv += check_csv
         if sc.get("note"):
             out += ["", " ".join(str(sc["note"]).split())]
         if figures_dir:

@@ -49,7 +49,9 @@ def set_dotted(tree, key, value, where):
         node = node.setdefault(p, {})
     if not isinstance(node, dict):
         raise CaseError(f"{where}: cannot set '{key}'")
-    node[parts[-1]] = value
+    # A map merges into the map it lands on, as a profile does: {time_step: {rayleigh_fraction: 0.1}}
+    # changes that one key and keeps the scenario's max_impact_speed.
+    node[parts[-1]] = merge(node[parts[-1]], value) if isinstance(node.get(parts[-1]), dict) else copy.deepcopy(value)
 
 
 def scenario_tree(scenario, profile):
@@ -168,6 +170,23 @@ def load_metrics(case_dir):
     return {k: (float("nan") if v is None else v) for k, v in m.items()}
 
 
+def sem_key(metric):
+    """Where a run stores the statistical error of `metric` (a trailing `_mean` dropped)."""
+    return (metric[:-len("_mean")] if metric.endswith("_mean") else metric) + "_sem"
+
+
+def pyplot():
+    """matplotlib's pyplot on the file backend, or a CaseError saying how to get it."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise CaseError(f"the figures need matplotlib, which {sys.executable} does not have: run with /usr/bin/python3 "
+                        "(apt-get install python3-matplotlib) as the Makefile does, or pass --figures '' for no figures")
+    return plt
+
+
 def load_yaml(path):
     with open(path) as f:
         return yaml.safe_load(f)
@@ -195,3 +214,16 @@ def run_report_cli(doc, config, runs):
     sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
     sub.choices["run"].add_argument("--only", nargs="*")
     return ap, sub.choices["report"]
+
+
+if __name__ == "__main__":
+    # tillage_cases.py prepare DIR SPEC_JSON: writes the case's scenario.yaml (and implement) into
+    # DIR without running it - to see what a validation or accuracy case will run.
+    if len(sys.argv) != 4 or sys.argv[1] != "prepare":
+        print("usage: tillage_cases.py prepare DIR SPEC_JSON  (spec: {scenario, profile, set, implement})", file=sys.stderr)
+        sys.exit(2)
+    try:
+        print(os.path.join(prepare_case(sys.argv[2], json.loads(sys.argv[3])), "scenario.yaml"))
+    except (CaseError, KeyError, ValueError, OSError) as e:
+        print(f"tillage_cases: {e}", file=sys.stderr)
+        sys.exit(1)

@@ -88,6 +88,18 @@ def our_value(runs_dir, run_id, metric):
     return tillage_cases.load_metrics(path).get(metric, float("nan"))
 
 
+def noise_of_difference(runs_dir, a, b, metric):
+    """Twice the combined standard error of metric(b) - metric(a), or None where a run has none."""
+    sems = [our_value(runs_dir, r, tillage_cases.sem_key(metric)) for r in (a, b)]
+    if any(e is None or math.isnan(e) for e in sems):
+        return None
+    return 2.0 * math.hypot(*sems)
+
+
+def noise_note(diff, band):
+    return "" if band is None or diff is None or math.isnan(diff) or abs(diff) > band else " (within noise)"
+
+
 def fmt(v, digits=2):
     if v is None:
         return "not run"
@@ -136,8 +148,9 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
             misses.append(h["id"])
         out.append(f"| `{h['metric']}` | {h['run']} | {fmt(ours)} | {sim} | {meas} | {diff} | {goal} | {'yes' if met else '**no**'} |")
     out += ["", "## Directions of effects", "",
-            "Ours: the metric at the high level minus at the low level, the other factors at the optimum. "
-            "The paper's: from its table (source column).", "",
+            "Ours: the metric at the high level minus at the low level, the other factors at the optimum; `±` is "
+            "twice the combined standard error of the two runs where they report one, and `within noise` marks an "
+            "effect smaller than that. The paper's: from its table (source column).", "",
             "| factor | metric | ours low | ours high | our effect | paper effect | source | same sign |",
             "|---|---|---|---|---|---|---|---|"]
     for e in cfg.get("effects", []):
@@ -148,8 +161,10 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
         verdicts.append((e["id"], met))
         if not met:
             misses.append(e["id"])
-        out.append(f"| {e['factor']} | `{e['metric']}` | {fmt(lo)} | {fmt(hi)} | {fmt(ours)} ({sign_word(ours)}) | "
-                   f"{pe:+.3g} ({sign_word(pe)}) | {src} | {'yes' if met else '**no**'} |")
+        band = noise_of_difference(runs_dir, e["low"], e["high"], e["metric"])
+        ours_s = f"{fmt(ours)} ({sign_word(ours)})" + ("" if band is None else f" ±{fmt(band)}")
+        out.append(f"| {e['factor']} | `{e['metric']}` | {fmt(lo)} | {fmt(hi)} | {ours_s} | "
+                   f"{pe:+.3g} ({sign_word(pe)}) | {src} | {'yes' if met else '**no**'}{noise_note(ours, band)} |")
     out += ["", "## Best level", "",
             "| factor | metric | ours per level | our best | paper means per level | paper best | same |", "|---|---|---|---|---|---|---|"]
     for b in cfg.get("best_of", []):
@@ -161,12 +176,18 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
             our_best = pick(valid, key=valid.get)
         pb, pmeans, src = paper_best(b["paper"], b["best"], tables)
         met = our_best == pb
+        # Within noise when the best is closer to the runner-up than twice their combined error.
+        note = ""
+        if our_best and len(valid) > 1:
+            runner_up = pick((k for k in valid if k != our_best), key=valid.get)
+            note = noise_note(valid[our_best] - valid[runner_up],
+                              noise_of_difference(runs_dir, b["runs"][runner_up], b["runs"][our_best], b["metric"]))
         verdicts.append((b["id"], met))
         if not met:
             misses.append(b["id"])
         ours_s = ", ".join(f"{k} {fmt(v)}" for k, v in ours.items())
         pm_s = ", ".join(f"{k} {v:.2f}" for k, v in pmeans.items())
-        out.append(f"| {b['factor']} | `{b['metric']}` | {ours_s} | {our_best or 'tie or none'} | {pm_s} ({src}) | {pb} | "
+        out.append(f"| {b['factor']} | `{b['metric']}` | {ours_s} | {our_best or 'tie or none'}{note} | {pm_s} ({src}) | {pb} | "
                    f"{'yes' if met else '**no**'} |")
     met_n = sum(1 for _, m in verdicts if m)
     out += ["", "## Summary", "", f"{met_n} of {len(verdicts)} goals met."]
@@ -182,9 +203,7 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
 
 
 def headline_figure(cfg, runs_dir, figures_dir):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = tillage_cases.pyplot()
     labels, ours, paper = [], [], []
     for h in cfg.get("headline", []):
         if "band" in h:

@@ -20,12 +20,17 @@ scenarios:
       needed to say where the draft settles. The inversion scatters between 22 and 31 % with no
       trend past 11 mm grains.
     levels:
+      # 16.5 mm grains of the scene's seed 11: the share presses one to 65 % of its radius; the
+      # guard is let up to 75 % here, as for the validation run at the share's large angle.
       - {name: coarse, profile: quick, radius: 0.0165,
-         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}}}
+         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}, guard: {max_overlap_fraction: 0.75}}}
       - {name: quick, profile: quick, radius: 0.011}
       - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.008}
       - {name: fine, profile: fine, radius: 0.006}
+    # The seed check: quick on three more beds, to see whether one run's error bar (about the trend
+    # for the draft) is the scatter between beds, and how far the soil metrics scatter.
+    replicas: {level: quick, seeds: [101, 102, 103]}
   subsoiler_roller:
     # Not the vertical force: the tine's downward pull and the rollers' support nearly cancel
     # (-38 to +58 N against a 400-750 N draft), so its relative error measures nothing. Nor the

@@ -5,8 +5,10 @@
 //  - ridge 120 mm against the 50-100 mm band: missed, +20.00 mm above;
 //  - a run that never ran: "not run", missed;
 //  - effect of X from the table rows (-1: 1, 2; +1: 3, 5): paper (3 + 5) / 2 - (1 + 2) / 2 = +2.5;
-//    ours 4.0 - 7.0 = -3.0: signs differ, missed;
-//  - best level by max: ours a 1.0, b 2.0 -> b; paper means a (1 + 2) / 2 = 1.5, b 4.0 -> b: met.
+//    ours 4.0 - 7.0 = -3.0: signs differ, missed; with errors 1 and 2 N the 2-sigma band of the
+//    difference is 2 sqrt(1 + 4) = 4.47 N, so that effect is within noise;
+//  - best level by max: ours a 1.0, b 2.0 -> b; paper means a (1 + 2) / 2 = 1.5, b 4.0 -> b: met,
+//    but 2 - 1 is inside its band 2 sqrt(0.5^2 + 0.5^2) = 1.41: within noise.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -35,7 +37,9 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
   EXPECT_NE(got.find("2 of 5 goals met."), std::string::npos);
   EXPECT_NE(got.find("| +0.50 N |"), std::string::npos);
   EXPECT_NE(got.find("+20.00 mm above"), std::string::npos);
-  EXPECT_NE(got.find("-3.00 (-) | +2.5 (+)"), std::string::npos);
+  EXPECT_NE(got.find("-3.00 (-) ±4.47 | +2.5 (+)"), std::string::npos);
+  EXPECT_NE(got.find("| **no** (within noise) |"), std::string::npos);
+  EXPECT_NE(got.find("| b (within noise) |"), std::string::npos);
 }
 
 // tools/accuracy.py report on a toy ladder (radius 4, 2, 1.5 at half dt, 1 mm; values 140, 110,
@@ -43,7 +47,8 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // over the default-dt levels is log(0.4 / 0.1) / log(4 / 2) = 2; the cheapest level within 5 % is
 // the 1.5 mm one (300 s). Their standard errors 4, 2, 1.5 and 1 N give 2-sigma bands of 8.2, 4.5
 // and 3.6 %: r15's 3 % is within the noise. A second, noisy ladder (120 +-10 against 100 +-8) misses
-// by 20 % inside its 25.6 % band, and its reference's own band (16 %) is wider than 5 %.
+// by 20 % inside its 25.6 % band, and its reference's own band (16 %) is wider than 5 %; its seed
+// check (n2 again on two more beds) reports their scatter beside the runs' own error.
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -61,8 +66,32 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   EXPECT_NE(got.find("every miss is within the noise is `n2`"), std::string::npos) << got;
   EXPECT_NE(got.find("`draft_force_N_mean` (±16 %): these runs cannot decide"), std::string::npos) << got;
   EXPECT_EQ(got.find("cannot decide"), got.rfind("cannot decide")) << "the toy ladder's reference (2 %) is not too noisy";
+  // The noisy ladder's seed check: n2 at 120, 110 and 130 +-10 on three beds.
+  EXPECT_NE(got.find("`n2` on 3 beds (particle seeds as n2, 5, 6)"), std::string::npos) << got;
+  EXPECT_NE(got.find("| 6 | 130 ±10 |"), std::string::npos) << got;
+  EXPECT_NE(got.find("`draft_force_N_mean` 10 (8.3 % of the mean) against ±10 from each run."), std::string::npos) << got;
+  EXPECT_NE(slurp(csv).find("noisy,n2_seed6,0.002,100,0.0001,10.0,draft_force_N_mean,130.0,0.3,10.0,0.256"), std::string::npos)
+      << slurp(csv);
   EXPECT_NE(slurp(csv).find("toy,r2,0.002,800,0.0002,80.0,draft_force_N_mean,110.0,0.1,2.0,0.04472135"),
             std::string::npos) << slurp(csv);
+}
+
+// A case's `set` map lands on the scenario's map and merges into it, as a profile does: the
+// accuracy ladder's half-dt level changes time_step.rayleigh_fraction only, its coarse level the
+// particle count and size only (the plough's max_impact_speed 3.0 m/s and seed 11 stay).
+TEST(CaseSpec, ASetMapMergesIntoTheScenarioMap) {
+  const std::string src = TILLAGE_SOURCE_DIR, dir = "/tmp/tillage_case_spec_test";
+  std::system(("rm -rf " + dir).c_str());
+  const std::string spec = R"({"scenario": "in_situ_plough", "profile": "quick", "set": {"time_step": {"rayleigh_fraction": 0.1}, )"
+                           R"("particles": {"count": 7700, "radius_mean": 0.0165}, "machine.speed_kmh": 4.0}})";
+  const std::string cmd = "/usr/bin/python3 " + src + "/tools/tillage_cases.py prepare " + dir + " '" + spec + "' > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string got = slurp(dir + "/scenario.yaml");
+  EXPECT_NE(got.find("time_step:\n  max_impact_speed: 3.0\n  rayleigh_fraction: 0.1\n"), std::string::npos) << got;
+  EXPECT_NE(got.find("particles:\n  material: soil\n  count: 7700\n  radius_mean: 0.0165\n  radius_std: 0.0011\n  seed: 11\n"),
+            std::string::npos) << got;
+  EXPECT_NE(got.find("  speed_kmh: 4.0\n"), std::string::npos) << got;
+  std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(ValidationReport, AMissingConfigFailsWithoutWritingThePage) {
