@@ -66,7 +66,11 @@ class MetricsNode {
     for (const auto& r : rows_) csv << r.t << "," << r.draft << "," << r.vertical << "," << r.lateral << "\n";
     csv.close();
     std::filesystem::rename(std::filesystem::path(out_) / "online_timeseries.csv.partial", std::filesystem::path(out_) / "online_timeseries.csv");
-    std::ofstream(std::filesystem::path(out_) / "metrics_ros.json") << j.dump(2) << "\n";
+    {  // under a temporary name until complete, like every other output
+      std::ofstream json(std::filesystem::path(out_) / "metrics_ros.json.partial");
+      json << j.dump(2) << "\n";
+    }
+    std::filesystem::rename(std::filesystem::path(out_) / "metrics_ros.json.partial", std::filesystem::path(out_) / "metrics_ros.json");
     done_ = true;
   }
   std::string out_;
