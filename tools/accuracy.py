@@ -163,8 +163,22 @@ def slope(xs, ys):
     return None if sxx == 0 else sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
 
 
-def analyse(sc, scenario_dir):
-    """Rows (one per level that ran) with errors; the reference level's name; orders; choice."""
+def bed_scatter(scenario, sc, scenario_dir):
+    """{metric: sample standard deviation between the seed check's beds}, with at least three beds."""
+    if not sc.get("replicas"):
+        return {}
+    names = [sc["replicas"]["level"]] + [n for n, _ in replica_specs(scenario, sc)]
+    done = [os.path.join(scenario_dir, n) for n in names if os.path.exists(os.path.join(scenario_dir, n, "metrics.json"))]
+    if len(done) < 3:
+        return {}
+    ms = [tillage_cases.load_metrics(d) for d in done]
+    return {k: sample_std([m[k] for m in ms]) for k in sc["metrics"] if all(math.isfinite(m.get(k, float("nan"))) for m in ms)}
+
+
+def analyse(sc, scenario_dir, scenario=""):
+    """Rows (one per level that ran) with errors; the reference level's name; orders; choice.
+    A metric a run gives no error for takes the seed check's scatter between beds (flagged)."""
+    scatter = bed_scatter(scenario, sc, scenario_dir)
     rows = []
     for lv in sc["levels"]:
         d = os.path.join(scenario_dir, lv["name"])
@@ -174,7 +188,8 @@ def analyse(sc, scenario_dir):
         rows.append({"level": lv["name"], "radius": lv["radius"], "half_dt": "time_step" in (lv.get("set") or {}),
                      "particles": m.get("particles"), "dt": m.get("time_step_s"), "wall": m.get("wall_time_s"),
                      "values": {k: m.get(k, float("nan")) for k in sc["metrics"]},
-                     "sems": {k: m.get(sem_key(k)) for k in sc["metrics"]}})
+                     "sems": {k: m.get(sem_key(k), scatter.get(k)) for k in sc["metrics"]},
+                     "from_beds": {k: m.get(sem_key(k)) is None and k in scatter for k in sc["metrics"]}})
     if not rows:
         return rows, None, {}, None
     ref = rows[-1]
@@ -203,7 +218,7 @@ def cheapest_within(rows, metrics, tol, or_noise=False):
 def cell(r, k, ref):
     v = fmt(r["values"][k], 4)
     if r["sems"][k] is not None:
-        v += f" ±{fmt(r['sems'][k], 2)}"
+        v += f" ±{fmt(r['sems'][k], 2)}" + (" (beds)" if r["from_beds"][k] else "")
     if r["level"] == ref:
         return f"{v} (ref)"
     e, n = r["errors"][k], r["noise"][k]
@@ -253,11 +268,12 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
            "least-squares slope of log(error) over log(mean particle radius) across the levels at the default time "
            "step (the reference excluded); a run-to-run scatter of the metric shows up as a small or negative order. "
            "`±` is the run's own standard error of the metric (batch means of a time-averaged load over five spans of "
-           "its window; the scatter between stations of a surface metric); `2σ` is twice the combined error of the "
+           "its window, about their trend; the scatter between stations of a surface metric; `(beds)`: the metric has no error of "
+           "its own and takes the scatter between the beds of the seed check); `2σ` is twice the combined error of the "
            "difference from the reference, relative to it, and `: noise` marks an error smaller than that.", ""]
     csv = ["scenario,level,radius_m,particles,time_step_s,wall_time_s,metric,value,relative_error,sem,noise_2sigma"]
     for scenario, sc in cfg["scenarios"].items():
-        rows, ref, orders, _ = analyse(sc, os.path.join(runs_dir, scenario))
+        rows, ref, orders, _ = analyse(sc, os.path.join(runs_dir, scenario), scenario)
         out += [f"## {scenario}", ""]
         if len(rows) < 2:
             out += [f"Fewer than two levels have run ({len(rows)} of {len(sc['levels'])}); nothing to compare.", ""]

@@ -4,9 +4,10 @@
 # A level is a profile of the scenario plus optional `set` overrides; `radius` is the mean particle
 # radius it runs at (the abscissa of the convergence order). Levels are listed coarse to fine; the
 # last one is the reference. They run level by level across the scenarios (every scenario's
-# coarse level first, the finest levels last, in the order listed here: cheapest finest level
-# first). `note` is printed under the scenario's table: what
-# the numbers show and why, written from the runs it cites.
+# coarse level first, the finest levels last, in the order listed here: the cheapest finest
+# level first), then each scenario's `replicas` (one level again with other particle seeds).
+# `note` is printed under the scenario's table: what the numbers show and why, written from the
+# runs it cites.
 scenarios:
   in_situ_plough:
     metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
@@ -38,13 +39,18 @@ scenarios:
     # (0 to 5 N m, +-100 % or more), and no bond breaks (crushing rate 0, docs/validation.md).
     metrics: [draft_force_N_mean]
     note: >-
-      The 1 m bin is short for this 1.6 m/s machine: the load window between 60 % of the pass and
-      the tine's working depth (0.22 m) short of the front wall is 0.11 s, 22 control ticks, so
-      the draft's batch-means error is 7-17 % of its value at every level. The pass ends there
-      too (run.stop_before_wall): nearer the wall the tine pressed a 12.5 mm grain to 96 % of its
-      radius. Halving the time step moves the draft by less than its noise (389 +-56 and
-      456 +-78 N) since the soil rolls with epsd rather than the constant torque (see strip
-      tiller). A bin long enough for a 2.5 % error would need a window about 20 times longer.
+      Against the fine level (60 000 spheres, 363 s of run after a 191 s bed), standard is 1.1 %
+      off and quick 5.7 % off, inside its noise: standard (78 s) is the cheapest level within 5 %.
+      The reference's own 2-sigma band is 6 %, so that choice holds at one sigma, not at two. The
+      1 m bin is short for this 1.6 m/s machine: the load window between 60 % of the pass and the
+      tine's working depth (0.22 m) short of the front wall is 0.11 s, 22 control ticks, and the
+      draft is steady in it (it moves by -37 to +43 N across the window at quick and fine), so its
+      error is the rotor's and the tine's scatter: +-11 N at 6.6 mm, +-65 N at 12.5 mm. The pass
+      ends there too (run.stop_before_wall): nearer the wall the tine pressed a 12.5 mm grain to
+      96 % of its radius. Halving the time step moves the draft by less than its noise (389 +-65
+      and 456 +-89 N) since the soil rolls with epsd rather than the constant torque (see strip
+      tiller). At 19 mm a grain is a sixth of the working depth across and the draft (673 +-90 N
+      on the scene's seed 13) is far off.
     levels:
       # 19 mm grains settle into the bed with 43 % overlap: the guard is let up to 50 % here.
       - {name: coarse, profile: quick, radius: 0.01875,
@@ -77,9 +83,13 @@ scenarios:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
     note: >-
       The ridge height agrees within its noise at every level (222-236 mm, +-13-15 mm between
-      batches of the ridge's length) and with the time step halved. The draft falls with the grain
-      size (1027, 825, 720 N; order about 2.6) beyond its noise; the disc spin is within noise.
-      The fine level (190 000 spheres, about 50 minutes with its bed) has not run yet.
+      batches of the ridge's length) and with the time step halved; so does the disc spin. The
+      draft does not: it rises by 340-490 N through the load window at every level (the ridge's
+      soil piling up ahead of the unit), and about that rise its error is only +-6-30 N, so the
+      fall with grain size (1066, 825, 720 N at 16.5, 11, 8 mm; order about 2.9) is well beyond
+      the noise: quick is 15 % above standard with a 3 % band, and halving the time step moves it
+      by 1 %. Whether standard's draft is within 5 % of the converged one needs the fine level
+      (190 000 spheres, about 50 minutes with its bed), which has not run yet.
     levels:
       - {name: coarse, profile: quick, radius: 0.0165,
          set: {particles: {count: 8600, radius_mean: 0.0165, radius_std: 0.00165}}}

@@ -48,7 +48,8 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // the 1.5 mm one (300 s). Their standard errors 4, 2, 1.5 and 1 N give 2-sigma bands of 8.2, 4.5
 // and 3.6 %: r15's 3 % is within the noise. A second, noisy ladder (120 +-10 against 100 +-8) misses
 // by 20 % inside its 25.6 % band, and its reference's own band (16 %) is wider than 5 %; its seed
-// check (n2 again on two more beds) reports their scatter beside the runs' own error.
+// check (n2 again on two more beds) reports their scatter beside the runs' own error, and a metric
+// with no error of its own (the fall rate: 50, 48, 52) takes that scatter, 2, at every level.
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -62,14 +63,17 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   EXPECT_NE(got.find("| r15 | 1.50 | 800 | 0.0001 | 300 | 97 ±1.5 (3 %, 2σ 3.6 % : noise) |"), std::string::npos) << got;
   EXPECT_NE(got.find("`draft_force_N_mean` 2."), std::string::npos) << got;
   EXPECT_NE(got.find("within 5 % of `r1`: `r15` (300 s"), std::string::npos) << got;
-  EXPECT_NE(got.find("| n2 | 2.00 | 100 | 0.0001 | 10 | 120 ±10 (20 %, 2σ 26 % : noise) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("| n2 | 2.00 | 100 | 0.0001 | 10 | 120 ±10 (20 %, 2σ 26 % : noise) | 50 ±2 (beds) (9.1 %, 2σ 10 % : noise) |"),
+            std::string::npos) << got;
   EXPECT_NE(got.find("every miss is within the noise is `n2`"), std::string::npos) << got;
-  EXPECT_NE(got.find("`draft_force_N_mean` (±16 %): these runs cannot decide"), std::string::npos) << got;
+  EXPECT_NE(got.find("`draft_force_N_mean` (±16 %), `soil_fall_rate_pct` (±7.3 %): these runs cannot decide"), std::string::npos)
+      << got;
   EXPECT_EQ(got.find("cannot decide"), got.rfind("cannot decide")) << "the toy ladder's reference (2 %) is not too noisy";
   // The noisy ladder's seed check: n2 at 120, 110 and 130 +-10 on three beds.
   EXPECT_NE(got.find("`n2` on 3 beds (particle seeds as n2, 5, 6)"), std::string::npos) << got;
   EXPECT_NE(got.find("| 6 | 130 ±10 |"), std::string::npos) << got;
-  EXPECT_NE(got.find("`draft_force_N_mean` 10 (8.3 % of the mean) against ±10 from each run."), std::string::npos) << got;
+  EXPECT_NE(got.find("`draft_force_N_mean` 10 (8.3 % of the mean) against ±10 from each run; `soil_fall_rate_pct` 2 (4 % of the mean)."),
+            std::string::npos) << got;
   EXPECT_NE(slurp(csv).find("noisy,n2_seed6,0.002,100,0.0001,10.0,draft_force_N_mean,130.0,0.3,10.0,0.256"), std::string::npos)
       << slurp(csv);
   EXPECT_NE(slurp(csv).find("toy,r2,0.002,800,0.0002,80.0,draft_force_N_mean,110.0,0.1,2.0,0.04472135"),
