@@ -13,13 +13,17 @@ scenarios:
     metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
     note: >-
       The pass does not reach the front wall, and the soil metrics are read once from the tilled
-      bed, so they carry no batch error here. The fall rate converges (51.3, 57.1, 60.6, 61.7 % from
-      16.5 to 6 mm grains, order about 3; standard is 1.8 % from fine); halving the time step at
-      the quick size moves it by 1.7 points. The draft does not converge yet: it keeps falling
-      (898, 679, 583, 502 N, order about 2.2), and standard is 16 % above fine, just outside the
-      2-sigma band - so by the 5 % rule only fine itself qualifies, and a finer reference would be
-      needed to say where the draft settles. The inversion scatters between 22 and 31 % with no
-      trend past 11 mm grains.
+      bed; their error is the scatter between four beds of the quick level (seed check below):
+      1.7 points of fall rate, 1.3 of inversion. The fall rate converges (48.7, 57.1, 60.6,
+      61.9 % from 16.5 to 6 mm grains, order about 3); standard is 2.1 % from fine, inside that
+      noise, and halving the time step at the quick size moves it by 1.7 points. The inversion
+      (21-25 %) moves by less than its noise past 16.5 mm. The draft does not converge yet: it
+      keeps falling (884, 679, 583, 509 N, order about 2.2) and rises by about 200 N through the
+      load window at every level; about that rise its error is 8-13 N (the beds scatter by 8 N),
+      so standard's 15 % above fine is real. By the 5 % rule only fine itself qualifies, and since
+      the draft is still falling at 6 mm a finer reference would be needed to say where it settles.
+      Standard (8 mm, 126 s) is kept for the paper's metric, the fall rate; a draft from it is
+      about 15 % above the fine level's.
     levels:
       # 16.5 mm grains of the scene's seed 11: the share presses one to 65 % of its radius; the
       # guard is let up to 75 % here, as for the validation run at the share's large angle.
@@ -66,12 +70,18 @@ scenarios:
       833 +-106 N (2.6 sigma) with EDEM's constant-torque rolling: with this soil's rolling
       friction of 0.4 the torque flips sign every step in a grain at rest and lets it creep by a
       distance proportional to the step (test_friction_rolling). With the epsd rolling model, the
-      same limit mu_r F_n R without the flip, the draft moves by less than its noise. The rotor's
-      loads swing by a factor of two with every blade; over the 0.3 s window of the 1 m bin their
-      batch-means errors are 8-20 %, and the strip width's scatter between the five stations is
-      +-24-34 % at 12.5 mm and finer, so no level can be shown within 5 % of the reference with these runs. The
-      flatness falls with the grain size (62, 52, 39 mm at 19, 12.5, 9 mm grains), as expected of
-      a roughness bounded by the grain.
+      same limit mu_r F_n R without the flip, the draft moves by less than its noise (657 +-99 and
+      801 +-100 N). Unlike the plough's and the disc's, the rotor's loads have no steady rise to
+      remove: they swing by a factor of two with every blade, and over the 0.3 s window of the 1 m
+      bin their errors stay 5-17 % (draft) and 7-17 % (torque) about the trend; the strip width's
+      scatter between the five stations is +-24-33 % at 12.5 mm and finer. Torque and flatness fall
+      with the grain size (142, 106, 85 N m; 67, 52, 47 mm at 19, 12.5, 9 mm), but only the coarse
+      level's misses are beyond the noise; the flatness, a roughness bounded by the grain, cannot
+      reach the paper's 17 mm before the grains are far smaller. The fine level (75 000 spheres)
+      has no result: its compacted bed took 73 minutes of the two cores (it is cached now), and
+      its pass then stopped on the stability guard at the front wall (a grain on the floor at
+      x = 0.995 m pressed to 64 % of its 6.3 mm radius at t = 1.16 s). That pass should end short
+      of the wall, as the subsoiler's does (run.stop_before_wall).
     levels:
       - {name: coarse, profile: quick, radius: 0.01875,
          set: {particles: {count: 2800, radius_mean: 0.01875, radius_std: 0.001875}}}
