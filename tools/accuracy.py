@@ -12,8 +12,10 @@ of log error over log radius, the levels at the default time step), and the chea
 headline metrics are all within the tolerance - what `standard` should be.
 
 A run's metric carries its own statistical error where the run reports one (`<metric>_sem`, with
-a trailing `_mean` dropped: the batch-means error of a time-averaged load, the scatter between
-stations of a surface metric). A difference from the reference smaller than twice the combined
+a trailing `_mean` dropped: the batch-means error of a time-averaged load about its trend, the
+scatter between stations of a surface metric). A scenario's `replicas: {level, seeds}` runs that
+level again on other beds (the seed check); a metric with no error of its own takes the scatter
+between those beds (three or more) at every level. A difference from the reference smaller than twice the combined
 error sqrt(sem^2 + sem_ref^2) is marked as within noise, and where the reference's own 2-sigma
 band is wider than the tolerance the choice of `standard` cannot be decided from the runs.
 """
@@ -83,12 +85,34 @@ def replica_specs(scenario, sc):
     return out
 
 
-def rep_radius(sc):
-    return next(lv["radius"] for lv in sc["levels"] if lv["name"] == sc["replicas"]["level"])
-
-
 def sample_std(v):
     return math.sqrt(sum((x - sum(v) / len(v)) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
+
+
+def seed_runs(scenario, sc, scenario_dir):
+    """The seed check's runs that have finished, base level first: (name, seed, metrics)."""
+    rep = sc.get("replicas")
+    if not rep:
+        return []
+    base = rep["level"]
+    runs = [(base, None)] + [(n, spec["set"]["particles"]["seed"]) for n, spec in replica_specs(scenario, sc)]
+    out = []
+    for n, seed in runs:
+        d = os.path.join(scenario_dir, n)
+        if not os.path.exists(os.path.join(d, "metrics.json")):
+            continue
+        if seed is None:  # the base level runs on the scene's own seed
+            scenario_yaml = os.path.join(d, "scenario.yaml")
+            seed = load_yaml(scenario_yaml)["particles"].get("seed", 1) if os.path.exists(scenario_yaml) else f"as {base}"
+        out.append((n, seed, tillage_cases.load_metrics(d)))
+    return out
+
+
+def scatter_between(runs, metric):
+    """Sample standard deviation of the metric between the runs (its finite values) and how many."""
+    vals = [m.get(metric, float("nan")) for _, _, m in runs]
+    vals = [v for v in vals if math.isfinite(v)]
+    return sample_std(vals), vals
 
 
 def seed_check(scenario, sc, scenario_dir, ref):
@@ -98,40 +122,36 @@ def seed_check(scenario, sc, scenario_dir, ref):
     if not rep:
         return [], []
     base = rep["level"]
-    runs = [(base, os.path.join(scenario_dir, base))] + [(n, os.path.join(scenario_dir, n)) for n, _ in replica_specs(scenario, sc)]
-    done = [(n, d) for n, d in runs if os.path.exists(os.path.join(d, "metrics.json"))]
-    if len(done) < 2:
-        return [f"Seed check: {len(done)} of the {len(runs)} beds of `{base}` have run; nothing to compare.", ""], []
-    rows, csv = [], []
-    seeds = {n: spec["set"]["particles"]["seed"] for n, spec in replica_specs(scenario, sc)}
-    for n, d in done:
-        scenario_yaml = os.path.join(d, "scenario.yaml")
-        seed = seeds.get(n) if n != base else (
-            load_yaml(scenario_yaml)["particles"].get("seed", 1) if os.path.exists(scenario_yaml) else f"as {base}")
-        m = tillage_cases.load_metrics(d)
-        rows.append((n, seed, {k: m.get(k, float("nan")) for k in sc["metrics"]}, {k: m.get(sem_key(k)) for k in sc["metrics"]}))
-        if n != base:
-            for k in sc["metrics"]:
-                e = m.get(sem_key(k))
-                noise = noise_2sigma(e, ref["sems"][k], ref["values"][k])
-                csv.append(f"{scenario},{n},{rep_radius(sc)},{m.get('particles')},{m.get('time_step_s')},{m.get('wall_time_s')},{k},"
-                           f"{m.get(k, float('nan'))},{relative_error(m.get(k, float('nan')), ref['values'][k])},"
-                           f"{'' if e is None else e},{'' if not math.isfinite(noise) else noise}")
-    out = [f"Seed check: `{base}` on {len(rows)} beds (particle seeds {', '.join(str(r[1]) for r in rows)}), "
+    runs = seed_runs(scenario, sc, scenario_dir)
+    if len(runs) < 2:
+        return [f"Seed check: {len(runs)} of the {1 + len(rep.get('seeds') or [])} beds of `{base}` have run; "
+                "nothing to compare.", ""], []
+    radius = next(lv["radius"] for lv in sc["levels"] if lv["name"] == base)
+    csv = []
+    for n, _, m in runs:
+        if n == base:  # already in the ladder's rows
+            continue
+        for k in sc["metrics"]:
+            e = m.get(sem_key(k))
+            noise = noise_2sigma(e, ref["sems"][k], ref["values"][k])
+            csv.append(f"{scenario},{n},{radius},{m.get('particles')},{m.get('time_step_s')},{m.get('wall_time_s')},{k},"
+                       f"{m.get(k, float('nan'))},{relative_error(m.get(k, float('nan')), ref['values'][k])},"
+                       f"{'' if e is None else e},{'' if not math.isfinite(noise) else noise}")
+    out = [f"Seed check: `{base}` on {len(runs)} beds (particle seeds {', '.join(str(r[1]) for r in runs)}), "
            "the run-to-run scatter that `±` estimates from one run:", "",
            "| seed | " + " | ".join(sc["metrics"]) + " |", "|" + "---|" * (1 + len(sc["metrics"]))]
-    for _, seed, v, e in rows:
-        out.append(f"| {seed} | " + " | ".join(fmt(v[k], 4) + (f" ±{fmt(e[k], 2)}" if e[k] is not None else "") for k in sc["metrics"]) + " |")
+    for _, seed, m in runs:
+        out.append(f"| {seed} | " + " | ".join(fmt(m.get(k, float("nan")), 4) +
+                                             (f" ±{fmt(m[sem_key(k)], 2)}" if m.get(sem_key(k)) is not None else "")
+                                             for k in sc["metrics"]) + " |")
     parts = []
     for k in sc["metrics"]:
-        vals = [r[2][k] for r in rows if math.isfinite(r[2][k])]
-        sems = [r[3][k] for r in rows if r[3][k] is not None and math.isfinite(r[3][k])]
-        sd = sample_std(vals)
+        sd, vals = scatter_between(runs, k)
+        sems = [m[sem_key(k)] for _, _, m in runs if m.get(sem_key(k)) is not None and math.isfinite(m[sem_key(k)])]
         mean = sum(vals) / len(vals) if vals else float("nan")
         text = f"`{k}` {fmt(sd, 2)} ({fmt(100 * sd / abs(mean), 2) if mean else 'inf'} % of the mean)"
-        own = math.sqrt(sum(x * x for x in sems) / len(sems)) if sems else None
-        if own is not None:
-            text += f" against ±{fmt(own, 2)} from each run"
+        if sems:
+            text += f" against ±{fmt(math.sqrt(sum(x * x for x in sems) / len(sems)), 2)} from each run"
         parts.append(text)
     out += ["", "Sample standard deviation between the beds: " + "; ".join(parts) + ".", ""]
     return out, csv
@@ -164,15 +184,17 @@ def slope(xs, ys):
 
 
 def bed_scatter(scenario, sc, scenario_dir):
-    """{metric: sample standard deviation between the seed check's beds}, with at least three beds."""
-    if not sc.get("replicas"):
+    """{metric: sample standard deviation between the seed check's beds}, with at least three beds
+    that all have the metric."""
+    runs = seed_runs(scenario, sc, scenario_dir)
+    if len(runs) < 3:
         return {}
-    names = [sc["replicas"]["level"]] + [n for n, _ in replica_specs(scenario, sc)]
-    done = [os.path.join(scenario_dir, n) for n in names if os.path.exists(os.path.join(scenario_dir, n, "metrics.json"))]
-    if len(done) < 3:
-        return {}
-    ms = [tillage_cases.load_metrics(d) for d in done]
-    return {k: sample_std([m[k] for m in ms]) for k in sc["metrics"] if all(math.isfinite(m.get(k, float("nan"))) for m in ms)}
+    out = {}
+    for k in sc["metrics"]:
+        sd, vals = scatter_between(runs, k)
+        if len(vals) == len(runs):
+            out[k] = sd
+    return out
 
 
 def analyse(sc, scenario_dir, scenario=""):

@@ -12,8 +12,8 @@ case whose metrics.json was made from the same scenario and implement parameters
 build (the bytes of tillage_run, tillage_implement_gen and the tillage libraries) is not run
 again; any rebuild that changes those runs it again.
 """
-import hashlib
 import copy
+import hashlib
 import json
 import os
 import subprocess
