@@ -178,13 +178,11 @@ BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string
 }
 
 SceneWithBed scene_with_bed(const Scenario& s, const std::string& cache_dir) {
-  Scenario no_particles = s;
-  no_particles.particles.count = 0;
-  SceneWithBed out{build_simulation(no_particles), {}};
+  SceneWithBed out{build_empty_simulation(s), {}};
   out.report = prepare_bed(*out.sim, s, cache_dir);
   if (out.report.from_cache) return out;
   const std::string bed = dem::encode_bed(*out.sim);
-  out.sim = build_simulation(no_particles);
+  out.sim = build_empty_simulation(s);
   if (s.bed.bonds) out.sim->enable_bonds(s.bed.bond);
   dem::decode_bed(*out.sim, bed, "(just prepared)");
   return out;

@@ -32,9 +32,7 @@ void ScenarioRunner::prepare() {
 #endif
   const BedSpec& bed = scenario_.bed;
   if (scenario_.kind == "repose") {
-    Scenario no_particles = scenario_;
-    no_particles.particles.count = 0;
-    sim_ = build_simulation(no_particles);
+    sim_ = build_empty_simulation(scenario_);
     rig_ = std::make_unique<ReposeRig>(scenario_, *sim_);
     sim_->initialize();
   } else if (scenario_.kind == "tillage") {
@@ -50,9 +48,7 @@ void ScenarioRunner::prepare() {
   } else {
     // Layers, compaction or bonds: the full preparation (the settle run is the preparation, so
     // it is not cached).
-    Scenario no_particles = scenario_;
-    no_particles.particles.count = 0;
-    sim_ = build_simulation(no_particles);
+    sim_ = build_empty_simulation(scenario_);
     bed_ = prepare_bed(*sim_, scenario_, "");
   }
   preparation_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -8,6 +8,12 @@
 
 namespace tillage::scene {
 
+std::unique_ptr<dem::Simulation> build_empty_simulation(const Scenario& s) {
+  Scenario no_particles = s;
+  no_particles.particles.count = 0;
+  return build_simulation(no_particles);
+}
+
 std::unique_ptr<dem::Simulation> build_simulation(const Scenario& s) {
   dem::SimulationConfig cfg = s.sim;
   if (s.bin.periodic_y) cfg.periodic_y = {true, -0.5 * s.bin.width, s.bin.width};

@@ -13,6 +13,9 @@
 namespace tillage::scene {
 
 std::unique_ptr<dem::Simulation> build_simulation(const Scenario& s);
+// The same scene with no particles: materials and bin only, for a bed that is poured, loaded from
+// a cache or decoded into it afterwards.
+std::unique_ptr<dem::Simulation> build_empty_simulation(const Scenario& s);
 // Hands out the scenario's particle mix (sizes, clump shapes in their shares, orientations) on a
 // jittered lattice over the bin, deterministically per seed, in as many batches as wanted.
 class ParticleSource {

@@ -186,9 +186,7 @@ int main(int argc, char** argv) {
       s.bin.width = 0.4;
     }
     // Pour in batches of 25 lattice layers (0.27 m) so tall beds do not land at several m/s.
-    tillage::scene::Scenario empty = s;
-    empty.particles.count = 0;
-    auto sim = tillage::scene::build_simulation(empty);
+    auto sim = tillage::scene::build_empty_simulation(s);
     const auto t_settle = std::chrono::steady_clock::now();
     const bool rested = tillage::scene::pour(*sim, s, 25);
     const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
@@ -214,9 +212,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> phases =
           broad_phase == "both" ? std::vector<std::string>{"bullet_bvh", "grid"} : std::vector<std::string>{broad_phase};
       for (const auto& bp : phases) {
-        tillage::scene::Scenario e = s;
-        e.particles.count = 0;
-        auto run = tillage::scene::build_simulation(e);
+        auto run = tillage::scene::build_empty_simulation(s);
         tillage::dem::load_bed(*run, bed);
         const ToolPassResult r = tool_pass(*run, bp, top, steps);
         j[bp] = {{"wall_s", r.wall_s},

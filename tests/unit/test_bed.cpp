@@ -41,12 +41,6 @@ bed:
 run: {settle_time: 1.0, rest_kinetic_energy: 1.0e-8}
 )";
 
-std::unique_ptr<dem::Simulation> empty_scene(const Scenario& s) {
-  Scenario e = s;
-  e.particles.count = 0;
-  return build_simulation(e);
-}
-
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(static_cast<const void*>(a.data()), static_cast<const void*>(b.data()),
@@ -71,7 +65,7 @@ class BedTest : public ::testing::Test {
 
 TEST_F(BedTest, LayersByDepthBondsAndCacheReuse) {
   const Scenario s = parse_scenario(kBed);
-  auto a = empty_scene(s);
+  auto a = build_empty_simulation(s);
   const BedReport first = prepare_bed(*a, s, dir_.string());
   EXPECT_FALSE(first.from_cache);
   EXPECT_TRUE(first.settled);
@@ -95,7 +89,7 @@ TEST_F(BedTest, LayersByDepthBondsAndCacheReuse) {
   EXPECT_GT(tagged[1], 100);
   EXPECT_GT(tagged[2], 100);
   // Same parameters: the cached bed comes back bit for bit instead of being settled again.
-  auto b = empty_scene(s);
+  auto b = build_empty_simulation(s);
   const BedReport second = prepare_bed(*b, s, dir_.string());
   EXPECT_TRUE(second.from_cache);
   EXPECT_TRUE(same_bits(a->particles().x, b->particles().x));
@@ -113,11 +107,11 @@ TEST_F(BedTest, FileRoundTripsBitForBitAndBadFilesAreRefused) {
   Scenario s = parse_scenario(kBed);
   s.bed.bonds = false;
   s.particles.count = 300;
-  auto a = empty_scene(s);
+  auto a = build_empty_simulation(s);
   prepare_bed(*a, s, "");
   const fs::path f1 = dir_ / "a.tsbed", f2 = dir_ / "b.tsbed";
   dem::save_bed(*a, f1.string());
-  auto b = empty_scene(s);
+  auto b = build_empty_simulation(s);
   dem::load_bed(*b, f1.string());
   dem::save_bed(*b, f2.string());
   EXPECT_TRUE(slurp(f1) == slurp(f2));  // load + save reproduces every byte
@@ -125,7 +119,7 @@ TEST_F(BedTest, FileRoundTripsBitForBitAndBadFilesAreRefused) {
   EXPECT_TRUE(same_bits(a->particles().layer, b->particles().layer));
 
   auto expect_refused = [&](const fs::path& f, const std::string& why) {
-    auto c = empty_scene(s);
+    auto c = build_empty_simulation(s);
     try {
       dem::load_bed(*c, f.string());
       ADD_FAILURE() << "accepted " << f;
@@ -146,7 +140,7 @@ TEST_F(BedTest, FileRoundTripsBitForBitAndBadFilesAreRefused) {
   // Same file, scene with another friction: the materials hash differs.
   Scenario changed = s;
   changed.interactions[0].params.friction = 0.61;
-  auto c = empty_scene(changed);
+  auto c = build_empty_simulation(changed);
   EXPECT_THROW(dem::load_bed(*c, f1.string()), dem::ConfigError);
 }
 
@@ -154,7 +148,7 @@ TEST_F(BedTest, UnreachableCompactionIsRefusedWithTheLimit) {
   Scenario s = parse_scenario(kBed);
   s.bed.bonds = false;
   s.bed.target_bulk_density = 1800.0;  // 0.68 of 2650: above random close packing
-  auto a = empty_scene(s);
+  auto a = build_empty_simulation(s);
   try {
     prepare_bed(*a, s, "");
     FAIL() << "accepted an impossible density";
@@ -169,11 +163,11 @@ TEST_F(BedTest, CompactionReachesTheTargetBulkDensity) {
   s.bed.bonds = false;
   s.bed.layers.clear();
   s.particles.count = 400;
-  auto poured = empty_scene(s);
+  auto poured = build_empty_simulation(s);
   const double rho0 = prepare_bed(*poured, s, "").bulk_density;
   s.bed.target_bulk_density = 1.04 * rho0;
   s.bed.plate_speed = 0.01;
-  auto a = empty_scene(s);
+  auto a = build_empty_simulation(s);
   const BedReport r = prepare_bed(*a, s, "");
   EXPECT_GE(r.plate_bulk_density, s.bed.target_bulk_density);
   EXPECT_GT(r.bulk_density, 1.01 * rho0);  // denser than poured after the plate lifts
