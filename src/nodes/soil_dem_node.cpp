@@ -25,163 +25,188 @@ namespace {
 
 using tillage::nodes::to_ros_time;
 
-struct Publishers {
-  ros::Publisher clock, metrics, draft, joints, cloud;
-  std::map<std::string, ros::Publisher> wrench;
+struct Options {
+  std::string scenario_path, profile, out, bed_cache;
+  double control_period = 0.0, tf_timeout = 30.0, cloud_period = 0.0;
+  bool follow_tf = true;
 };
 
-void publish_tools(Publishers& pub, const tillage::scene::ScenarioRunner& run, double sim_t,
-                   const ros::Time& stamp) {
-  const auto* pass = run.pass();
-  const tillage::dem::ToolSet& tools = *run.simulation().tools();
-  tillage::dem::Vec3 total = tillage::dem::Vec3::Zero(), total_torque = tillage::dem::Vec3::Zero();
-  sensor_msgs::JointState js;
-  js.header.stamp = stamp;
-  for (size_t i = 0; i < tools.size(); ++i) {
-    const tillage::dem::ToolLink& l = tools.link(i);
-    const tillage::dem::LinkLoads& ld = l.loads();
-    total += ld.force;
-    total_torque += ld.torque;
-    auto it = pub.wrench.find(l.name());
-    const Eigen::Matrix3d r = l.pose(sim_t).transform.linear().transpose();  // world -> link axes
-    it->second.publish(tillage::nodes::to_wrench(r * ld.force, r * ld.torque, l.name(), stamp));
-    if (l.spec().joint == tillage::dem::JointKind::passive) {
-      js.name.push_back(pass->joint_of_link()[i]);
-      js.position.push_back(l.angle());
-      js.velocity.push_back(l.angular_speed());
+// The DEM run on simulated time: prepares the scene, then advances it tick by tick, taking the
+// implement pose from TF (or the core's own kinematics) and publishing clock, loads and clouds.
+class SoilDemNode {
+ public:
+  SoilDemNode(const Options& o, ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : opt_(o), pnh_(pnh), runner_(tillage::scene::load_scenario(o.scenario_path, o.profile), o.bed_cache), listener_(tf_) {
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    metrics_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticArray>("metrics", 1, true);
+    draft_pub_ = nh.advertise<geometry_msgs::WrenchStamped>("implement/draft", 10);
+    joints_pub_ = nh.advertise<sensor_msgs::JointState>("implement/joint_states", 10);
+    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("soil/particles", 2);
+    tillage_ = runner_.scenario().kind == "tillage";
+    from_tf_ = tillage_ && opt_.follow_tf;
+    const double scene_period = runner_.scenario().run.control_period;
+    if (opt_.control_period == 0.0) opt_.control_period = scene_period;
+    if (opt_.control_period != scene_period)
+      ROS_WARN("soil_dem_node: ~control_period %g s differs from the scenario's run.control_period %g s: the metrics will "
+               "not match tillage_run's", opt_.control_period, scene_period);
+    clock_.clock = to_ros_time(0.0);
+  }
+
+  void prepare() {
+    if (from_tf_) runner_.use_external_hitch([this]() { return first_pose(); });
+    runner_.prepare();
+    ROS_INFO("soil_dem_node: %s (profile %s), %zu particles, dt %g s%s", runner_.scenario().name.c_str(),
+             runner_.scenario().profile.c_str(), runner_.simulation().particles().size(), runner_.simulation().dt(),
+             from_tf_ ? ", implement pose from TF" : "");
+    if (tillage_) {
+      // Advertised before the first tick and given a moment, so subscribers get every wrench.
+      const tillage::dem::ToolSet& tools = *runner_.simulation().tools();
+      for (size_t i = 0; i < tools.size(); ++i)
+        wrench_pubs_.emplace(tools.link(i).name(), pnh_.advertise<geometry_msgs::WrenchStamped>("wrench/" + tools.link(i).name(), 100));
+      ros::WallDuration(0.5).sleep();
     }
   }
-  for (const auto& r : pass->repeat_joints()) {
-    js.name.push_back(r.joint);
-    js.position.push_back(tools.link(r.link).angle());
-    js.velocity.push_back(tools.link(r.link).angular_speed());
+
+  void run_ticks() {
+    const double t0 = runner_.start_time();
+    clock_pub_.publish(clock_);
+    const Eigen::Isometry3d world_from_map = tillage_ ? runner_.pass()->world_from_map() : Eigen::Isometry3d::Identity();
+    // Tick k is at k x control_period in whole nanoseconds, as tractor_hitch_node counts them
+    // (ros::Duration arithmetic) and as the core samples its own kinematics.
+    const int64_t period_ns = tillage::machine::period_nanoseconds(opt_.control_period);
+    if (ros::Duration(opt_.control_period).toNSec() != period_ns) throw std::logic_error("tick arithmetic differs from ros::Duration");
+    double next_cloud = 0.0;
+    for (int64_t k = 1; ros::ok(); ++k) {
+      const double machine_t = tillage::machine::tick_seconds(k, period_ns);
+      ros::Time stamp;
+      stamp.fromNSec(static_cast<uint64_t>(k * period_ns));
+      if (from_tf_) runner_.add_hitch_pose(machine_t, wait_pose(stamp));
+      const bool more = runner_.advance_to(t0 + machine_t);
+      clock_.clock = more ? stamp : to_ros_time(runner_.time() - t0);
+      if (tillage_) publish_tools(runner_.time(), clock_.clock);
+      if (opt_.cloud_period > 0 && machine_t >= next_cloud - 1e-12) {
+        cloud_pub_.publish(tillage::nodes::to_cloud(runner_.simulation(), world_from_map.inverse(), "map", clock_.clock));
+        next_cloud += opt_.cloud_period;
+      }
+      clock_pub_.publish(clock_);
+      ros::spinOnce();
+      if (!more) break;
+    }
   }
-  pub.draft.publish(tillage::nodes::to_wrench(total, total_torque, "map", stamp));
-  if (!js.name.empty()) pub.joints.publish(js);
-}
+
+  void finish() {
+    const auto metrics = runner_.metrics();
+    tillage::scene::write_run_outputs(opt_.out, runner_, metrics);
+    metrics_pub_.publish(tillage::nodes::to_diagnostics(runner_.scenario().name, metrics, runner_.active_modules(), clock_.clock));
+    ROS_INFO("soil_dem_node: finished at t = %g s; outputs in %s", clock_.clock.toSec(), opt_.out.c_str());
+    // Stay up briefly so latched metrics reach late subscribers, then exit on our own.
+    ros::WallDuration(1.0).sleep();
+    ros::spinOnce();
+  }
+
+ private:
+  // tractor_hitch_node answers its first /clock with the pose at time 0 and every later one with
+  // the pose one tick ahead. Time 0 can only be asked for as "the newest", so the stamp is
+  // checked; /clock is repeated only while no pose has come at all (a late subscriber).
+  tillage::machine::HitchPose first_pose() {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(opt_.tf_timeout);
+    ros::WallTime resend = ros::WallTime::now();
+    while (ros::ok() && !tf_.canTransform("map", "implement_hitch", ros::Time(0))) {
+      if (ros::WallTime::now() >= resend) {
+        clock_pub_.publish(clock_);
+        resend += ros::WallDuration(2.0);
+      }
+      if (ros::WallTime::now() > give_up) throw std::runtime_error("no implement pose from TF: is tractor_hitch_node running?");
+      ros::WallDuration(0.001).sleep();
+    }
+    const auto base = tf_.lookupTransform("map", "base_link", ros::Time(0));
+    const auto hitch = tf_.lookupTransform("base_link", "implement_hitch", ros::Time(0));
+    if (!base.header.stamp.isZero() || !hitch.header.stamp.isZero())
+      throw std::runtime_error("the first implement pose on TF is not for t = 0 (is a second tractor node publishing?)");
+    return tillage::machine::HitchPose{tf2::transformToEigen(base), tf2::transformToEigen(hitch)};
+  }
+
+  // The two TF hops are looked up separately: a direct parent-child lookup at the newest stamp
+  // hands back the published numbers unchanged, so the DEM sees the very poses tillage_run
+  // samples from the same kinematics.
+  tillage::machine::HitchPose wait_pose(const ros::Time& stamp) {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(opt_.tf_timeout);
+    while (ros::ok() && !(tf_.canTransform("map", "base_link", stamp) && tf_.canTransform("base_link", "implement_hitch", stamp))) {
+      if (ros::WallTime::now() > give_up)
+        throw std::runtime_error("no map -> base_link -> implement_hitch transform for t = " + std::to_string(stamp.toSec()) +
+                                 " s within " + std::to_string(opt_.tf_timeout) + " s: is tractor_hitch_node running?");
+      ros::WallDuration(0.001).sleep();
+    }
+    return {tf2::transformToEigen(tf_.lookupTransform("map", "base_link", stamp)),
+            tf2::transformToEigen(tf_.lookupTransform("base_link", "implement_hitch", stamp))};
+  }
+
+  void publish_tools(double sim_t, const ros::Time& stamp) {
+    const auto* pass = runner_.pass();
+    const tillage::dem::ToolSet& tools = *runner_.simulation().tools();
+    tillage::dem::Vec3 total = tillage::dem::Vec3::Zero(), total_torque = tillage::dem::Vec3::Zero();
+    sensor_msgs::JointState js;
+    js.header.stamp = stamp;
+    for (size_t i = 0; i < tools.size(); ++i) {
+      const tillage::dem::ToolLink& l = tools.link(i);
+      const tillage::dem::LinkLoads& ld = l.loads();
+      total += ld.force;
+      total_torque += ld.torque;
+      const Eigen::Matrix3d r = l.pose(sim_t).transform.linear().transpose();  // world -> link axes
+      wrench_pubs_.at(l.name()).publish(tillage::nodes::to_wrench(r * ld.force, r * ld.torque, l.name(), stamp));
+      if (l.spec().joint == tillage::dem::JointKind::passive) {
+        js.name.push_back(pass->joint_of_link()[i]);
+        js.position.push_back(l.angle());
+        js.velocity.push_back(l.angular_speed());
+      }
+    }
+    for (const auto& r : pass->repeat_joints()) {
+      js.name.push_back(r.joint);
+      js.position.push_back(tools.link(r.link).angle());
+      js.velocity.push_back(tools.link(r.link).angular_speed());
+    }
+    draft_pub_.publish(tillage::nodes::to_wrench(total, total_torque, "map", stamp));
+    if (!js.name.empty()) joints_pub_.publish(js);
+  }
+
+  Options opt_;
+  ros::NodeHandle pnh_;
+  tillage::scene::ScenarioRunner runner_;
+  tf2_ros::Buffer tf_{ros::Duration(60.0)};
+  tf2_ros::TransformListener listener_;
+  ros::Publisher clock_pub_, metrics_pub_, draft_pub_, joints_pub_, cloud_pub_;
+  std::map<std::string, ros::Publisher> wrench_pubs_;
+  rosgraph_msgs::Clock clock_;
+  bool tillage_ = false, from_tf_ = false;
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "soil_dem_node");
   ros::NodeHandle nh, pnh("~");
-  std::string scenario_path, profile, out, bed_cache;
-  double control_period = 0.0, tf_timeout = 30.0, cloud_period = 0.0;
-  bool follow_tf = true;
-  if (!pnh.getParam("scenario", scenario_path)) {
+  Options o;
+  if (!pnh.getParam("scenario", o.scenario_path)) {
     ROS_FATAL("soil_dem_node: parameter ~scenario (path of the scenario YAML) is required");
     return 2;
   }
-  pnh.param<std::string>("profile", profile, "");
-  pnh.param<std::string>("out", out, "results/ros_run");
-  pnh.param<std::string>("bed_cache", bed_cache, "");
-  pnh.param("control_period", control_period, 0.0);
-  pnh.param("follow_tf", follow_tf, true);
-  pnh.param("tf_timeout", tf_timeout, 30.0);
-  pnh.param("cloud_period", cloud_period, 0.0);
-  if (!(control_period >= 0.0) || !(tf_timeout > 0.0) || !(cloud_period >= 0.0)) {
+  pnh.param<std::string>("profile", o.profile, "");
+  pnh.param<std::string>("out", o.out, "results/ros_run");
+  pnh.param<std::string>("bed_cache", o.bed_cache, "");
+  pnh.param("control_period", o.control_period, 0.0);
+  pnh.param("follow_tf", o.follow_tf, true);
+  pnh.param("tf_timeout", o.tf_timeout, 30.0);
+  pnh.param("cloud_period", o.cloud_period, 0.0);
+  if (!(o.control_period >= 0.0) || !(o.tf_timeout > 0.0) || !(o.cloud_period >= 0.0)) {
     ROS_FATAL("soil_dem_node: ~control_period (%g) and ~cloud_period (%g) must be >= 0, ~tf_timeout (%g) > 0",
-              control_period, cloud_period, tf_timeout);
+              o.control_period, o.cloud_period, o.tf_timeout);
     return 2;
   }
-  Publishers pub;
-  pub.clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  pub.metrics = pnh.advertise<diagnostic_msgs::DiagnosticArray>("metrics", 1, true);
-  pub.draft = nh.advertise<geometry_msgs::WrenchStamped>("implement/draft", 10);
-  pub.joints = nh.advertise<sensor_msgs::JointState>("implement/joint_states", 10);
-  pub.cloud = nh.advertise<sensor_msgs::PointCloud2>("soil/particles", 2);
-  tf2_ros::Buffer tf(ros::Duration(60.0));
-  tf2_ros::TransformListener listener(tf);
   try {
-    tillage::scene::ScenarioRunner runner(tillage::scene::load_scenario(scenario_path, profile), bed_cache);
-    const bool tillage = runner.scenario().kind == "tillage";
-    if (control_period == 0.0) control_period = runner.scenario().run.control_period;
-    if (control_period != runner.scenario().run.control_period)
-      ROS_WARN("soil_dem_node: ~control_period %g s differs from the scenario's run.control_period %g s: the metrics will "
-               "not match tillage_run's", control_period, runner.scenario().run.control_period);
-    const bool from_tf = tillage && follow_tf;
-    // The two TF hops are looked up separately: a direct parent-child lookup at the newest stamp
-    // hands back the published numbers unchanged, so the DEM sees the very poses tillage_run
-    // samples from the same kinematics.
-    const auto hop = [&](const char* parent, const char* child, const ros::Time& stamp) {
-      return tf2::transformToEigen(tf.lookupTransform(parent, child, stamp));
-    };
-    const auto wait_pose = [&](const ros::Time& stamp) -> tillage::machine::HitchPose {
-      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(tf_timeout);
-      while (ros::ok() && !(tf.canTransform("map", "base_link", stamp) && tf.canTransform("base_link", "implement_hitch", stamp))) {
-        if (ros::WallTime::now() > give_up)
-          throw std::runtime_error("no map -> base_link -> implement_hitch transform for t = " + std::to_string(stamp.toSec()) +
-                                   " s within " + std::to_string(tf_timeout) + " s: is tractor_hitch_node running?");
-        ros::WallDuration(0.001).sleep();
-      }
-      return {hop("map", "base_link", stamp), hop("base_link", "implement_hitch", stamp)};
-    };
-    rosgraph_msgs::Clock clock;
-    clock.clock = to_ros_time(0.0);
-    if (from_tf) {
-      // tractor_hitch_node answers its first /clock with the pose at time 0 and every later one
-      // with the pose one tick ahead. Time 0 can only be asked for as "the newest", so the stamp
-      // is checked; /clock is repeated only while no pose has come at all (a late subscriber).
-      runner.use_external_hitch([&]() {
-        const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(tf_timeout);
-        ros::WallTime resend = ros::WallTime::now();
-        while (ros::ok() && !tf.canTransform("map", "implement_hitch", ros::Time(0))) {
-          if (ros::WallTime::now() >= resend) {
-            pub.clock.publish(clock);
-            resend += ros::WallDuration(2.0);
-          }
-          if (ros::WallTime::now() > give_up) throw std::runtime_error("no implement pose from TF: is tractor_hitch_node running?");
-          ros::WallDuration(0.001).sleep();
-        }
-        const auto base = tf.lookupTransform("map", "base_link", ros::Time(0));
-        const auto hitch = tf.lookupTransform("base_link", "implement_hitch", ros::Time(0));
-        if (!base.header.stamp.isZero() || !hitch.header.stamp.isZero())
-          throw std::runtime_error("the first implement pose on TF is not for t = 0 (is a second tractor node publishing?)");
-        return tillage::machine::HitchPose{tf2::transformToEigen(base), tf2::transformToEigen(hitch)};
-      });
-    }
-    runner.prepare();
-    const double t0 = runner.start_time();
-    ROS_INFO("soil_dem_node: %s (profile %s), %zu particles, dt %g s%s", runner.scenario().name.c_str(),
-             runner.scenario().profile.c_str(), runner.simulation().particles().size(), runner.simulation().dt(),
-             from_tf ? ", implement pose from TF" : "");
-    if (tillage) {
-      // Advertised before the first tick and given a moment, so subscribers get every wrench.
-      const tillage::dem::ToolSet& tools = *runner.simulation().tools();
-      for (size_t i = 0; i < tools.size(); ++i)
-        pub.wrench.emplace(tools.link(i).name(), pnh.advertise<geometry_msgs::WrenchStamped>("wrench/" + tools.link(i).name(), 100));
-      ros::WallDuration(0.5).sleep();
-    }
-    pub.clock.publish(clock);
-    const Eigen::Isometry3d world_from_map = tillage ? runner.pass()->world_from_map() : Eigen::Isometry3d::Identity();
-    // Tick k is at k x control_period in whole nanoseconds, as tractor_hitch_node counts them
-    // (ros::Duration arithmetic) and as the core samples its own kinematics.
-    const int64_t period_ns = tillage::machine::period_nanoseconds(control_period);
-    if (ros::Duration(control_period).toNSec() != period_ns) throw std::logic_error("tick arithmetic differs from ros::Duration");
-    double next_cloud = 0.0;
-    for (int64_t k = 1; ros::ok(); ++k) {
-      const double machine_t = tillage::machine::tick_seconds(k, period_ns);
-      ros::Time stamp;
-      stamp.fromNSec(static_cast<uint64_t>(k * period_ns));
-      if (from_tf) runner.add_hitch_pose(machine_t, wait_pose(stamp));
-      const bool more = runner.advance_to(t0 + machine_t);
-      clock.clock = more ? stamp : to_ros_time(runner.time() - t0);
-      if (tillage) publish_tools(pub, runner, runner.time(), clock.clock);
-      if (cloud_period > 0 && machine_t >= next_cloud - 1e-12) {
-        pub.cloud.publish(tillage::nodes::to_cloud(runner.simulation(), world_from_map.inverse(), "map", clock.clock));
-        next_cloud += cloud_period;
-      }
-      pub.clock.publish(clock);
-      ros::spinOnce();
-      if (!more) break;
-    }
-    const auto metrics = runner.metrics();
-    tillage::scene::write_run_outputs(out, runner, metrics);
-    pub.metrics.publish(tillage::nodes::to_diagnostics(runner.scenario().name, metrics, runner.active_modules(), clock.clock));
-    ROS_INFO("soil_dem_node: finished at t = %g s; outputs in %s", clock.clock.toSec(), out.c_str());
-    // Stay up briefly so latched metrics reach late subscribers, then exit on our own.
-    ros::WallDuration(1.0).sleep();
-    ros::spinOnce();
+    SoilDemNode node(o, nh, pnh);
+    node.prepare();
+    node.run_ticks();
+    node.finish();
   } catch (const tillage::dem::ConfigError& e) {
     ROS_FATAL("soil_dem_node: configuration error: %s", e.what());
     return 3;
