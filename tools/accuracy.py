@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """make accuracy: error against run time for every scenario (config/accuracy/accuracy.yaml).
 
-  accuracy.py run    [--config C] [--runs DIR] [--bed-cache DIR] [--only SCENARIO ...]
+  accuracy.py run    [--config C] [--runs DIR] [--record DIR] [--bed-cache DIR] [--only SCENARIO[/LEVEL] ...]
   accuracy.py report [--config C] [--runs DIR] [--doc FILE] [--csv FILE] [--figures DIR]
 
-`run` runs each level of each scenario headless into DIR/<scenario>/<level>/ (finished levels
-are kept). `report` reads the stored metrics.json files only: for each headline metric, the
+`run` runs each level of each scenario headless into DIR/<scenario>/<level>/ (default
+results/accuracy; finished levels are kept, and copied into the record, docs/runs/accuracy).
+`report` reads the stored metrics.json files only (default: the record): for each headline metric, the
 relative error |m - m_ref| / |m_ref| against the finest level, the wall time (bed preparation
 excluded: beds are cached), the observed convergence order in particle size (least-squares slope
-of log error over log radius, the levels at the default time step), and the cheapest level whose
-headline metrics are all within the tolerance - what `standard` should be.
+of log error over log radius, the levels at the default time step), the cheapest level whose
+headline metrics are all within the tolerance - what `standard` should be - and the cheapest level
+for each metric alone. A scenario's `profile_by` (a subset of its metrics) names the metrics that
+choose `standard` when the others are reported but too costly to converge (the page says which).
 
 A run's metric carries its own statistical error where the run reports one (`<metric>_sem`, with
 a trailing `_mean` dropped: the batch-means error of a time-averaged load about its trend, the
@@ -36,34 +39,42 @@ sem_key = tillage_cases.sem_key
 
 def cmd_run(args):
     cfg = load_yaml(args.config)
+    cases = ordered_cases(cfg)
+    if args.only:
+        known = {s for s, _, _ in cases} | {f"{s}/{n}" for s, n, _ in cases}
+        unknown = [o for o in args.only if o not in known]
+        if unknown:
+            raise tillage_cases.CaseError(f"--only {' '.join(unknown)}: not a scenario or scenario/level of {args.config} "
+                                          f"(one of: {', '.join(sorted(known))})")
+        cases = [c for c in cases if c[0] in args.only or f"{c[0]}/{c[1]}" in args.only]
     failed = []
-    # Level by level across the scenarios, so the cheap levels of every scenario are done before
-    # the expensive finest ones (an interrupted run still reports every scenario).
-    chosen = [(name, sc) for name, sc in cfg["scenarios"].items() if not args.only or name in args.only]
-    depth = max((len(sc["levels"]) for _, sc in chosen), default=0)
-    for k in range(depth):
-        for scenario, sc in chosen:
-            if k >= len(sc["levels"]):
-                continue
-            lv = sc["levels"][k]
-            spec = {"scenario": scenario, "profile": lv["profile"], "set": lv.get("set") or {}}
-            try:
-                tillage_cases.run_case(os.path.join(args.runs, scenario, lv["name"]), spec, args.bed_cache)
-            except tillage_cases.CaseError as e:
-                print(f"accuracy: {e}", file=sys.stderr)
-                failed.append(f"{scenario}/{lv['name']}")
-    # The seed check after the ladder: the level again on other beds.
-    for scenario, sc in chosen:
-        for name, spec in replica_specs(scenario, sc):
-            try:
-                tillage_cases.run_case(os.path.join(args.runs, scenario, name), spec, args.bed_cache)
-            except tillage_cases.CaseError as e:
-                print(f"accuracy: {e}", file=sys.stderr)
-                failed.append(f"{scenario}/{name}")
+    for scenario, name, spec in cases:
+        try:
+            tillage_cases.run_case(os.path.join(args.runs, scenario, name), spec, args.bed_cache,
+                                   record_dir=tillage_cases.in_record(args.record, scenario, name))
+        except tillage_cases.CaseError as e:
+            print(f"accuracy: {e}", file=sys.stderr)
+            failed.append(f"{scenario}/{name}")
     if failed:
         print(f"accuracy: {len(failed)} level(s) failed: {', '.join(failed)}", file=sys.stderr)
         return 1
     return 0
+
+
+def ordered_cases(cfg):
+    """(scenario, folder name, case spec) in run order: level by level across the scenarios, so the
+    cheap levels of every scenario are done before the expensive finest ones (an interrupted run
+    still reports every scenario), then each seed check (the level again on other beds)."""
+    scenarios = list(cfg["scenarios"].items())
+    out = []
+    for k in range(max((len(sc["levels"]) for _, sc in scenarios), default=0)):
+        for scenario, sc in scenarios:
+            if k < len(sc["levels"]):
+                lv = sc["levels"][k]
+                out.append((scenario, lv["name"], {"scenario": scenario, "profile": lv["profile"], "set": lv.get("set") or {}}))
+    for scenario, sc in scenarios:
+        out += [(scenario, name, spec) for name, spec in replica_specs(scenario, sc)]
+    return out
 
 
 def replica_specs(scenario, sc):
@@ -228,6 +239,16 @@ def analyse(sc, scenario_dir, scenario=""):
     return rows, ref["level"], orders, None
 
 
+def profile_metrics(scenario, sc):
+    """The metrics that choose the `standard` profile (`profile_by`, default every headline metric)."""
+    chosen = sc.get("profile_by") or sc["metrics"]
+    unknown = [k for k in chosen if k not in sc["metrics"]]
+    if unknown:
+        raise tillage_cases.CaseError(f"{scenario}: profile_by {', '.join(unknown)} not among its metrics "
+                                      f"({', '.join(sc['metrics'])})")
+    return chosen
+
+
 def cheapest_within(rows, metrics, tol, or_noise=False):
     """The cheapest level whose every metric is within the tolerance (or_noise: or within its noise)."""
     def close(r, k):
@@ -317,16 +338,25 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
         out += ["", "Observed order in particle size: " +
                 ", ".join(f"`{k}` {fmt(o, 2) if o is not None else 'n/a (fewer than two levels with an error)'}"
                           for k, o in orders.items()) + "."]
-        best = cheapest_within(rows, sc["metrics"], tol)
+        deciding = profile_metrics(scenario, sc)
+        which = "headline metric" if deciding == sc["metrics"] else "metric that chooses the profile (" + \
+            ", ".join(f"`{k}`" for k in deciding) + ")"
+        best = cheapest_within(rows, deciding, tol)
         if best:
-            out.append(f"Cheapest level with every headline metric within {100 * tol:g} % of `{ref}`: `{best['level']}` "
+            out.append(f"Cheapest level with every {which} within {100 * tol:g} % of `{ref}`: `{best['level']}` "
                        f"({fmt(best['wall'], 3)} s of wall time).")
         else:
-            out.append(f"No level below `{ref}` has every headline metric within {100 * tol:g} % of it.")
-            within_noise = cheapest_within(rows, sc["metrics"], tol, or_noise=True)
+            out.append(f"No level below `{ref}` has every {which} within {100 * tol:g} % of it.")
+            within_noise = cheapest_within(rows, deciding, tol, or_noise=True)
             if within_noise:
                 out.append(f"The cheapest level whose every miss is within the noise is `{within_noise['level']}` "
                            f"({fmt(within_noise['wall'], 3)} s).")
+        if len(sc["metrics"]) > 1:
+            per = []
+            for k in sc["metrics"]:
+                b = cheapest_within(rows, [k], tol)
+                per.append(f"`{k}` " + (f"`{b['level']}` ({fmt(b['wall'], 3)} s)" if b else f"none below `{ref}`"))
+            out.append(f"Cheapest level within {100 * tol:g} % metric by metric: " + ", ".join(per) + ".")
         wide = [k for k in sc["metrics"] if math.isfinite(rows[-1]["own_noise"][k]) and rows[-1]["own_noise"][k] > tol]
         if wide:
             out.append("The reference's own 2σ band is wider than the tolerance for " +
@@ -356,7 +386,8 @@ def cmd_report(args):
 
 def main(argv):
     ap, report_args = tillage_cases.run_report_cli(__doc__, os.path.join(ROOT, "config", "accuracy", "accuracy.yaml"),
-                                                   os.path.join(ROOT, "results", "accuracy"))
+                                                   os.path.join(ROOT, "results", "accuracy"),
+                                                   os.path.join(tillage_cases.RECORD, "accuracy"))
     report_args.add_argument("--doc", default=os.path.join(ROOT, "docs", "accuracy.md"))
     report_args.add_argument("--csv", default=os.path.join(ROOT, "docs", "accuracy.csv"))
     report_args.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))

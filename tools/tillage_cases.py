@@ -11,11 +11,17 @@ parameters it ran with, and the build that ran it) and, once run, tillage_run's 
 case whose metrics.json was made from the same scenario and implement parameters by the same
 build (the bytes of tillage_run, tillage_implement_gen and the tillage libraries) is not run
 again; any rebuild that changes those runs it again.
+
+The record (docs/runs/<tool>/, in git) keeps each finished case's case.json, metrics.json and
+scenario.yaml - what the reports read - so a new checkout regenerates the pages without running
+anything, and a case whose recorded stamp matches (same scenario, implement and build) is restored
+from the record instead of run again.
 """
 import copy
 import hashlib
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -24,6 +30,8 @@ import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "catkin_ws", "devel", "lib", "tillage_sim")
+RECORD = os.path.join(ROOT, "docs", "runs")
+RECORD_FILES = ("case.json", "metrics.json", "scenario.yaml")
 
 
 class CaseError(Exception):
@@ -137,29 +145,56 @@ def case_key(case_dir, spec):
     return json.dumps({"spec": spec, "files": texts, "build": build_id()}, sort_keys=True)
 
 
-def run_case(case_dir, spec, bed_cache, threads=2, log=sys.stdout):
-    """Runs the case unless its metrics.json is from the same spec. Returns the metrics dict."""
+def copy_case_files(src_dir, dst_dir, names):
+    """Copies the named files, the stamp last, each under a temporary name: an interrupted copy
+    leaves no stamp beside a metrics.json it does not describe."""
+    os.makedirs(dst_dir, exist_ok=True)
+    for name in sorted(names, key=lambda n: n == "case.json"):
+        tmp = os.path.join(dst_dir, name + ".partial")
+        shutil.copyfile(os.path.join(src_dir, name), tmp)
+        os.replace(tmp, os.path.join(dst_dir, name))
+
+
+def in_record(record, *parts):
+    """A case's folder in the record, or None when runs are not recorded (--record '')."""
+    return os.path.join(record, *parts) if record else None
+
+
+def stamp_matches(case_dir, key):
+    stamp_path = os.path.join(case_dir, "case.json")
+    if not (os.path.exists(stamp_path) and os.path.exists(os.path.join(case_dir, "metrics.json"))):
+        return False
+    with open(stamp_path) as f:
+        return f.read() == key
+
+
+def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdout):
+    """Runs the case unless its metrics.json - in case_dir, or in record_dir (restored from there) -
+    is from the same spec and build. A finished case is copied into record_dir. Returns the metrics."""
     case_dir = os.path.abspath(case_dir)
     metrics_path = os.path.join(case_dir, "metrics.json")
     stamp_path = os.path.join(case_dir, "case.json")
     prepare_case(case_dir, spec)
     key = case_key(case_dir, spec)
-    if os.path.exists(metrics_path) and os.path.exists(stamp_path):
-        with open(stamp_path) as f:
-            if f.read() == key:
-                return load_metrics(case_dir)
-    for stale in (metrics_path, stamp_path):
-        if os.path.exists(stale):
-            os.remove(stale)
-    cmd = [os.path.join(BIN, "tillage_run"), os.path.join(case_dir, "scenario.yaml"), "--out", case_dir, "--bed-cache", bed_cache,
-           "--threads", str(threads), "--quiet", "--particles"]
-    start = time.time()
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise CaseError(f"{case_dir}: tillage_run failed ({r.returncode}): {r.stderr.strip()}")
-    with open(stamp_path, "w") as f:
-        f.write(key)
-    print(f"  {os.path.basename(case_dir)}: {time.time() - start:.0f} s", file=log, flush=True)
+    if not stamp_matches(case_dir, key):
+        for stale in (metrics_path, stamp_path):
+            if os.path.exists(stale):
+                os.remove(stale)
+        if record_dir and stamp_matches(record_dir, key):
+            copy_case_files(record_dir, case_dir, ("metrics.json", "case.json"))
+            print(f"  {os.path.basename(case_dir)}: from the record ({record_dir})", file=log, flush=True)
+    if not stamp_matches(case_dir, key):
+        cmd = [os.path.join(BIN, "tillage_run"), os.path.join(case_dir, "scenario.yaml"), "--out", case_dir, "--bed-cache",
+               bed_cache, "--threads", str(threads), "--quiet", "--particles"]
+        start = time.time()
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise CaseError(f"{case_dir}: tillage_run failed ({r.returncode}): {r.stderr.strip()}")
+        with open(stamp_path, "w") as f:
+            f.write(key)
+        print(f"  {os.path.basename(case_dir)}: {time.time() - start:.0f} s", file=log, flush=True)
+    if record_dir and not stamp_matches(record_dir, key):
+        copy_case_files(case_dir, record_dir, RECORD_FILES)
     return load_metrics(case_dir)
 
 
@@ -201,16 +236,18 @@ def write_atomically(path, text):
     os.replace(tmp, path)
 
 
-def run_report_cli(doc, config, runs):
-    """The argument parser both tools share: `run` (--config --runs --bed-cache --only) and
-    `report` (--config --runs, each tool adds its outputs)."""
+def run_report_cli(doc, config, runs, record):
+    """The argument parser both tools share: `run` (--config --runs --record --bed-cache --only) and
+    `report` (--config --runs, reading the record by default; each tool adds its outputs)."""
     import argparse
     ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
     for name in ("run", "report"):
         p = sub.add_parser(name)
         p.add_argument("--config", default=config)
-        p.add_argument("--runs", default=runs)
+        p.add_argument("--runs", default=runs if name == "run" else record)
+    sub.choices["run"].add_argument("--record", default=record,
+                                    help="where finished cases are kept for the report and restored from ('' for none)")
     sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
     sub.choices["run"].add_argument("--only", nargs="*")
     return ap, sub.choices["report"]

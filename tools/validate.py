@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """make validate: run the papers' conditions and write docs/validation.md from the results.
 
-  validate.py run    [--config C] [--runs DIR] [--bed-cache DIR] [--only ID ...]
+  validate.py run    [--config C] [--runs DIR] [--record DIR] [--bed-cache DIR] [--only ID ...]
   validate.py report [--config C] [--runs DIR] [--tables T] [--doc FILE] [--figures DIR]
 
 `run` runs every run of the config (tools/tillage_cases.py; finished runs are kept) into
-DIR/<run id>/. `report` reads only the stored metrics.json files and the papers' tables, so the
+DIR/<run id>/ (default results/validation) and copies each into the record, docs/runs/validation.
+`report` reads only the stored metrics.json files (default: the record) and the papers' tables, so the
 page can be regenerated (and tested) without simulating anything. A run that is missing or
 failed shows as "not run" and counts as a miss.
 """
@@ -26,13 +27,17 @@ write_atomically = tillage_cases.write_atomically
 def cmd_run(args):
     cfg = load_yaml(args.config)
     profile = cfg.get("profile", "quick")
+    unknown = [o for o in args.only or [] if o not in cfg["runs"]]
+    if unknown:
+        raise tillage_cases.CaseError(f"--only {' '.join(unknown)}: not a run of {args.config} (one of: {', '.join(cfg['runs'])})")
     failed = []
     for run_id, spec in cfg["runs"].items():
         if args.only and run_id not in args.only:
             continue
         spec = dict(spec, profile=spec.get("profile", profile))
         try:
-            tillage_cases.run_case(os.path.join(args.runs, run_id), spec, args.bed_cache)
+            tillage_cases.run_case(os.path.join(args.runs, run_id), spec, args.bed_cache,
+                                   record_dir=tillage_cases.in_record(args.record, run_id))
         except tillage_cases.CaseError as e:
             print(f"validate: {e}", file=sys.stderr)
             failed.append(run_id)
@@ -243,7 +248,8 @@ def cmd_report(args):
 
 def main(argv):
     ap, report_args = tillage_cases.run_report_cli(__doc__, os.path.join(ROOT, "config", "validation", "validation.yaml"),
-                                                   os.path.join(ROOT, "results", "validation"))
+                                                   os.path.join(ROOT, "results", "validation"),
+                                                   os.path.join(tillage_cases.RECORD, "validation"))
     report_args.add_argument("--tables", default=os.path.join(ROOT, "config", "validation", "paper_tables.yaml"))
     report_args.add_argument("--doc", default=os.path.join(ROOT, "docs", "validation.md"))
     report_args.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))

@@ -50,6 +50,7 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // by 20 % inside its 25.6 % band, and its reference's own band (16 %) is wider than 5 %; its seed
 // check (n2 again on two more beds) reports their scatter beside the runs' own error, and a metric
 // with no error of its own (the fall rate: 50, 48, 52) takes that scatter, 2, at every level.
+// Only its fall rate chooses its profile (profile_by), and neither metric alone is within 5 %.
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -66,6 +67,11 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   EXPECT_NE(got.find("| n2 | 2.00 | 100 | 0.0001 | 10 | 120 ±10 (20 %, 2σ 26 % : noise) | 50 ±2 (beds) (9.1 %, 2σ 10 % : noise) |"),
             std::string::npos) << got;
   EXPECT_NE(got.find("every miss is within the noise is `n2`"), std::string::npos) << got;
+  // The noisy ladder's profile is chosen by its fall rate alone (profile_by); each metric on its own.
+  EXPECT_NE(got.find("No level below `n1` has every metric that chooses the profile (`soil_fall_rate_pct`) within 5 %"),
+            std::string::npos) << got;
+  EXPECT_NE(got.find("metric by metric: `draft_force_N_mean` none below `n1`, `soil_fall_rate_pct` none below `n1`."),
+            std::string::npos) << got;
   EXPECT_NE(got.find("`draft_force_N_mean` (±16 %), `soil_fall_rate_pct` (±7.3 %): these runs cannot decide"), std::string::npos)
       << got;
   EXPECT_EQ(got.find("cannot decide"), got.rfind("cannot decide")) << "the toy ladder's reference (2 %) is not too noisy";
@@ -96,6 +102,15 @@ TEST(CaseSpec, ASetMapMergesIntoTheScenarioMap) {
             std::string::npos) << got;
   EXPECT_NE(got.find("  speed_kmh: 4.0\n"), std::string::npos) << got;
   std::system(("rm -rf " + dir).c_str());
+}
+
+// A new checkout keeps no results/ folder: the record in docs/runs lets it regenerate the pages and
+// skip every case whose stamp (scenario, implement, build) is unchanged. The steps and their call
+// counts are in check_case_record.py; it exits non-zero at the first that fails.
+TEST(CaseRecord, ARecordedCaseIsRestoredAndAnotherBuildRunsItAgain) {
+  const std::string src = TILLAGE_SOURCE_DIR;
+  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_case_record.py";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
 TEST(ValidationReport, AMissingConfigFailsWithoutWritingThePage) {

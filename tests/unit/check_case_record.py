@@ -1,0 +1,91 @@
+#!/usr/bin/python3
+"""tools/tillage_cases.run_case against its record, with a stand-in tillage_run that counts its
+calls (test_reports runs this; exit status 0 = every check held, else the first failed check).
+
+  1. a new case runs once and lands in the record (case.json, metrics.json, scenario.yaml);
+  2. with its results folder gone (a new checkout), the same case is restored, not run: 1 call;
+  3. a build with other bytes makes the record stale: the case runs again (2 calls) and the
+     record takes the new stamp;
+  4. a failed run leaves the record as it was.
+"""
+import json
+import os
+import shutil
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import tillage_cases  # noqa: E402
+
+FAKE_RUN = """#!/bin/sh
+# tillage_run SCENARIO --out DIR ...: one call more in calls.txt, metrics.json with the call count
+dir=$(dirname "$0")
+n=$(( $(cat "$dir/calls.txt" 2>/dev/null || echo 0) + 1 ))
+echo $n > "$dir/calls.txt"
+[ -e "$dir/fail" ] && exit 3
+echo "{\\"metrics\\": {\\"draft_force_N_mean\\": $((100 * n))}}" > "$3/metrics.json"
+"""
+
+
+def check(cond, what):
+    if not cond:
+        print(f"check_case_record: FAILED: {what}", file=sys.stderr)
+        sys.exit(1)
+
+
+def main():
+    work = tempfile.mkdtemp(prefix="tillage_case_record_")
+    try:
+        bin_dir = os.path.join(work, "lib", "tillage_sim")
+        os.makedirs(bin_dir)
+        for name, text in (("tillage_run", FAKE_RUN), ("tillage_implement_gen", "#!/bin/sh\n")):
+            with open(os.path.join(bin_dir, name), "w") as f:
+                f.write(text)
+            os.chmod(os.path.join(bin_dir, name), 0o755)
+        lib = os.path.join(work, "lib", "libtillage_dem.so")
+        with open(lib, "w") as f:
+            f.write("build 1")
+        tillage_cases.BIN = bin_dir
+        tillage_cases._build = None
+        calls = lambda: int(open(os.path.join(bin_dir, "calls.txt")).read())  # noqa: E731
+        spec = {"scenario": "in_situ_plough", "profile": "quick", "set": {"machine.speed_kmh": 4.0}}
+        case, record, beds = (os.path.join(work, d) for d in ("results/plough_quick", "record/plough_quick", "beds"))
+        quiet = open(os.devnull, "w")
+
+        m = tillage_cases.run_case(case, spec, beds, record_dir=record, log=quiet)
+        check(calls() == 1 and m["draft_force_N_mean"] == 100, "a new case runs once")
+        check(sorted(f for f in os.listdir(record)) == sorted(tillage_cases.RECORD_FILES), "the record holds the three files")
+
+        shutil.rmtree(os.path.join(work, "results"))
+        m = tillage_cases.run_case(case, spec, beds, record_dir=record, log=quiet)
+        check(calls() == 1 and m["draft_force_N_mean"] == 100, "a recorded case is restored, not run")
+        check(os.path.exists(os.path.join(case, "metrics.json")), "the restored case has its metrics.json")
+
+        with open(lib, "w") as f:
+            f.write("build 2")
+        tillage_cases._build = None
+        m = tillage_cases.run_case(case, spec, beds, record_dir=record, log=quiet)
+        check(calls() == 2 and m["draft_force_N_mean"] == 200, "another build runs the case again")
+        with open(os.path.join(record, "metrics.json")) as f:
+            check(json.load(f)["metrics"]["draft_force_N_mean"] == 200, "the record takes the new run")
+        stamp = open(os.path.join(record, "case.json")).read()
+
+        with open(lib, "w") as f:
+            f.write("build 3")
+        tillage_cases._build = None
+        open(os.path.join(bin_dir, "fail"), "w").close()
+        try:
+            tillage_cases.run_case(case, spec, beds, record_dir=record, log=quiet)
+            check(False, "a failed run raises CaseError")
+        except tillage_cases.CaseError:
+            pass
+        check(open(os.path.join(record, "case.json")).read() == stamp, "a failed run leaves the record's stamp")
+        check(not os.path.exists(os.path.join(case, "case.json")), "a failed run leaves no stamp in its folder")
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
