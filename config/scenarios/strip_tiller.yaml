@@ -1,7 +1,11 @@
 # Seed 002 (Sun et al., 2022): strip rotary tiller with shallow subsoilers at 3.6 km/h, rotor
 # 240 r/min, double-helix blades, 150 mm tillage depth, in a bonded paddy soil compacted to
-# 1.54 g/cm3. A 1.0 x 0.6 m bin is one strip pitch: a 300 mm strip with its subsoiler and half of
-# each 300 mm gap; its side walls stand in the untilled gaps, where no blade reaches.
+# 1.54 g/cm3. A 1.8 x 0.6 m bin is one strip pitch: a 300 mm strip with its subsoiler and half of
+# each 300 mm gap; its side walls stand in the untilled gaps, where no blade reaches. The rotor's
+# axis runs 0.75 m behind the subsoiler tips, so the bin is long enough for the whole rotor (axis
+# plus 0.25 m blades and the soil it throws back) to pass the metric zones at x 0.2-0.5 m before
+# the tips near the front wall: in a 1.0 m bin the pass ended with the rotor's axis at x = 0.1-0.2 m
+# and the zones still untilled (grains there had moved 4-7 cm, pushed by the subsoilers).
 # Seed 002 prints its bond parameters only as ranges; seed 001's are used. Particle density
 # 2650 kg/m3 (the bulk density 1540 kg/m3 needs solid grains denser than 1540 / 0.64).
 scenario: strip_tiller
@@ -25,8 +29,8 @@ time_step: {max_impact_speed: 7.0}   # blade tips: 240 r/min x 0.25 m = 6.3 m/s
 # radius for a step or two; the guard stops beyond 50 %.
 guard: {max_overlap_fraction: 0.5}
 
-bin: {length: 1.0, width: 0.6, depth: 0.4, wall_material: steel}
-particles: {material: soil, count: 27000, radius_mean: 0.009, radius_std: 0.0009, seed: 17}
+bin: {length: 1.8, width: 0.6, depth: 0.4, wall_material: steel}
+particles: {material: soil, count: 48600, radius_mean: 0.009, radius_std: 0.0009, seed: 17}
 bed:
   layers:
     - {name: topsoil, material: soil, depth: [0.0, 0.15]}
@@ -56,15 +60,19 @@ metrics:
   # tool fails reaches about a depth ahead of it, and the wall would hold it (the rotor's working depth).
   wall_clearance: 0.15
 
-run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.2, control_period: 0.005, output_interval: 0.01, open_rear_wall: true}
+# The pass ends where the loads' window does, one working depth short of the front wall: nearer,
+# the rotor pressed the soil it threw ahead into the wall (a 6.3 mm grain to 64 % of its radius).
+run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.8, control_period: 0.005, output_interval: 0.01, open_rear_wall: true,
+      stop_before_wall: 0.15}
 
 profiles:
   quick:
-    particles: {count: 9500, radius_mean: 0.0125, radius_std: 0.00125}
+    particles: {count: 17100, radius_mean: 0.0125, radius_std: 0.00125}
   standard: {}
   fine:
-    particles: {count: 75000, radius_mean: 0.0063, radius_std: 0.00063}
+    particles: {count: 135000, radius_mean: 0.0063, radius_std: 0.00063}
   ci:                           # rostest size, no compaction (checks the plumbing, not the paper)
+    bin: {length: 1.0}
     particles: {count: 2600, radius_mean: 0.02, radius_std: 0.002}
     bed: {compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
     run: {tillage_time: 0.5}

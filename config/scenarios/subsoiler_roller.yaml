@@ -3,6 +3,13 @@
 # the bed is prepared: 4000 / 5500 N/m3 stiffness per area, 4000 / 9000 Pa critical stresses).
 # A 1.0 x 0.5 m bin, periodic across, holds a 0.5 m section of the 2 m machine (the left shank on
 # its centre line): the roller's teeth outside the section meet no soil, none pin soil on a wall.
+# Known defect (open): the crushing roller's axis runs 0.8 m behind the tines, so in this bin the
+# pass ends with its teeth reaching x = 0.2 m at most - the crushing zone (x 0.2-0.5 m) has seen
+# only the tines (grains there moved 3-7 cm, against 18-29 cm where the roller worked, x < 0.2 m),
+# and the load window holds no roller load. A 2.0 m bin (40 000 spheres, tillage_time 1.3 s) puts
+# the roller over the zone, but its teeth (7.7 m/s at the tip) then press 12.5-19 mm grains of this
+# soft assumed soil (G = 1e7 Pa) to 44-60 % of their radius, past the guard; a stiffer soil (the
+# strip tiller's 2e7 Pa would cut the overlap by a quarter) or a higher guard has to be chosen first.
 # Not in the paper, assumed: particle density 2650 kg/m3 and shear modulus 1e7 Pa.
 scenario: subsoiler_roller
 kind: tillage
