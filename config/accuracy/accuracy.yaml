@@ -6,11 +6,15 @@
 # last one is the reference. They run level by level across the scenarios (every scenario's
 # coarse level first, the finest levels last, in the order listed here: the cheapest finest
 # level first), then each scenario's `replicas` (one level again with other particle seeds).
+# `profile_by` (default: every metric) names the metrics that choose the `standard` profile - the
+# papers' own metrics; the loads are reported beside them with the level each would need.
 # `note` is printed under the scenario's table: what the numbers show and why, written from the
 # runs it cites.
 scenarios:
   in_situ_plough:
     metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
+    # The paper's metric and the implement's purpose choose the profile; the draft is reported.
+    profile_by: [soil_fall_rate_pct, inversion_pct]
     note: >-
       The pass does not reach the front wall, and the soil metrics are read once from the tilled
       bed; their error is the scatter between four beds of the quick level (seed check below):
@@ -20,10 +24,10 @@ scenarios:
       (21-25 %) moves by less than its noise past 16.5 mm. The draft does not converge yet: it
       keeps falling (884, 679, 583, 509 N, order about 2.2) and rises by about 200 N through the
       load window at every level; about that rise its error is 8-13 N (the beds scatter by 8 N),
-      so standard's 15 % above fine is real. By the 5 % rule only fine itself qualifies, and since
-      the draft is still falling at 6 mm a finer reference would be needed to say where it settles.
-      Standard (8 mm, 126 s) is kept for the paper's metric, the fall rate; a draft from it is
-      about 15 % above the fine level's.
+      so standard's 15 % above fine is real. The draft is reported but does not choose the profile
+      (profile_by): for it only fine itself qualifies, and since it is still falling at 6 mm a finer
+      reference would be needed to say where it settles. A draft from standard (8 mm) is about 15 %
+      above the fine level's.
     levels:
       # 16.5 mm grains of the scene's seed 11: the share presses one to 65 % of its radius; the
       # guard is let up to 75 % here, as for the validation run at the share's large angle.
@@ -65,32 +69,40 @@ scenarios:
       - {name: fine, profile: fine, radius: 0.0066}
   strip_tiller:
     metrics: [draft_force_N_mean, shaft_torque_Nm_mean, surface_flatness_mm, strip_width_mm]
+    # The paper's flatness chooses the profile. Its strip width does not yet: at the 20 mm
+    # threshold every surface grain of the bin counts as worked at 9 mm (see the note).
+    profile_by: [surface_flatness_mm]
     note: >-
-      Halving the time step at the quick size used to raise the draft from 521 +-59 N to
-      833 +-106 N (2.6 sigma) with EDEM's constant-torque rolling: with this soil's rolling
-      friction of 0.4 the torque flips sign every step in a grain at rest and lets it creep by a
-      distance proportional to the step (test_friction_rolling). With the epsd rolling model, the
-      same limit mu_r F_n R without the flip, the draft moves by less than its noise (657 +-99 and
-      801 +-100 N). Unlike the plough's and the disc's, the rotor's loads have no steady rise to
-      remove: they swing by a factor of two with every blade, and over the 0.3 s window of the 1 m
-      bin their errors stay 5-17 % (draft) and 7-17 % (torque) about the trend; the strip width's
-      scatter between the five stations is +-24-33 % at 12.5 mm and finer. Torque and flatness fall
-      with the grain size (142, 106, 85 N m; 67, 52, 47 mm at 19, 12.5, 9 mm), but only the coarse
-      level's misses are beyond the noise; the flatness, a roughness bounded by the grain, cannot
-      reach the paper's 17 mm before the grains are far smaller. The fine level (75 000 spheres)
-      has no result: its compacted bed took 73 minutes of the two cores (it is cached now), and
-      its pass then stopped on the stability guard at the front wall (a grain on the floor at
-      x = 0.995 m pressed to 64 % of its 6.3 mm radius at t = 1.16 s). That pass should end short
-      of the wall, as the subsoiler's does (run.stop_before_wall).
+      The bin is 1.8 m long since 2026-12-15 (it was 1.0 m). The rotor's axis runs 0.75 m behind
+      the subsoiler tips, and in the 1 m bin the pass ended with the axis at x = 0.1-0.2 m: the
+      metric zones (x 0.2-0.5 m) were still untilled - their surface grains had moved 4-7 cm,
+      pushed by the subsoilers - so the flatness and width measured the heaved bed, not the rotor's
+      work. Now the axis ends near x = 0.8 m, the zones' surface grains have been thrown back by
+      0.4-0.76 m (standard), and the load window is 0.72 s (it was 0.3 s). Draft (714, 517, 440 N
+      at 19, 12.5, 9 mm) and torque (219, 157, 137 N m) fall with the grain size; halving the time
+      step at 12.5 mm moves the draft by less than its noise (517 +-42 and 479 +-20 N), the torque
+      by 1 %. The flatness halves from 12.5 to 9 mm (68, 71 at half dt, 39 +-1.6 mm), far beyond
+      its noise: the 9 mm grains leave a finer surface, and the paper's 17 mm needs finer grains
+      still. The strip width (49, 290, 588 mm) is not a measurement yet: a strip is where the
+      surface grains moved more than band_threshold (20 mm), and the subsoilers heave the untilled
+      surface by 60-90 mm ahead of the rotor (grains at x 1.1-1.6 m, standard), so at 9 mm every
+      grain across the 0.6 m bin counts as worked; the rotor's throw fades over 0.1 m beyond each
+      strip edge (0.29-0.34 m of displacement at |y| = 0.2 m, 0.12-0.14 m at 0.25 m). A threshold above the
+      heave, or a width read from the loosened layer, is the open step. The crushing rate is no
+      longer zero (6.3, 0.6, 0.4 %): a few bonds break where the rotor works. The fine level
+      (135 000 spheres: about 35 min of bed and 50 min of pass on the two cores) has not run; the
+      pass now ends 0.15 m short of the front wall (run.stop_before_wall), where the old 1 m
+      pass at 6.3 mm had pressed a grain to 64 % of its radius.
     levels:
       - {name: coarse, profile: quick, radius: 0.01875,
-         set: {particles: {count: 2800, radius_mean: 0.01875, radius_std: 0.001875}}}
+         set: {particles: {count: 5040, radius_mean: 0.01875, radius_std: 0.001875}}}
       - {name: quick, profile: quick, radius: 0.0125}
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.009}
       - {name: fine, profile: fine, radius: 0.0063}
   disc_cultivator:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
+    profile_by: [ridge_height_mm]   # the paper's; the draft and the disc spin are reported
     note: >-
       The ridge height agrees within its noise at every level (222-236 mm, +-13-15 mm between
       batches of the ridge's length) and with the time step halved; so does the disc spin. The
@@ -98,7 +110,8 @@ scenarios:
       soil piling up ahead of the unit), and about that rise its error is only +-6-30 N, so the
       fall with grain size (1066, 825, 720 N at 16.5, 11, 8 mm; order about 2.9) is well beyond
       the noise: quick is 15 % above standard with a 3 % band, and halving the time step moves it
-      by 1 %. Whether standard's draft is within 5 % of the converged one needs the fine level
+      by 1 %. The ridge height, the paper's metric, chooses the profile; the draft is reported.
+      Whether standard's draft is within 5 % of the converged one needs the fine level
       (190 000 spheres, about 50 minutes with its bed), which has not run yet.
     levels:
       - {name: coarse, profile: quick, radius: 0.0165,

@@ -34,7 +34,9 @@ runs:
   disc_depth_high: {scenario: disc_cultivator, set: {machine.depth_control.working_depth: 0.132},
                     implement: {disc_cultivator.working_depth: 0.132}}
   disc_speed_low: {scenario: disc_cultivator, set: {machine.speed_kmh: 4.608}}
-  disc_speed_high: {scenario: disc_cultivator, set: {machine.speed_kmh: 6.392}}
+  # The pass shortened by 4.6 / 6.392 so its load window opens at the same place in the bin (at 2.0 s
+  # the window opened at 1.2 s, 0.07 s before the front reached the wall clearance: 9 samples).
+  disc_speed_high: {scenario: disc_cultivator, set: {machine.speed_kmh: 6.392, run.tillage_time: 1.44}}
   disc_angle_low: {scenario: disc_cultivator, implement: {disc_cultivator.adjusting_angle_deg: 28.1}}
   disc_angle_high: {scenario: disc_cultivator, implement: {disc_cultivator.adjusting_angle_deg: 51.9}}
 
@@ -110,16 +112,21 @@ why_missed:
     the bed settling, so we keep it off; a contact radius above the physical one (which the paper
     does not give) is what would make it measure the teeth.
   strip_crushing: >-
-    Seed 001's bond as printed (seed 002 gives only ranges, 0-200 N/m and 0-150 Pa): no bond breaks,
-    for the reasons in the subsoiler-roller row.
+    Seed 001's bond as printed (seed 002 gives only ranges, 0-200 N/m and 0-150 Pa) breaks only
+    where a blade strikes a bonded pair hard (0.6 % of the zone at 12.5 mm, 0.4 % at 9 mm,
+    docs/accuracy.md): it needs 1 m of stretch in tension, for the reasons in the subsoiler-roller row.
   subsoiler_tilt: No bond breaks at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
   subsoiler_speed: No bond breaks at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
-  strip_arrangement_crushing: No bond breaks (see the strip tiller's crushing rate), so the arrangements tie at 0.
+  strip_arrangement_crushing: >-
+    Few bonds break with any arrangement (0.6-2.0 % of the zone; see the strip tiller's crushing
+    rate), so the ranking is of the rare blade strikes hard enough to break the printed bond.
   strip_flatness: >-
-    The flatness is the standard deviation of the highest grain top along the worked strip, so it
-    cannot fall much below the grain radius (12.5 mm at the quick profile) plus the clods the rotor
-    leaves, which are several grains across at this size; the paper's 17.3 mm comes from grains
-    under 40 mm in size and 12 s of work. docs/accuracy.md shows it against grain size.
+    The flatness is the standard deviation of the highest grain top along the worked strip behind
+    the rotor (the bin is 1.8 m long since 2026-12-15, so the rotor has passed the stations; in
+    the 1 m bin they were still untilled). It falls with the grain size, 68 mm at this profile's
+    12.5 mm grains and 39 +-1.6 mm at the standard profile's 9 mm (docs/accuracy.md), so the
+    paper's 17.3 mm (grains under 40 mm in size, 12 s of work) needs finer grains than we can run
+    here; we do not tune it.
   disc_ridge: >-
     Our ridge is the heap that the neighbouring units' discs throw from two 130 mm deep furrows onto
     a flat bed: that cross-section on a 0.2 m band stands about 0.2-0.26 m high, and so does ours.
@@ -128,18 +135,18 @@ why_missed:
     S-tines and mouldboards (20 mm gap) that our one-repeat model carries only as the discs and
     depth wheel. The bed would need the ridged profile to compare like with like.
   strip_width: >-
-    The surface soil's motion has no sharp edge at 25 mm grains: the rotor's outer blades drag the
-    untilled grains beside the strip by 10-60 mm, so the width depends on the 20 mm threshold, and
-    the last station (x = 0.5 m) is only partly worked when the pass stops at the front wall. The
-    five stations' widths scatter by +-66 mm about their mean (strip_width_mm_sem in
-    results/validation/strip_double_helix/metrics.json), and at the standard profile's 9 mm grains
-    the mean is 355 +-86 mm (docs/accuracy.md): the number moves with the grain size.
+    Not a measurement yet. A strip is where the surface grains moved more than 20 mm
+    (metrics.surface.band_threshold), and the subsoilers heave the untilled surface by 60-90 mm
+    ahead of the rotor, while the rotor's throw fades over about 0.1 m beyond each strip edge: the
+    five stations scatter by +-81 mm here, and at 9 mm grains every grain across the 0.6 m bin
+    counts as worked (588 mm, docs/accuracy.md). A threshold above the heave, or the width of the
+    loosened layer, is the open step.
   disc_angle: >-
     Not understood yet. In our generator a larger adjusting angle turns each disc's concave face
     further across the travel, which widens the furrow it cuts and throws more soil onto the ridge;
     the field trend of seed 003 (a lower ridge at a larger angle) may come from the soil spreading
     over the existing ridge's flanks, which our flat bed does not have (see the ridge height row).
   strip_arrangement_flatness: >-
-    At 25 mm grains the flatness is set by the grain size: the three arrangements give 52.2-52.5 mm,
-    0.3 mm apart with a scatter of +-4.5-6.0 mm between stations, against the paper's 18.5-26 mm;
+    At 12.5 mm grains the flatness is set mostly by the grain size: the three arrangements give
+    67.2-74.8 mm with a scatter of +-4.9-12.9 mm between stations, against the paper's 18.5-26 mm;
     an order among values this close is not resolved by these runs.
