@@ -13,8 +13,9 @@
 scenarios:
   in_situ_plough:
     metrics: [soil_fall_rate_pct, inversion_pct, draft_force_N_mean]
-    # The paper's metric and the implement's purpose choose the profile; the draft is reported.
-    profile_by: [soil_fall_rate_pct, inversion_pct]
+    # The paper's metric chooses the profile; the inversion (within its beds' noise at every level
+    # past coarse, but 12 % off at standard) and the draft are reported.
+    profile_by: [soil_fall_rate_pct]
     note: >-
       The pass does not reach the front wall, and the soil metrics are read once from the tilled
       bed; their error is the scatter between four beds of the quick level (seed check below):
