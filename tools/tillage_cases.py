@@ -146,9 +146,11 @@ def case_key(case_dir, spec):
 
 
 def copy_case_files(src_dir, dst_dir, names):
-    """Copies the named files, the stamp last, each under a temporary name: an interrupted copy
-    leaves no stamp beside a metrics.json it does not describe."""
+    """Copies the named files, each under a temporary name; the old stamp goes first and the new
+    one last, so an interrupted copy leaves no stamp beside a metrics.json it does not describe."""
     os.makedirs(dst_dir, exist_ok=True)
+    if os.path.exists(os.path.join(dst_dir, "case.json")):
+        os.remove(os.path.join(dst_dir, "case.json"))
     for name in sorted(names, key=lambda n: n == "case.json"):
         tmp = os.path.join(dst_dir, name + ".partial")
         shutil.copyfile(os.path.join(src_dir, name), tmp)
