@@ -50,6 +50,7 @@ std::vector<double> surface_profile(const dem::Particles& p, double x, double ha
 
 // Widths (m) of the bands across a profile where the surface departs from the untilled height by
 // more than `threshold` (tilled strips dip or heave, ridges rise), for samples `spacing` apart.
+// Empty (NaN) samples inside a band are bridged; a band ends at a known sample outside it.
 std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold);
 
 // How far the surface soil at `count` equally spaced points along y at fixed x was moved: the

@@ -282,9 +282,11 @@ std::vector<Metric> TillagePass::metrics() const {
         if (std::isfinite(h[j]) && y >= pr.flat_y_lo - 1e-9 && y <= pr.flat_y_hi + 1e-9) finite.push_back(h[j]);
       }
       if (finite.size() >= 2) flat.push_back(metrics::sample_std(finite));
-      // Worked bands: where the surface soil moved more than band_threshold (see worked_profile).
+      // Worked band: where the surface soil moved more than band_threshold (see worked_profile). The
+      // profile spans one strip pitch, so a station's strip is its widest band, not a stray grain.
       const std::vector<double> moved = metrics::worked_profile(p, x, pr.band_window, pr.y_lo, pr.y_hi, pr.samples, surface_ - pr.band_depth);
-      for (double w : metrics::band_widths(moved, spacing, 0.0, pr.band_threshold)) widths.push_back(w);
+      const std::vector<double> bands = metrics::band_widths(moved, spacing, 0.0, pr.band_threshold);
+      if (!bands.empty()) widths.push_back(*std::max_element(bands.begin(), bands.end()));
     }
     // Their errors: the scatter between stations over the root of their number.
     if (!flat.empty()) m.push_back({"surface_flatness_mm", 1000.0 * metrics::mean(flat)});

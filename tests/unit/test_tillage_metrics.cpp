@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "metrics/tillage_metrics.h"
 
@@ -139,6 +140,20 @@ TEST(TillageMetrics, WorkedStripFromTheSurfaceSoilsMotion) {
   const std::vector<double> bands = band_widths(w, 0.01, 0.0, 0.02);
   ASSERT_EQ(bands.size(), 1u);
   EXPECT_NEAR(bands[0], 0.30, 0.01);
+}
+
+TEST(TillageMetrics, AnEmptySampleInsideAStripDoesNotCutIt) {
+  // Samples 10 mm apart; NaN where no grain lies. A hole between worked samples stays in the
+  // strip (samples 1-4: 40 mm); a hole at a strip's edge does not widen it (sample 7 alone, its
+  // neighbours a hole and an unworked sample; sample 10 at the end, after a hole).
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> moved = {0.0, 0.3, nan, nan, 0.3, 0.0, nan, 0.3, nan, 0.01, 0.3, nan};
+  const std::vector<double> bands = band_widths(moved, 0.01, 0.0, 0.1);
+  ASSERT_EQ(bands.size(), 3u);
+  EXPECT_NEAR(bands[0], 0.04, 1e-12);
+  EXPECT_NEAR(bands[1], 0.01, 1e-12);
+  EXPECT_NEAR(bands[2], 0.01, 1e-12);
+  EXPECT_TRUE(band_widths({nan, nan}, 0.01, 0.0, 0.1).empty());
 }
 
 }  // namespace
