@@ -40,13 +40,8 @@ sem_key = tillage_cases.sem_key
 def cmd_run(args):
     cfg = load_yaml(args.config)
     cases = ordered_cases(cfg)
-    if args.only:
-        known = {s for s, _, _ in cases} | {f"{s}/{n}" for s, n, _ in cases}
-        unknown = [o for o in args.only if o not in known]
-        if unknown:
-            raise tillage_cases.CaseError(f"--only {' '.join(unknown)}: not a scenario or scenario/level of {args.config} "
-                                          f"(one of: {', '.join(sorted(known))})")
-        cases = [c for c in cases if c[0] in args.only or f"{c[0]}/{c[1]}" in args.only]
+    cases = tillage_cases.select_only(cases, args.only, lambda c: {c[0], f"{c[0]}/{c[1]}"},
+                                      f"a scenario or scenario/level of {args.config}")
     failed = []
     for scenario, name, spec in cases:
         try:

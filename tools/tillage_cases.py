@@ -162,6 +162,22 @@ def in_record(record, *parts):
     return os.path.join(record, *parts) if record else None
 
 
+def select_only(cases, only, names, what):
+    """The cases that --only names, in their order; names(case) is the set of names that select one
+    (a run id; a scenario and its scenario/level). A name that selects nothing is refused with the
+    list of those that would: a typo must not run nothing and report success."""
+    if not only:
+        return list(cases)
+    known = set()
+    for case in cases:
+        known |= names(case)
+    unknown = [o for o in only if o not in known]
+    if unknown:
+        raise CaseError(f"--only {' '.join(unknown)}: not {what} (one of: {', '.join(sorted(known))})")
+    wanted = set(only)
+    return [case for case in cases if names(case) & wanted]
+
+
 def stamp_matches(case_dir, key):
     stamp_path = os.path.join(case_dir, "case.json")
     if not (os.path.exists(stamp_path) and os.path.exists(os.path.join(case_dir, "metrics.json"))):

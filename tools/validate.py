@@ -27,13 +27,9 @@ write_atomically = tillage_cases.write_atomically
 def cmd_run(args):
     cfg = load_yaml(args.config)
     profile = cfg.get("profile", "quick")
-    unknown = [o for o in args.only or [] if o not in cfg["runs"]]
-    if unknown:
-        raise tillage_cases.CaseError(f"--only {' '.join(unknown)}: not a run of {args.config} (one of: {', '.join(cfg['runs'])})")
+    runs = tillage_cases.select_only(list(cfg["runs"].items()), args.only, lambda r: {r[0]}, f"a run of {args.config}")
     failed = []
-    for run_id, spec in cfg["runs"].items():
-        if args.only and run_id not in args.only:
-            continue
+    for run_id, spec in runs:
         spec = dict(spec, profile=spec.get("profile", profile))
         try:
             tillage_cases.run_case(os.path.join(args.runs, run_id), spec, args.bed_cache,

@@ -113,6 +113,14 @@ TEST(CaseRecord, ARecordedCaseIsRestoredAndAnotherBuildRunsItAgain) {
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
+// `--only` picks cases in both tools; a name that picks nothing exits 2 before anything runs
+// (the checks are in check_select_only.py, which exits non-zero at the first that fails).
+TEST(CaseSelection, OnlyPicksNamedCasesAndRefusesAnUnknownName) {
+  const std::string src = TILLAGE_SOURCE_DIR;
+  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_select_only.py";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
 TEST(ValidationReport, AMissingConfigFailsWithoutWritingThePage) {
   const std::string src = TILLAGE_SOURCE_DIR;
   const std::string doc = "/tmp/tillage_validation_report_missing.md";
