@@ -153,6 +153,32 @@ std::vector<double> worked_profile(const dem::Particles& p, double x, double hal
   return out;
 }
 
+double band_span(const std::vector<double>& profile, double spacing, double untilled, double threshold) {
+  long first = -1, last = -1;
+  for (size_t k = 0; k < profile.size(); ++k)
+    if (std::isfinite(profile[k]) && std::fabs(profile[k] - untilled) > threshold) {
+      if (first < 0) first = static_cast<long>(k);
+      last = static_cast<long>(k);
+    }
+  return first < 0 ? 0.0 : static_cast<double>(last - first + 1) * spacing;
+}
+
+double worked_threshold(const std::vector<double>& profile, double y_lo, double spacing, double core_lo, double core_hi,
+                        double floor, double fraction) {
+  if (!(fraction >= 0.0 && fraction <= 1.0)) throw dem::ConfigError("worked_threshold: fraction must lie in [0, 1]");
+  if (fraction == 0.0) return floor;
+  std::vector<double> core;
+  for (size_t k = 0; k < profile.size(); ++k) {
+    const double y = y_lo + spacing * static_cast<double>(k);
+    if (std::isfinite(profile[k]) && y >= core_lo - 1e-9 && y <= core_hi + 1e-9) core.push_back(profile[k]);
+  }
+  if (core.empty()) return floor;
+  std::sort(core.begin(), core.end());
+  const size_t n = core.size();
+  const double median = n % 2 ? core[n / 2] : 0.5 * (core[n / 2 - 1] + core[n / 2]);
+  return std::max(floor, fraction * median);
+}
+
 std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold) {
   // An empty sample (NaN: no sphere there) says nothing about the soil, so between two samples of
   // one band it stays in the band; at a band's edge it does not widen it. Grains wider than the

@@ -53,6 +53,19 @@ std::vector<double> surface_profile(const dem::Particles& p, double x, double ha
 // Empty (NaN) samples inside a band are bridged; a band ends at a known sample outside it.
 std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold);
 
+// Width (m) from the first to the last sample that departs from `untilled` by more than
+// `threshold` (NaN samples are skipped), 0 when none does: the extent of one strip whose middle may
+// dip below the threshold (a subsoiler's shank runs there) without splitting it.
+double band_span(const std::vector<double>& profile, double spacing, double untilled, double threshold);
+
+// The displacement above which a sample of a worked profile counts as tilled: `fraction` of the
+// median over the samples at core_lo <= y <= core_hi (the strip the tool works), but never below
+// `floor` (what the soil moves without the tool's work, e.g. a subsoiler's heave). A soil that
+// fails leaves a sharp edge that any threshold finds; one that is dragged along fades, and a
+// fraction of the strip's own motion (0.5: the half-maximum width) does not end at the bin wall.
+double worked_threshold(const std::vector<double>& profile, double y_lo, double spacing, double core_lo, double core_hi,
+                        double floor, double fraction);
+
 // How far the surface soil at `count` equally spaced points along y at fixed x was moved: the
 // median displacement |x - x0| of the spheres that started within +-half_width of x, in the
 // sample's y bin, with their top at or above top_z (NaN where none started). Tilled strips stand

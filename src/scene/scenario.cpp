@@ -272,6 +272,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
       pr.stations = g.integer("stations", 5, 1, 1000);
       pr.samples = g.integer("samples", 61, 3, 100000);
       pr.band_threshold = g.number("band_threshold", 0.02, 1e-4, 1.0);
+      pr.band_fraction = g.number("band_fraction", 0.0, 0.0, 1.0);
       pr.band_depth = g.number("band_depth", 0.05, 1e-4, 1.0);
       pr.band_window = g.number("band_window", 0.05, 1e-4, 1.0);
       pr.flat_y_lo = pr.y_lo;

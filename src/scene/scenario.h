@@ -104,8 +104,10 @@ struct MetricsSpec {
     double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
     int stations = 5, samples = 61;
     // Strip width: the surface soil (tops within band_depth of the prepared surface, starting
-    // within +-band_window of the station) counts as worked where it moved more than band_threshold.
+    // within +-band_window of the station) counts as worked where it moved more than band_threshold
+    // and more than band_fraction of the median motion over flatness_y (0: off).
     double band_threshold = 0.02, band_depth = 0.05, band_window = 0.05;  // m
+    double band_fraction = 0.0;
     // Flatness (seed 002 eq 35) is over the worked width only; the profile may reach into the
     // untilled gaps so the band edges (strip width) can be found. Default: the whole profile.
     double flat_y_lo = 0, flat_y_hi = 0;

@@ -282,11 +282,13 @@ std::vector<Metric> TillagePass::metrics() const {
         if (std::isfinite(h[j]) && y >= pr.flat_y_lo - 1e-9 && y <= pr.flat_y_hi + 1e-9) finite.push_back(h[j]);
       }
       if (finite.size() >= 2) flat.push_back(metrics::sample_std(finite));
-      // Worked band: where the surface soil moved more than band_threshold (see worked_profile). The
-      // profile spans one strip pitch, so a station's strip is its widest band, not a stray grain.
+      // Worked strip: where the surface soil moved more than the threshold (see worked_threshold).
+      // The profile spans one strip pitch, so all its worked samples are that one strip's.
       const std::vector<double> moved = metrics::worked_profile(p, x, pr.band_window, pr.y_lo, pr.y_hi, pr.samples, surface_ - pr.band_depth);
-      const std::vector<double> bands = metrics::band_widths(moved, spacing, 0.0, pr.band_threshold);
-      if (!bands.empty()) widths.push_back(*std::max_element(bands.begin(), bands.end()));
+      const double threshold =
+          metrics::worked_threshold(moved, pr.y_lo, spacing, pr.flat_y_lo, pr.flat_y_hi, pr.band_threshold, pr.band_fraction);
+      const double width = metrics::band_span(moved, spacing, 0.0, threshold);
+      if (width > 0.0) widths.push_back(width);
     }
     // Their errors: the scatter between stations over the root of their number.
     if (!flat.empty()) m.push_back({"surface_flatness_mm", 1000.0 * metrics::mean(flat)});

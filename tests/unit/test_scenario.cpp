@@ -88,6 +88,9 @@ TEST(Scenario, FlatnessWidthDefaultsToTheProfileAndMustLieInsideIt) {
   const std::string out = expect_config_error(std::string(kMinimal) + surface + ", flatness_y: [-0.05, 0.02]}}\n");
   EXPECT_NE(out.find("flatness_y"), std::string::npos) << out;
   EXPECT_NE(out.find("inside y"), std::string::npos) << out;
+  EXPECT_DOUBLE_EQ(whole.metrics.surface->band_fraction, 0.0);  // off unless asked for
+  const std::string fraction = expect_config_error(std::string(kMinimal) + surface + ", band_fraction: 1.5}}\n");
+  EXPECT_NE(fraction.find("band_fraction"), std::string::npos) << fraction;
 }
 
 TEST(Scenario, FailedRunWritesNoCompleteLookingOutput) {

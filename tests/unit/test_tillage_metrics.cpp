@@ -156,5 +156,35 @@ TEST(TillageMetrics, AnEmptySampleInsideAStripDoesNotCutIt) {
   EXPECT_TRUE(band_widths({nan, nan}, 0.01, 0.0, 0.1).empty());
 }
 
+TEST(TillageMetrics, HalfTheStripsMotionEndsAStripThatFades) {
+  // Samples at y = -0.3 ... 0.3 m, 0.1 m apart: soil dragged 0.2-0.3 m beside a strip (|y| <= 0.1)
+  // moved 0.6-0.8 m. Half the strip's median (0.7 m) is 0.35 m: the strip is the three samples,
+  // 0.3 m, where the 0.1 m floor alone counts the drag too (0.5 m). A floor above the half wins.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> moved = {nan, 0.2, 0.6, 0.7, 0.8, 0.3, nan};
+  const double half = worked_threshold(moved, -0.3, 0.1, -0.1, 0.1, 0.1, 0.5);
+  EXPECT_NEAR(half, 0.35, 1e-12);
+  EXPECT_NEAR(band_widths(moved, 0.1, 0.0, half).at(0), 0.3, 1e-12);
+  EXPECT_NEAR(band_widths(moved, 0.1, 0.0, 0.1).at(0), 0.5, 1e-12);
+  EXPECT_NEAR(worked_threshold(moved, -0.3, 0.1, -0.1, 0.1, 0.5, 0.5), 0.5, 1e-12);
+  EXPECT_NEAR(worked_threshold(moved, -0.3, 0.1, -0.1, 0.1, 0.1, 0.0), 0.1, 1e-12);    // fraction off
+  EXPECT_NEAR(worked_threshold(moved, -0.3, 0.1, 0.25, 0.35, 0.1, 0.5), 0.1, 1e-12);   // no grain in the core
+  EXPECT_THROW(worked_threshold(moved, -0.3, 0.1, -0.1, 0.1, 0.1, 1.5), dem::ConfigError);
+}
+
+TEST(TillageMetrics, AStripsSpanRunsAcrossADipInItsMiddle) {
+  // A strip of samples 1-5 (10 mm apart) whose middle sample moved less than the threshold, a hole
+  // at sample 4 and an unworked sample past each edge: its span is 50 mm, as two bands of 20 and
+  // 10 mm would not say; nothing worked spans 0.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> moved = {0.05, 0.4, 0.5, 0.2, nan, 0.45, 0.05, nan};
+  EXPECT_NEAR(band_span(moved, 0.01, 0.0, 0.3), 0.05, 1e-12);
+  const std::vector<double> bands = band_widths(moved, 0.01, 0.0, 0.3);
+  ASSERT_EQ(bands.size(), 2u);
+  EXPECT_NEAR(bands[0], 0.02, 1e-12);
+  EXPECT_NEAR(bands[1], 0.01, 1e-12);  // sample 5 (its hole neighbour does not widen it)
+  EXPECT_EQ(band_span(moved, 0.01, 0.0, 0.6), 0.0);
+}
+
 }  // namespace
 }  // namespace tillage::metrics
