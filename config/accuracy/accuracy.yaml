@@ -48,8 +48,8 @@ scenarios:
     # (0 to 5 N m, +-100 % or more), and no bond breaks (crushing rate 0, docs/validation.md).
     metrics: [draft_force_N_mean]
     note: >-
-      Against the fine level (60 000 spheres, 363 s of run after a 191 s bed), standard is 1.1 %
-      off and quick 5.7 % off, inside its noise: standard (78 s) is the cheapest level within 5 %.
+      Against the fine level (60 000 spheres, 338 s of run after a 191 s bed), standard is 1.1 %
+      off and quick 5.7 % off, inside its noise: standard (68 s) is the cheapest level within 5 %.
       The reference's own 2-sigma band is 6 %, so that choice holds at one sigma, not at two. The
       1 m bin is short for this 1.6 m/s machine: the load window between 60 % of the pass and the
       tine's working depth (0.22 m) short of the front wall is 0.11 s, 22 control ticks, and the
@@ -70,9 +70,9 @@ scenarios:
       - {name: fine, profile: fine, radius: 0.0066}
   strip_tiller:
     metrics: [draft_force_N_mean, shaft_torque_Nm_mean, surface_flatness_mm, strip_width_mm]
-    # The paper's flatness chooses the profile. Its strip width does not yet: at the 20 mm
-    # threshold every surface grain of the bin counts as worked at 9 mm (see the note).
-    profile_by: [surface_flatness_mm]
+    # The paper's two surface metrics choose the profile (the width is the half-maximum span
+    # since 2026-12-15; before, every grain of the bin counted as worked, see the note).
+    profile_by: [surface_flatness_mm, strip_width_mm]
     note: >-
       The bin is 1.8 m long since 2026-12-15 (it was 1.0 m). The rotor's axis runs 0.75 m behind
       the subsoiler tips, and in the 1 m bin the pass ended with the axis at x = 0.1-0.2 m: the
@@ -84,12 +84,15 @@ scenarios:
       step at 12.5 mm moves the draft by less than its noise (517 +-42 and 479 +-20 N), the torque
       by 1 %. The flatness halves from 12.5 to 9 mm (68, 71 at half dt, 39 +-1.6 mm), far beyond
       its noise: the 9 mm grains leave a finer surface, and the paper's 17 mm needs finer grains
-      still. The strip width (49, 290, 588 mm) is not a measurement yet: a strip is where the
-      surface grains moved more than band_threshold (20 mm), and the subsoilers heave the untilled
-      surface by 60-90 mm ahead of the rotor (grains at x 1.1-1.6 m, standard), so at 9 mm every
-      grain across the 0.6 m bin counts as worked; the rotor's throw fades over 0.1 m beyond each
-      strip edge (0.29-0.34 m of displacement at |y| = 0.2 m, 0.12-0.14 m at 0.25 m). A threshold above the
-      heave, or a width read from the loosened layer, is the open step. The crushing rate is no
+      still. The strip width is the half-maximum span of the surface soil's motion since
+      2026-12-15 (metrics.surface.band_fraction): 480, 430, 416 at half dt, 398 +-3.7 mm. Before,
+      a fixed 20 mm threshold counted the subsoilers' 60-90 mm heave and every grain across the
+      0.6 m bin (49, 290, 588 mm; one grain-free 10 mm sample also cut a strip in two at 12.5 mm);
+      a 0.1 m threshold still gave 530-570 mm, because the rotor drags the gaps' surface soil
+      0.12-0.3 m beside a strip whose own soil moves 0.4-0.76 m. The width falls with the grain size
+      well beyond its noise (by 50 and 32 mm per level, more than a grain diameter): quick is 8 %
+      above standard, and halving its time step brings it to 4.5 % (430 +-5.5 to 416 +-5.1 mm,
+      about two sigma), the only level below standard within 5 % on the width alone. The crushing rate is no
       longer zero (6.3, 0.6, 0.4 %): a few bonds break where the rotor works. The fine level
       (135 000 spheres: about 35 min of bed and 50 min of pass on the two cores) has not run; the
       pass now ends 0.15 m short of the front wall (run.stop_before_wall), where the old 1 m

@@ -11,9 +11,9 @@
 # soft assumed soil (G = 1e7 Pa) to 44-60 % of their radius, past the guard (0.4). Stiffness is not
 # the cure: with seed 002's 2e7 Pa and the guard at 0.5 the quick pass (18 000 spheres) stopped at
 # t = 0.91 s with a grain at 57 % (x 0.65 m, 0.1 m deep, in the teeth's working depth; measured
-# 2026-12-15) - more, not a quarter less. A grain trapped between a driven tooth and soil whose
-# bonds cannot break (1 m of stretch, see bed.bonds) is squeezed by the drive, whatever the modulus;
-# the bond's reading comes first.
+# 2026-12-15) - more, not a quarter less. Our reading (not yet shown): a grain trapped between a
+# driven tooth and soil whose bonds cannot break (1 m of stretch, see bed.bonds) is squeezed by
+# the drive whatever the modulus, so the bond's reading comes first.
 # Not in the paper, assumed: particle density 2650 kg/m3 and shear modulus 1e7 Pa.
 scenario: subsoiler_roller
 kind: tillage

@@ -135,12 +135,17 @@ why_missed:
     S-tines and mouldboards (20 mm gap) that our one-repeat model carries only as the discs and
     depth wheel. The bed would need the ridged profile to compare like with like.
   strip_width: >-
-    Not a measurement yet. A strip is where the surface grains moved more than 20 mm
-    (metrics.surface.band_threshold), and the subsoilers heave the untilled surface by 60-90 mm
-    ahead of the rotor, while the rotor's throw fades over about 0.1 m beyond each strip edge: the
-    five stations scatter by +-81 mm here, and at 9 mm grains every grain across the 0.6 m bin
-    counts as worked (588 mm, docs/accuracy.md). A threshold above the heave, or the width of the
-    loosened layer, is the open step.
+    Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
+    that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
+    heave). At this profile's 12.5 mm grains it is 129 mm wider than the field's 300.9 mm (97 mm
+    at 9 mm) and narrows with the grain size (480, 430, 398 mm at 19, 12.5, 9 mm,
+    docs/accuracy.md), so part of the miss is resolution. We think
+    the rest is the bond: the printed bond needs 1 m of stretch to break (see the subsoiler-roller
+    crushing rate), so the soil beside the blades is not cut off at the strip's edge but dragged
+    0.12-0.3 m with it, and the edge fades instead of tearing. Until 2026-12-15 a fixed 20 mm
+    threshold counted the subsoilers' heave too and every grain across the bin; what was left of
+    a width (290 +-81 mm for all three arrangements alike) was the pattern of grain-free samples
+    in their common bed. The arrangements now give 420-430 mm, +-3-5.5 mm.
   disc_angle: >-
     Not understood yet. In our generator a larger adjusting angle turns each disc's concave face
     further across the travel, which widens the furrow it cuts and throws more soil onto the ridge;

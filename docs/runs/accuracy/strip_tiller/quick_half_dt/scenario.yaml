@@ -106,7 +106,8 @@ metrics:
     - 0.15
     stations: 5
     samples: 61
-    band_threshold: 0.02
+    band_threshold: 0.1
+    band_fraction: 0.5
   steady_fraction: 0.4
   wall_clearance: 0.15
 run:
