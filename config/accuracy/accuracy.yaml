@@ -108,15 +108,17 @@ scenarios:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
     profile_by: [ridge_height_mm]   # the paper's; the draft and the disc spin are reported
     note: >-
-      The ridge height agrees within its noise at every level (222-236 mm, +-13-15 mm between
-      batches of the ridge's length) and with the time step halved; so does the disc spin. The
-      draft does not: it rises by 340-490 N through the load window at every level (the ridge's
-      soil piling up ahead of the unit), and about that rise its error is only +-6-30 N, so the
-      fall with grain size (1066, 825, 720 N at 16.5, 11, 8 mm; order about 2.9) is well beyond
-      the noise: quick is 15 % above standard with a 3 % band, and halving the time step moves it
-      by 1 %. The ridge height, the paper's metric, chooses the profile; the draft is reported.
-      Whether standard's draft is within 5 % of the converged one needs the fine level
-      (190 000 spheres, about 50 minutes with its bed), which has not run yet.
+      The ridge height agrees within its noise at every level (215-236 mm, +-13-15 mm between
+      batches of the ridge's length) and with the time step halved; so does the disc spin. Against
+      the fine level (190 000 spheres of 5.5 mm, 1210 s of run after a 187 s bed; run 2026-12-15)
+      standard's ridge is 3.4 % off and the cheapest level within 5 % (quick 5.4 %, coarse 6.2 %),
+      but the reference's own 2-sigma band is 14 %: no level is told apart from another, and the
+      ridge could choose a cheaper profile if a wider band were accepted. The draft does not
+      converge: it rises by 340-490 N through the load window at every level (the ridge's soil
+      piling up ahead of the unit), and about that rise its error is only +-5-30 N, so the fall
+      with grain size (1066, 825, 720, 591 N at 16.5, 11, 8, 5.5 mm; order about 1.8) is well
+      beyond the noise: standard is 22 % above fine and still falling. The ridge height, the
+      paper's metric, chooses the profile; the draft is reported and needs finer grains still.
     levels:
       - {name: coarse, profile: quick, radius: 0.0165,
          set: {particles: {count: 8600, radius_mean: 0.0165, radius_std: 0.00165}}}
