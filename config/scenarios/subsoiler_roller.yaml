@@ -11,9 +11,15 @@
 # soft assumed soil (G = 1e7 Pa) to 44-60 % of their radius, past the guard (0.4). Stiffness is not
 # the cure: with seed 002's 2e7 Pa and the guard at 0.5 the quick pass (18 000 spheres) stopped at
 # t = 0.91 s with a grain at 57 % (x 0.65 m, 0.1 m deep, in the teeth's working depth; measured
-# 2026-12-15) - more, not a quarter less. Our reading (not yet shown): a grain trapped between a
-# driven tooth and soil whose bonds cannot break (1 m of stretch, see bed.bonds) is squeezed by
-# the drive whatever the modulus, so the bond's reading comes first.
+# 2026-12-15) - more, not a quarter less; without bonds (G = 1e7 Pa, guard 0.4) it stopped at
+# t = 0.87 s with 48 %, so the unbreakable bond is not the cause either. Both grains sat at
+# |y| = 0.239-0.245 m, across the periodic seam (+-0.25 m) within a radius. We think this is the
+# tool contact (src/dem/tool_contact.cpp): it tries a sphere's periodic image only when the sphere
+# lies outside the tool's bounding box, and the 2 m roller's box holds every sphere of the 0.5 m
+# section, so a tooth across the seam pushes the grains on one side and not their neighbours
+# across it (the disc scene, also periodic, lists one unit's links in machine.tool_links; whether
+# any of their boxes spans its section is not checked yet). The cure is a library change - try every image, keep the contacts whose tool point
+# lies in the section - after which every case re-runs.
 # Not in the paper, assumed: particle density 2650 kg/m3 and shear modulus 1e7 Pa.
 scenario: subsoiler_roller
 kind: tillage
