@@ -18,8 +18,9 @@
 # lies outside the tool's bounding box, and the 2 m roller's box holds every sphere of the 0.5 m
 # section, so a tooth across the seam pushes the grains on one side and not their neighbours
 # across it (the disc scene, also periodic, lists one unit's links in machine.tool_links; whether
-# any of their boxes spans its section is not checked yet). The cure is a library change - try every image, keep the contacts whose tool point
-# lies in the section - after which every case re-runs.
+# any of their boxes spans its section is not checked yet). The cure is a library change - try
+# every image, keep the contacts whose tool point lies in the section - after which every case
+# re-runs.
 # Not in the paper, assumed: particle density 2650 kg/m3 and shear modulus 1e7 Pa.
 scenario: subsoiler_roller
 kind: tillage
