@@ -116,6 +116,23 @@ double batch_means_sem_about_trend(const std::vector<double>& t, const std::vect
   return std::sqrt(ss / ((batches - 2.0) * batches));
 }
 
+namespace {
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+}  // namespace
+
+std::vector<double> samples_within(const std::vector<double>& profile, double y_lo, double spacing, double lo, double hi) {
+  std::vector<double> out;
+  for (size_t k = 0; k < profile.size(); ++k) {
+    const double y = y_lo + spacing * static_cast<double>(k);
+    if (std::isfinite(profile[k]) && y >= lo - 1e-9 && y <= hi + 1e-9) out.push_back(profile[k]);
+  }
+  return out;
+}
+
 std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count) {
   if (count < 2) throw dem::ConfigError("surface_profile: at least two samples");
   const double spacing = (y_hi - y_lo) / (count - 1);
@@ -143,13 +160,8 @@ std::vector<double> worked_profile(const dem::Particles& p, double x, double hal
     moved[k].push_back((p.x[i] - p.x0[i]).norm());
   }
   std::vector<double> out(count, std::numeric_limits<double>::quiet_NaN());
-  for (int k = 0; k < count; ++k) {
-    auto& m = moved[k];
-    if (m.empty()) continue;
-    std::sort(m.begin(), m.end());
-    const size_t n = m.size();
-    out[k] = n % 2 ? m[n / 2] : 0.5 * (m[n / 2 - 1] + m[n / 2]);
-  }
+  for (int k = 0; k < count; ++k)
+    if (!moved[k].empty()) out[k] = median_of(std::move(moved[k]));
   return out;
 }
 
@@ -167,16 +179,9 @@ double worked_threshold(const std::vector<double>& profile, double y_lo, double 
                         double floor, double fraction) {
   if (!(fraction >= 0.0 && fraction <= 1.0)) throw dem::ConfigError("worked_threshold: fraction must lie in [0, 1]");
   if (fraction == 0.0) return floor;
-  std::vector<double> core;
-  for (size_t k = 0; k < profile.size(); ++k) {
-    const double y = y_lo + spacing * static_cast<double>(k);
-    if (std::isfinite(profile[k]) && y >= core_lo - 1e-9 && y <= core_hi + 1e-9) core.push_back(profile[k]);
-  }
+  std::vector<double> core = samples_within(profile, y_lo, spacing, core_lo, core_hi);
   if (core.empty()) return floor;
-  std::sort(core.begin(), core.end());
-  const size_t n = core.size();
-  const double median = n % 2 ? core[n / 2] : 0.5 * (core[n / 2 - 1] + core[n / 2]);
-  return std::max(floor, fraction * median);
+  return std::max(floor, fraction * median_of(std::move(core)));
 }
 
 std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold) {

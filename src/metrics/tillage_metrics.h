@@ -48,6 +48,9 @@ double trend_slope(const std::vector<double>& t, const std::vector<double>& v);
 // sphere top within +-half_width in x and +-spacing/2 in y; NaN where no particle is found).
 std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count);
 
+// The finite samples of a profile whose samples lie `spacing` apart from y_lo, at lo <= y <= hi.
+std::vector<double> samples_within(const std::vector<double>& profile, double y_lo, double spacing, double lo, double hi);
+
 // Widths (m) of the bands across a profile where the surface departs from the untilled height by
 // more than `threshold` (tilled strips dip or heave, ridges rise), for samples `spacing` apart.
 // Empty (NaN) samples inside a band are bridged; a band ends at a known sample outside it.

@@ -276,12 +276,8 @@ std::vector<Metric> TillagePass::metrics() const {
     for (int k = 0; k < pr.stations; ++k) {
       const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
       std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples);
-      std::vector<double> finite;  // the worked width's samples
-      for (size_t j = 0; j < h.size(); ++j) {
-        const double y = pr.y_lo + spacing * static_cast<double>(j);
-        if (std::isfinite(h[j]) && y >= pr.flat_y_lo - 1e-9 && y <= pr.flat_y_hi + 1e-9) finite.push_back(h[j]);
-      }
-      if (finite.size() >= 2) flat.push_back(metrics::sample_std(finite));
+      const std::vector<double> core = metrics::samples_within(h, pr.y_lo, spacing, pr.flat_y_lo, pr.flat_y_hi);
+      if (core.size() >= 2) flat.push_back(metrics::sample_std(core));
       // Worked strip: where the surface soil moved more than the threshold (see worked_threshold).
       // The profile spans one strip pitch, so all its worked samples are that one strip's.
       const std::vector<double> moved = metrics::worked_profile(p, x, pr.band_window, pr.y_lo, pr.y_hi, pr.samples, surface_ - pr.band_depth);
