@@ -32,6 +32,7 @@ machine:
   ramp_time: 0.2
   start: [0.0, 0.4, 0.0]         # the middle unit (3) on the seam, its discs at y = +-0.25
   tool_links: [unit_3, disc_3_left, disc_3_right, depth_wheel_3]
+  periodic_tools: repeat         # the one unit acts in every period: its left disc, outside, is unit 2's
   depth_control: {mode: float, working_depth: 0.13}     # the depth wheels
   bearing_friction: 0.5
 

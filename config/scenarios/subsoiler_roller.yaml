@@ -61,7 +61,10 @@ machine:
   implement: ../../urdf/subsoiler_roller.urdf
   speed_kmh: 5.76
   ramp_time: 0.2
-  start: [0.0, -0.5, 0.0]
+  # The left shank 14.3 mm off the section's centre line: then no tooth holder of the roller
+  # crosses a seam (tooth 30 would cross y = +0.25 m), which a section refuses (periodic_tools).
+  start: [0.0, -0.5143, 0.0]
+  periodic_tools: section        # the whole 2 m machine over a 0.5 m section of it
   depth_control: {mode: float, working_depth: 0.22}   # the press roller sets the depth
   pto_rpm: 540
   drives: [{joint: crushing_roller_joint, gear_ratio: 1.8367}]   # 540 / 294 r/min

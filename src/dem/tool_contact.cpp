@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "dem/model_dispatch.h"
@@ -46,6 +47,36 @@ void ToolSet::set_query_cell(double cell) {
   for (size_t i = 0; i < links_.size(); ++i) queries_[i] = make_triangle_query(broad_phase_, links_[i]->spec().mesh, cell_);
 }
 
+void check_tools_fold_into_section(const ToolSet& tools, const PeriodicY& periodic, double t, double z_top) {
+  if (!periodic.enabled) return;
+  const double lo = periodic.lo, hi = periodic.lo + periodic.width;
+  for (size_t li = 0; li < tools.size(); ++li) {
+    const ToolLink& link = tools.link(li);
+    const TriangleMesh& mesh = link.spec().mesh;
+    const Eigen::Isometry3d pose = link.pose(t).transform;
+    for (size_t tri = 0; tri < mesh.size(); ++tri) {
+      double y_min = std::numeric_limits<double>::infinity(), y_max = -y_min, z_min = y_min;
+      for (uint32_t v : mesh.triangles[tri]) {
+        const Vec3 w = pose * mesh.vertices[v];
+        y_min = std::min(y_min, w.y());
+        y_max = std::max(y_max, w.y());
+        z_min = std::min(z_min, w.z());
+      }
+      if (link.spec().joint == JointKind::fixed && z_min > z_top) continue;
+      for (double seam : {lo, hi}) {
+        if (!(y_min < seam && y_max > seam)) continue;
+        const double facing = std::fabs((pose.linear() * mesh.normals[tri]).y());
+        if (y_min <= lo && y_max >= hi && facing < 1e-9) continue;
+        throw ConfigError("tool link '" + link.spec().name + "' crosses the periodic seam y = " + std::to_string(seam) +
+                          " m with a part that is not the same at the other seam (triangle " + std::to_string(tri) +
+                          ", y " + std::to_string(y_min) + " to " + std::to_string(y_max) +
+                          " m): the section would see it cut open; place the section so that only parts running "
+                          "across it in y (shafts, drums, beams) cross a seam");
+      }
+    }
+  }
+}
+
 namespace {
 
 template <class Model>
@@ -53,6 +84,7 @@ class ToolForceEngine final : public ForceEngine {
   static constexpr int kMaxContacts = 6;
   struct Contact {
     Vec3 point_link;  // contact point in the link frame, to carry history across features
+    double image_y;   // the sphere's periodic image that touches: 0 or +-width
     double history[Model::kHistory > 0 ? Model::kHistory : 1];
   };
   struct Contacts {
@@ -93,6 +125,13 @@ class ToolForceEngine final : public ForceEngine {
       double reach_extra = 0.0;
       if constexpr (Model::kCohesive)
         for (int a = 0; a < nm; ++a) reach_extra = std::max(reach_extra, Model::Cohesion::range(table[a * nm + tool_mat], r_max));
+      // Every image of a sphere may touch the tool. A section keeps only the tool's part inside
+      // it: a tool wider than the section (a 2 m roller over a 0.5 m strip) then acts once, and a
+      // tooth near one seam acts on the grains across it as well.
+      const bool section = periodic_.enabled && tools_.periodic_tools == PeriodicTools::section;
+      const double section_lo = periodic_.lo, section_hi = periodic_.lo + periodic_.width;
+      std::vector<double> images{0.0};
+      if (periodic_.enabled) images = {0.0, periodic_.width, -periodic_.width};
       const Vec3 lo = mesh.lower() - Vec3::Constant(r_max + reach_extra);
       const Vec3 hi = mesh.upper() + Vec3::Constant(r_max + reach_extra);
       const auto& old = history_[li];
@@ -110,63 +149,65 @@ class ToolForceEngine final : public ForceEngine {
 #pragma omp for schedule(static)
         for (long ii = 0; ii < n; ++ii) {
           const size_t i = static_cast<size_t>(ii);
-          // With lateral periodicity a sphere near the boundary may touch the tool through its
-          // image one period away; use the first image inside the tool's box.
-          Vec3 xi = p.x[i], xl = inv * xi;
-          bool inside = !((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any());
-          for (int s = 0; s < 2 && !inside && periodic_.enabled; ++s) {
-            xi = p.x[i] + Vec3(0, s == 0 ? periodic_.width : -periodic_.width, 0);
-            xl = inv * xi;
-            inside = !((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any());
-          }
-          if (!inside) continue;
           const double ri = p.radius[i];
           const PairConstants& pc = table[p.material[i] * nm + tool_mat];
           double reach = ri;
           if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, ri);
-          cand.clear();
-          query.query(xl - Vec3::Constant(reach), xl + Vec3::Constant(reach), cand);
-          if (cand.empty()) continue;
-          // Closest point on every nearby triangle, within reach.
-          hits.clear();
-          for (uint32_t tri : cand) {
-            const ClosestPoint cp = closest_point_on_triangle(mesh, tri, xl);
-            if ((cp.point - xl).squaredNorm() < reach * reach) hits.push_back(cp);
-          }
-          if (hits.empty()) continue;
-          // One contact per feature: faces first; an edge only if neither of its triangles has a
-          // face contact; a vertex only if none of its triangles or edges has.
-          std::sort(hits.begin(), hits.end(), [](const ClosestPoint& a, const ClosestPoint& b) {
-            return a.feature != b.feature ? a.feature < b.feature : a.id < b.id;
-          });
           Contacts now;
-          acc.clear();
-          auto has_face = [&](uint32_t tri) {
-            for (const auto& a : acc)
-              if (a.feature == Feature::face && a.id == tri) return true;
-            return false;
-          };
-          for (const ClosestPoint& h : hits) {
-            if (now.n >= kMaxContacts) break;
-            bool keep = true;
-            if (h.feature == Feature::edge) {
-              for (uint32_t tri : mesh.edge_triangles[h.id]) keep = keep && !has_face(tri);
-              for (const auto& a : acc) keep = keep && !(a.feature == Feature::edge && a.id == h.id);
-            } else if (h.feature == Feature::vertex) {
-              for (uint32_t tri : mesh.vertex_triangles[h.id]) keep = keep && !has_face(tri);
-              for (const auto& a : acc) {
-                if (a.feature == Feature::vertex && a.id == h.id) keep = false;
-                if (a.feature == Feature::edge && (mesh.edges[a.id][0] == h.id || mesh.edges[a.id][1] == h.id)) keep = false;
+          for (double image_y : images) {
+            const Vec3 xi = p.x[i] + Vec3(0, image_y, 0);
+            if (section && (xi.y() < section_lo - reach || xi.y() > section_hi + reach)) continue;
+            const Vec3 xl = inv * xi;
+            if ((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any()) continue;
+            cand.clear();
+            query.query(xl - Vec3::Constant(reach), xl + Vec3::Constant(reach), cand);
+            // Closest point on every nearby triangle, within reach (and within a section: the
+            // tool's part outside it is another section's).
+            hits.clear();
+            for (uint32_t tri : cand) {
+              const ClosestPoint cp = closest_point_on_triangle(mesh, tri, xl);
+              if ((cp.point - xl).squaredNorm() >= reach * reach) continue;
+              if (section) {
+                const double y = (pose.transform * cp.point).y();
+                if (y < section_lo || y >= section_hi) continue;
               }
-            } else {
-              for (const auto& a : acc) keep = keep && !(a.feature == Feature::face && a.id == h.id);
+              hits.push_back(cp);
             }
-            if (!keep) continue;
-            acc.push_back(h);
-            Contact& c = now.c[now.n++];
-            c.point_link = h.point;
-            for (int s = 0; s < Model::kHistory; ++s) c.history[s] = 0.0;
+            // One contact per feature: faces first; an edge only if neither of its triangles has a
+            // face contact; a vertex only if none of its triangles or edges has.
+            std::sort(hits.begin(), hits.end(), [](const ClosestPoint& a, const ClosestPoint& b) {
+              return a.feature != b.feature ? a.feature < b.feature : a.id < b.id;
+            });
+            acc.clear();
+            auto has_face = [&](uint32_t tri) {
+              for (const auto& a : acc)
+                if (a.feature == Feature::face && a.id == tri) return true;
+              return false;
+            };
+            for (const ClosestPoint& h : hits) {
+              if (now.n >= kMaxContacts) break;
+              bool keep = true;
+              if (h.feature == Feature::edge) {
+                for (uint32_t tri : mesh.edge_triangles[h.id]) keep = keep && !has_face(tri);
+                for (const auto& a : acc) keep = keep && !(a.feature == Feature::edge && a.id == h.id);
+              } else if (h.feature == Feature::vertex) {
+                for (uint32_t tri : mesh.vertex_triangles[h.id]) keep = keep && !has_face(tri);
+                for (const auto& a : acc) {
+                  if (a.feature == Feature::vertex && a.id == h.id) keep = false;
+                  if (a.feature == Feature::edge && (mesh.edges[a.id][0] == h.id || mesh.edges[a.id][1] == h.id)) keep = false;
+                }
+              } else {
+                for (const auto& a : acc) keep = keep && !(a.feature == Feature::face && a.id == h.id);
+              }
+              if (!keep) continue;
+              acc.push_back(h);
+              Contact& c = now.c[now.n++];
+              c.point_link = h.point;
+              c.image_y = image_y;
+              for (int s = 0; s < Model::kHistory; ++s) c.history[s] = 0.0;
+            }
           }
+          if (now.n == 0) continue;
           // History follows the nearest contact point of the previous step (same particle).
           const auto prev = old.find(p.id[i]);
           if (prev != old.end() && Model::kHistory > 0) {
@@ -188,6 +229,7 @@ class ToolForceEngine final : public ForceEngine {
             }
           }
           for (int k = 0; k < now.n; ++k) {
+            const Vec3 xi = p.x[i] + Vec3(0, now.c[k].image_y, 0);
             const Vec3 cw = pose.transform * now.c[k].point_link;
             const Vec3 d = cw - xi;
             const double dist = d.norm();
@@ -216,7 +258,7 @@ class ToolForceEngine final : public ForceEngine {
             if (frac > worst[th].fraction) worst[th] = {frac, i};
             if (tools_.record_contacts) records[th].push_back({static_cast<uint32_t>(li), p.id[i], cw, -f});
           }
-          if (now.n > 0) fresh[th].emplace_back(p.id[i], now);
+          fresh[th].emplace_back(p.id[i], now);
         }
       }
       // Serial, in thread order: deterministic sums and history.

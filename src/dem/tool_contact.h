@@ -3,6 +3,7 @@
 // the contact history follows the contact point across triangle boundaries.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,12 @@ struct ToolContactRecord {  // one contact of the last step, for tests and metri
   Vec3 force;   // on the tool, world
 };
 
+// How the tool links meet a bin periodic across (PeriodicY). repeat: the links are one repeat of
+// a machine built of repeats (one disc unit), and act in every period, through every image of a
+// sphere. section: the links are the whole machine, wider than the bin, which holds one section of
+// it; only the tool's part inside the section acts, through whichever image of a sphere it touches.
+enum class PeriodicTools { repeat, section };
+
 class ToolSet {
  public:
   // broad_phase: "bullet_bvh" or "grid".
@@ -48,6 +55,7 @@ class ToolSet {
   void set_query_cell(double cell);  // grid cell for the "grid" broad phase (about 2 r_max)
   // Contacts of the last step (filled only while recording is on; costs a serial pass).
   bool record_contacts = false;
+  PeriodicTools periodic_tools = PeriodicTools::repeat;
   std::vector<ToolContactRecord> last_contacts;
   double seconds_in_tools = 0.0;  // wall time spent in the tool engine
 
@@ -57,6 +65,16 @@ class ToolSet {
   std::vector<std::unique_ptr<ToolLink>> links_;
   std::vector<std::unique_ptr<TriangleQuery>> queries_;
 };
+
+// A periodic section sees only the tool's part inside it (PeriodicTools::section), which is exact where
+// the tool is the same at both seams: a triangle that crosses a seam must cross the whole section
+// and not face along y (a shaft, a roller drum, a frame beam). A tooth cut by a seam would be open
+// on its cut side and let grains into it. Throws ConfigError naming the first link and seam that
+// break this, at the links' poses at time t (carriers do not move sideways in a pass). Triangles
+// of fixed links wholly above z_top (a hitch mast above the soil) are not checked; turning links
+// are checked whole.
+void check_tools_fold_into_section(const ToolSet& tools, const PeriodicY& periodic, double t,
+                                   double z_top = std::numeric_limits<double>::infinity());
 
 std::unique_ptr<ForceEngine> make_tool_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
                                                     ToolSet& tools, const PeriodicY& periodic = {});

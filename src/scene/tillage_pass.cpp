@@ -93,6 +93,15 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     tools.add(t, carrier_);
     joint_of_link_.push_back(l.joint_name);
   }
+  if (spec.periodic_tools == "section") {
+    tools.periodic_tools = dem::PeriodicTools::section;
+    try {
+      // Soil rises at most a ridge's height (0.24 m in our scenes) above its surface.
+      dem::check_tools_fold_into_section(tools, sim.config().periodic_y, t0_, surface_ + 0.25);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string("machine.start (machine.periodic_tools: section): ") + e.what());
+    }
+  }
   if (s.metrics.soil_fall_rate)
     volume_before_ = metrics::particle_volume_in_box(sim.particles(), region_box(*s.metrics.soil_fall_rate, surface_));
   // The implement enters through the rear wall. Rotors throw soil backwards, and the wall would pin

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dem/mesh.h"
+#include "dem/tool_contact.h"
 #include "dem_fixtures.h"
 
 namespace tillage::test {
@@ -70,6 +71,131 @@ TEST(Periodic, TooNarrowAPeriodIsRefused) {
   dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, false), c);
   sim.particles().add_sphere(Vec3(0, 0, 0), kR, 2650, 0);
   EXPECT_THROW(sim.initialize(), dem::ConfigError);
+}
+
+// A tool wider than the section: a plate under all of it and beyond, a block A inside the section
+// whose +y face (y = 0.0461) lies 3.9 mm from the seam at +W/2, and a block B outside it (its +y
+// face at y = -0.0539, beyond the seam at -W/2). The section sees the tool's part inside it through
+// whichever image of a sphere touches it, once.
+dem::ToolSet& wide_tool(dem::Simulation& sim) {
+  dem::ToolSet& tools = sim.enable_tools();
+  dem::ToolLinkSpec s;
+  s.name = "wide_tool";
+  s.mesh = dem::make_rectangle(0.4, 1.0);  // z = 0, y from -0.5 to 0.5 m: ten periods
+  for (const Vec3& centre : {Vec3(0.1, 0.0361, 0.05), Vec3(-0.1, -0.0639, 0.05)}) {
+    dem::TriangleMesh block = dem::make_box(Vec3(0.02, 0.02, 0.02));
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = centre;
+    block.transform(at);
+    s.mesh.append(block);
+  }
+  s.mesh.finalize();
+  s.material = 1;
+  Eigen::Isometry3d still = Eigen::Isometry3d::Identity();
+  tools.add(s, std::make_shared<dem::LinearTrajectory>(still, Vec3::Zero(), 0.0));
+  return tools;
+}
+
+TEST(Periodic, AToolActsOnTheSectionThroughItsPartInsideIt) {
+  dem::PairParameters pp;
+  pp.restitution = 0.5;
+  pp.friction = 0.5;
+  dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
+  auto& p = sim.particles();
+  const double overlap = 1e-4;
+  p.add_sphere(Vec3(0.1, -0.049, 0.05), kR, 2650, 0);            // 0: its image at y = 0.051 touches A
+  p.add_sphere(Vec3(-0.1, -0.049, 0.05), kR, 2650, 0);           // 1: touches B, outside the section
+  p.add_sphere(Vec3(0.0, 0.0495, kR - overlap), kR, 2650, 0);    // 2: on the plate at the seam
+  p.add_sphere(Vec3(0.0, -0.0495, kR - overlap), kR, 2650, 0);   // 3: on the plate at the other seam
+  dem::ToolSet& tools = wide_tool(sim);
+  tools.periodic_tools = dem::PeriodicTools::section;
+  EXPECT_NO_THROW(dem::check_tools_fold_into_section(tools, sim.config().periodic_y, 0.0));
+  tools.record_contacts = true;
+  sim.initialize();
+  sim.step();  // at rest: the Hertz force of the overlap, no damping, no friction
+  // Hertz, sphere on a plane of the same elastic constants: E* = E / (2 (1 - nu^2)), E = 2 G (1 + nu).
+  const double e_star = 2 * 1e7 * 1.3 / (2 * (1 - 0.09));
+  const double hertz = 4.0 / 3.0 * e_star * std::sqrt(kR * overlap) * overlap;
+  std::vector<int> contacts(4, 0);
+  std::vector<Vec3> on_tool(4, Vec3::Zero());
+  for (const auto& c : tools.last_contacts) {
+    ++contacts.at(c.particle);
+    on_tool[c.particle] += c.force;
+    EXPECT_GE(c.point.y(), -0.5 * kW);
+    EXPECT_LT(c.point.y(), 0.5 * kW);
+  }
+  EXPECT_EQ(contacts, (std::vector<int>{1, 0, 1, 1}));
+  EXPECT_NEAR(on_tool[0].y() / -hertz, 1.0, 1e-6);  // the sphere is pushed away from A, across the seam
+  EXPECT_NEAR(on_tool[0].norm() / hertz, 1.0, 1e-6);
+  for (int i : {2, 3}) EXPECT_NEAR(on_tool[i].z() / -hertz, 1.0, 1e-6) << "sphere " << i << ": one plate contact, not one per image";
+}
+
+// One repeat of a machine built of repeats (a disc unit) acts in every period: a block outside
+// the section, its +y face at y = -0.0559, meets a sphere at y = 0.049 as its repeat one period
+// up (face at 0.0441). As a section's tool the same block is another section's and meets nothing.
+TEST(Periodic, ARepeatActsInEveryPeriodAndASectionOnlyInItself) {
+  for (const auto mode : {dem::PeriodicTools::repeat, dem::PeriodicTools::section}) {
+    dem::PairParameters pp;
+    dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
+    const double overlap = 1e-4;
+    sim.particles().add_sphere(Vec3(-0.1, 0.049, 0.05), kR, 2650, 0);
+    dem::ToolSet& tools = sim.enable_tools();
+    dem::ToolLinkSpec s;
+    s.name = "block";
+    s.mesh = dem::make_box(Vec3(0.02, 0.02, 0.02));
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = Vec3(-0.1, 0.049 - (kR - overlap) - 0.1 - 0.01, 0.05);
+    s.mesh.transform(at);
+    s.material = 1;
+    tools.add(s, std::make_shared<dem::LinearTrajectory>(Eigen::Isometry3d::Identity(), Vec3::Zero(), 0.0));
+    tools.periodic_tools = mode;
+    tools.record_contacts = true;
+    sim.initialize();
+    sim.step();
+    const double e_star = 2 * 1e7 * 1.3 / (2 * (1 - 0.09));
+    const double hertz = 4.0 / 3.0 * e_star * std::sqrt(kR * overlap) * overlap;
+    if (mode == dem::PeriodicTools::repeat) {
+      ASSERT_EQ(tools.last_contacts.size(), 1u);
+      EXPECT_NEAR(tools.last_contacts[0].force.y() / -hertz, 1.0, 1e-6);
+      EXPECT_NEAR(tools.last_contacts[0].force.norm() / hertz, 1.0, 1e-6);
+    } else {
+      EXPECT_TRUE(tools.last_contacts.empty());
+    }
+  }
+}
+
+TEST(Periodic, AToolPartCutOpenByASeamIsRefused) {
+  dem::PairParameters pp;
+  auto tools_with = [&](const dem::TriangleMesh& part, dem::Simulation& sim) -> dem::ToolSet& {
+    dem::ToolSet& tools = sim.enable_tools();
+    dem::ToolLinkSpec s;
+    s.name = "part";
+    s.mesh = part;
+    s.material = 1;
+    tools.add(s, std::make_shared<dem::LinearTrajectory>(Eigen::Isometry3d::Identity(), Vec3::Zero(), 0.0));
+    return tools;
+  };
+  const dem::PeriodicY section{true, -0.5 * kW, kW};
+  {
+    dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
+    EXPECT_NO_THROW(dem::check_tools_fold_into_section(tools_with(dem::make_rectangle(0.4, 1.0), sim), section, 0.0));
+  }
+  {
+    dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
+    dem::TriangleMesh tooth = dem::make_box(Vec3(0.02, 0.02, 0.02));
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = Vec3(0, 0.5 * kW, 0.05);  // across the seam at +W/2
+    tooth.transform(at);
+    tooth.finalize();
+    EXPECT_THROW(dem::check_tools_fold_into_section(tools_with(tooth, sim), section, 0.0), dem::ConfigError);
+  }
+  {
+    dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
+    dem::TriangleMesh slope = dem::make_rectangle(0.4, 1.0);
+    slope.transform(Eigen::Isometry3d(Eigen::AngleAxisd(0.2, Vec3::UnitX())));  // rises along y
+    slope.finalize();
+    EXPECT_THROW(dem::check_tools_fold_into_section(tools_with(slope, sim), section, 0.0), dem::ConfigError);
+  }
 }
 
 }  // namespace

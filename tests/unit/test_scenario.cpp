@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "scene/runner.h"
 
@@ -30,6 +32,16 @@ std::string expect_config_error(const std::string& yaml, const std::string& prof
     return e.what();
   }
   ADD_FAILURE() << "no ConfigError for:\n" << yaml;
+  return "";
+}
+
+std::string expect_config_error_from(const std::string& yaml, const std::string& source) {
+  try {
+    parse_scenario(yaml, "", source);
+  } catch (const dem::ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError for " << source;
   return "";
 }
 
@@ -91,6 +103,31 @@ TEST(Scenario, FlatnessWidthDefaultsToTheProfileAndMustLieInsideIt) {
   EXPECT_DOUBLE_EQ(whole.metrics.surface->band_fraction, 0.0);  // off unless asked for
   const std::string fraction = expect_config_error(std::string(kMinimal) + surface + ", band_fraction: 1.5}}\n");
   EXPECT_NE(fraction.find("band_fraction"), std::string::npos) << fraction;
+}
+
+TEST(Scenario, APeriodicBinSaysHowItsToolsMeetThePeriod) {
+  const std::string path = kRoot + "/config/scenarios/disc_cultivator.yaml";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string disc = text.str();
+  EXPECT_EQ(parse_scenario(disc, "", path).machine->periodic_tools, "repeat");
+  const std::string key = "  periodic_tools: repeat";
+  ASSERT_NE(disc.find(key), std::string::npos);
+  std::string y = disc;
+  y.replace(y.find(key), key.size(), "");
+  const std::string missing = expect_config_error_from(y, path);
+  EXPECT_NE(missing.find("machine.periodic_tools"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("repeat"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("section"), std::string::npos) << missing;
+  y = disc;
+  y.replace(y.find(key), key.size(), "  periodic_tools: wrap");
+  const std::string unknown = expect_config_error_from(y, path);
+  EXPECT_NE(unknown.find("periodic_tools = 'wrap' is not allowed"), std::string::npos) << unknown;
+  y = disc;
+  y.replace(y.find("periodic_y: true"), 16, "periodic_y: false");
+  const std::string stray = expect_config_error_from(y, path);
+  EXPECT_NE(stray.find("only with bin.periodic_y: true"), std::string::npos) << stray;
 }
 
 TEST(Scenario, FailedRunWritesNoCompleteLookingOutput) {
