@@ -61,9 +61,9 @@ scenarios:
       tiller). At 19 mm a grain is a sixth of the working depth across and the draft (673 +-90 N
       on the scene's seed 13) is far off.
     levels:
-      # 19 mm grains settle into the bed with 43 % overlap: the guard is let up to 50 % here.
+      # 19 mm grains settle into the bed with 43 % overlap, inside the scene's 50 % guard.
       - {name: coarse, profile: quick, radius: 0.01875,
-         set: {particles: {count: 2670, radius_mean: 0.01875, radius_std: 0.001875}, guard: {max_overlap_fraction: 0.5}}}
+         set: {particles: {count: 5340, radius_mean: 0.01875, radius_std: 0.001875}}}
       - {name: quick, profile: quick, radius: 0.0125}
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.0095}

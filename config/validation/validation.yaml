@@ -18,11 +18,10 @@ runs:
   subsoiler_optimum: {scenario: subsoiler_roller}
   subsoiler_tilt_low: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 27.0}}
   subsoiler_tilt_high: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 37.0}}
-  subsoiler_speed_low: {scenario: subsoiler_roller, set: {machine.speed_kmh: 3.96}}     # 1.1 m/s
-  # At 2.1 m/s the teeth press grains to 42 % overlap; the guard is let up to 50 % for this run.
-  # The pass is shortened by 1.6 / 2.1 so that its steady window starts at the same place in the
-  # bin (at 1.0 s the tine reached the end of the bin before 60 % of the pass).
-  subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, run.tillage_time: 0.76, guard: {max_overlap_fraction: 0.5}}}
+  # The speed runs' passes are scaled by 1.6 m/s over their speed (1.3 s at 1.6 m/s) so that they
+  # end, and their steady windows start, at the same places in the bin as the optimum's.
+  subsoiler_speed_low: {scenario: subsoiler_roller, set: {machine.speed_kmh: 3.96, run.tillage_time: 1.89}}     # 1.1 m/s
+  subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, run.tillage_time: 0.99}}    # 2.1 m/s
   strip_double_helix: {scenario: strip_tiller}
   strip_single_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: single_helix}}
   strip_one_way_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: one_way_helix}}
