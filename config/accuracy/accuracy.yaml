@@ -42,31 +42,34 @@ scenarios:
     # for the draft) is the scatter between beds, and how far the soil metrics scatter.
     replicas: {level: quick, seeds: [101, 102, 103]}
   subsoiler_roller:
-    # Not the vertical force: the tine's downward pull and the rollers' support nearly cancel
-    # (-38 to +58 N against a 400-750 N draft), so its relative error measures nothing. Nor the
-    # crushing roller's torque: the roller is barely in the soil by the end of the load window
-    # (0 to 5 N m, +-100 % or more), and no bond breaks (crushing rate 0, docs/validation.md).
-    metrics: [draft_force_N_mean]
+    # Not the vertical force: the tine's downward pull and the rollers' support nearly cancel, so
+    # its relative error measures nothing. The crushing roller's torque is the roller's work since
+    # the 2 m bin (2026-12-15) and chooses the profile; the draft, the small rest of the tine's
+    # pull less the driven roller's push, and the power are reported.
+    metrics: [shaft_torque_Nm_mean, power_kW_mean, draft_force_N_mean]
+    profile_by: [shaft_torque_Nm_mean]
     note: >-
-      Against the fine level (60 000 spheres, 338 s of run after a 191 s bed), standard is 1.1 %
-      off and quick 5.7 % off, inside its noise: standard (68 s) is the cheapest level within 5 %.
-      The reference's own 2-sigma band is 6 %, so that choice holds at one sigma, not at two. The
-      1 m bin is short for this 1.6 m/s machine: the load window between 60 % of the pass and the
-      tine's working depth (0.22 m) short of the front wall is 0.11 s, 22 control ticks, and the
-      draft is steady in it (it moves by -37 to +43 N across the window at quick and fine), so its
-      error is the rotor's and the tine's scatter: +-11 N at 6.6 mm, +-65 N at 12.5 mm. The pass
-      ends there too (run.stop_before_wall): nearer the wall the tine pressed a 12.5 mm grain to
-      96 % of its radius. Halving the time step moves the draft by less than its noise (389 +-65
-      and 456 +-89 N) since the soil rolls with epsd rather than the constant torque (see strip
-      tiller). At 19 mm a grain is a sixth of the working depth across and the draft (673 +-90 N
-      on the scene's seed 13) is far off.
+      The bin is 2.0 m long since 2026-12-15 (it was 1.0 m, where the crushing roller, 0.8 m behind
+      the tines, never reached the crushing zone and the load window held no roller load), and the
+      counts doubled. The roller's torque falls with the grain size (202, 163, 142, 128 N m at 19,
+      12.5, 9.5, 6.6 mm, order about 2.5; halving the time step at 12.5 mm moves it by 1 %): standard is
+      10.5 % above fine and quick 27 %, so no level below fine is within 5 %; standard's difference
+      is inside its noise (+-43 N m from the roller's tooth strikes, +-17 at fine). The power
+      follows it (6.6, 5.3, 4.6, 4.2 kW for the 0.5 m section; four sections, 17-18.5 kW at
+      standard and fine, against the 19.24 kW seed 001 reports for the 2 m roller, a figure its own
+      table 9 does not reproduce). The draft (215, 160, 161, 172 N, +-88-197 N) is the tine's pull
+      less the PTO-driven roller's push and is within its noise at every level. Fine: 120 000
+      spheres, 1567 s of run after a 445 s bed.
     levels:
       # 19 mm grains settle into the bed with 43 % overlap, inside the scene's 50 % guard.
       - {name: coarse, profile: quick, radius: 0.01875,
          set: {particles: {count: 5340, radius_mean: 0.01875, radius_std: 0.001875}}}
       - {name: quick, profile: quick, radius: 0.0125}
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
-      - {name: standard, profile: standard, radius: 0.0095}
+      # At 9.5 mm with the scene's 50 % guard the pass stopped at t = 1.08 s with one grain at 52.9 %
+      # of its radius at x = -0.22 m, in the soil slumped out behind the open rear wall, away from
+      # every tool's working zone and metric region (2026-12-15): the guard is let up to 60 % here.
+      - {name: standard, profile: standard, radius: 0.0095, set: {guard: {max_overlap_fraction: 0.6}}}
       - {name: fine, profile: fine, radius: 0.0066}
   strip_tiller:
     metrics: [draft_force_N_mean, shaft_torque_Nm_mean, surface_flatness_mm, strip_width_mm]

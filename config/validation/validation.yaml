@@ -101,7 +101,8 @@ why_missed:
     of the repose row, not a hand tune of this number; docs/accuracy.md shows how the fall rate
     moves with grain size at fixed gamma.
   subsoiler_crushing: >-
-    No bond breaks. Read in SI units the printed bond (4000 N/m3 per area, critical 4000 Pa) needs
+    Few bonds break: 12 in this pass, since the 2 m bin (2026-12-15) lets the crushing roller work
+    the zone (0.16 % of it at 6.6 mm grains, docs/accuracy.md). Read in SI units the printed bond (4000 N/m3 per area, critical 4000 Pa) needs
     4000 / 4000 = 1 m of stretch to break in tension and 143 rad of relative rotation in bending for
     a 7 mm bond disc. EDEM's rule that a bond ends with its contact (bonds.ends_with_contact) ends
     94 % of our bonds in the quick pass (measured with the constant-torque rolling model that the
@@ -114,8 +115,15 @@ why_missed:
     Seed 001's bond as printed (seed 002 gives only ranges, 0-200 N/m and 0-150 Pa) breaks only
     where a blade strikes a bonded pair hard (0.6 % of the zone at 12.5 mm, 0.4 % at 9 mm,
     docs/accuracy.md): it needs 1 m of stretch in tension, for the reasons in the subsoiler-roller row.
-  subsoiler_tilt: No bond breaks at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
-  subsoiler_speed: No bond breaks at either level (see the subsoiler-roller crushing rate), so there is no effect to compare.
+  subsoiler_tilt: >-
+    The effect is of a few bond breaks (see the subsoiler-roller crushing rate): 16 and 17 bonds broke
+    at 27 and 37 deg, a difference well inside their counting noise (about +-4 each), so the sign
+    agrees but the run cannot tell the two tilts apart.
+  subsoiler_speed: >-
+    33 bonds broke at 1.1 m/s and 8 at 2.1 m/s, a difference about four times its counting noise
+    (+-6.4), in the paper's direction: the slower roller bites each parcel of soil more often. The
+    breaks are the printed bond's rare ones (see the subsoiler-roller crushing rate), so only the
+    sign, not the size, is comparable.
   strip_arrangement_crushing: >-
     Few bonds break with any arrangement (0.6-2.0 % of the zone; see the strip tiller's crushing
     rate), so the ranking is of the rare blade strikes hard enough to break the printed bond.

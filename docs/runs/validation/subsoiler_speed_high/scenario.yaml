@@ -34,14 +34,14 @@ time_step:
 guard:
   max_overlap_fraction: 0.5
 bin:
-  length: 1.0
+  length: 2.0
   width: 0.5
   depth: 0.4
   wall_material: steel
   periodic_y: true
 particles:
   material: soil
-  count: 9000
+  count: 18000
   radius_mean: 0.0125
   radius_std: 0.00125
   seed: 13
@@ -71,8 +71,9 @@ machine:
   ramp_time: 0.2
   start:
   - 0.0
-  - -0.5
+  - -0.5143
   - 0.0
+  periodic_tools: section
   depth_control:
     mode: float
     working_depth: 0.22
@@ -96,7 +97,7 @@ metrics:
 run:
   settle_time: 1.5
   rest_kinetic_energy: 1.0e-06
-  tillage_time: 0.76
+  tillage_time: 0.99
   control_period: 0.005
   output_interval: 0.01
   open_rear_wall: true
