@@ -68,7 +68,8 @@ scenarios:
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       # At 9.5 mm with the scene's 50 % guard the pass stopped at t = 1.08 s with one grain at 52.9 %
       # of its radius at x = -0.22 m, in the soil slumped out behind the open rear wall, away from
-      # every tool's working zone and metric region (2026-12-15): the guard is let up to 60 % here.
+      # every tool's working zone and metric region (2026-12-15): the guard is let up to 60 % here,
+      # as the scenario's standard profile does.
       - {name: standard, profile: standard, radius: 0.0095, set: {guard: {max_overlap_fraction: 0.6}}}
       - {name: fine, profile: fine, radius: 0.0066}
   strip_tiller:
