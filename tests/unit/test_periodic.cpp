@@ -73,27 +73,39 @@ TEST(Periodic, TooNarrowAPeriodIsRefused) {
   EXPECT_THROW(sim.initialize(), dem::ConfigError);
 }
 
+// A standing tool link of one mesh, in the wall material.
+dem::ToolSet& still_tool(dem::Simulation& sim, const std::string& name, dem::TriangleMesh mesh) {
+  dem::ToolSet& tools = sim.enable_tools();
+  dem::ToolLinkSpec s;
+  s.name = name;
+  s.mesh = std::move(mesh);
+  s.material = 1;
+  tools.add(s, std::make_shared<dem::LinearTrajectory>(Eigen::Isometry3d::Identity(), Vec3::Zero(), 0.0));
+  return tools;
+}
+
+// Hertz, sphere of radius kR on a plane of the same elastic constants (G 1e7 Pa, nu 0.3):
+// E* = E / (2 (1 - nu^2)), E = 2 G (1 + nu).
+double hertz_on_plane(double overlap) {
+  const double e_star = 2 * 1e7 * 1.3 / (2 * (1 - 0.09));
+  return 4.0 / 3.0 * e_star * std::sqrt(kR * overlap) * overlap;
+}
+
 // A tool wider than the section: a plate under all of it and beyond, a block A inside the section
 // whose +y face (y = 0.0461) lies 3.9 mm from the seam at +W/2, and a block B outside it (its +y
 // face at y = -0.0539, beyond the seam at -W/2). The section sees the tool's part inside it through
 // whichever image of a sphere touches it, once.
 dem::ToolSet& wide_tool(dem::Simulation& sim) {
-  dem::ToolSet& tools = sim.enable_tools();
-  dem::ToolLinkSpec s;
-  s.name = "wide_tool";
-  s.mesh = dem::make_rectangle(0.4, 1.0);  // z = 0, y from -0.5 to 0.5 m: ten periods
+  dem::TriangleMesh mesh = dem::make_rectangle(0.4, 1.0);  // z = 0, y from -0.5 to 0.5 m: ten periods
   for (const Vec3& centre : {Vec3(0.1, 0.0361, 0.05), Vec3(-0.1, -0.0639, 0.05)}) {
     dem::TriangleMesh block = dem::make_box(Vec3(0.02, 0.02, 0.02));
     Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
     at.translation() = centre;
     block.transform(at);
-    s.mesh.append(block);
+    mesh.append(block);
   }
-  s.mesh.finalize();
-  s.material = 1;
-  Eigen::Isometry3d still = Eigen::Isometry3d::Identity();
-  tools.add(s, std::make_shared<dem::LinearTrajectory>(still, Vec3::Zero(), 0.0));
-  return tools;
+  mesh.finalize();
+  return still_tool(sim, "wide_tool", std::move(mesh));
 }
 
 TEST(Periodic, AToolActsOnTheSectionThroughItsPartInsideIt) {
@@ -113,9 +125,7 @@ TEST(Periodic, AToolActsOnTheSectionThroughItsPartInsideIt) {
   tools.record_contacts = true;
   sim.initialize();
   sim.step();  // at rest: the Hertz force of the overlap, no damping, no friction
-  // Hertz, sphere on a plane of the same elastic constants: E* = E / (2 (1 - nu^2)), E = 2 G (1 + nu).
-  const double e_star = 2 * 1e7 * 1.3 / (2 * (1 - 0.09));
-  const double hertz = 4.0 / 3.0 * e_star * std::sqrt(kR * overlap) * overlap;
+  const double hertz = hertz_on_plane(overlap);
   std::vector<int> contacts(4, 0);
   std::vector<Vec3> on_tool(4, Vec3::Zero());
   for (const auto& c : tools.last_contacts) {
@@ -139,21 +149,16 @@ TEST(Periodic, ARepeatActsInEveryPeriodAndASectionOnlyInItself) {
     dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
     const double overlap = 1e-4;
     sim.particles().add_sphere(Vec3(-0.1, 0.049, 0.05), kR, 2650, 0);
-    dem::ToolSet& tools = sim.enable_tools();
-    dem::ToolLinkSpec s;
-    s.name = "block";
-    s.mesh = dem::make_box(Vec3(0.02, 0.02, 0.02));
+    dem::TriangleMesh block = dem::make_box(Vec3(0.02, 0.02, 0.02));
     Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
     at.translation() = Vec3(-0.1, 0.049 - (kR - overlap) - 0.1 - 0.01, 0.05);
-    s.mesh.transform(at);
-    s.material = 1;
-    tools.add(s, std::make_shared<dem::LinearTrajectory>(Eigen::Isometry3d::Identity(), Vec3::Zero(), 0.0));
+    block.transform(at);
+    dem::ToolSet& tools = still_tool(sim, "block", std::move(block));
     tools.periodic_tools = mode;
     tools.record_contacts = true;
     sim.initialize();
     sim.step();
-    const double e_star = 2 * 1e7 * 1.3 / (2 * (1 - 0.09));
-    const double hertz = 4.0 / 3.0 * e_star * std::sqrt(kR * overlap) * overlap;
+    const double hertz = hertz_on_plane(overlap);
     if (mode == dem::PeriodicTools::repeat) {
       ASSERT_EQ(tools.last_contacts.size(), 1u);
       EXPECT_NEAR(tools.last_contacts[0].force.y() / -hertz, 1.0, 1e-6);
@@ -166,14 +171,8 @@ TEST(Periodic, ARepeatActsInEveryPeriodAndASectionOnlyInItself) {
 
 TEST(Periodic, AToolPartCutOpenByASeamIsRefused) {
   dem::PairParameters pp;
-  auto tools_with = [&](const dem::TriangleMesh& part, dem::Simulation& sim) -> dem::ToolSet& {
-    dem::ToolSet& tools = sim.enable_tools();
-    dem::ToolLinkSpec s;
-    s.name = "part";
-    s.mesh = part;
-    s.material = 1;
-    tools.add(s, std::make_shared<dem::LinearTrajectory>(Eigen::Isometry3d::Identity(), Vec3::Zero(), 0.0));
-    return tools;
+  auto tools_with = [](const dem::TriangleMesh& part, dem::Simulation& sim) -> dem::ToolSet& {
+    return still_tool(sim, "part", part);
   };
   const dem::PeriodicY section{true, -0.5 * kW, kW};
   {
