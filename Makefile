@@ -26,8 +26,9 @@ deps:
 
 build: deps
 	@mkdir -p $(WS)
-	@$(CATKIN) -j$(JOBS) 2>&1 | tee $(WS)/build.log | grep -E "error|warning|Built target|\[ *[0-9]+%\] Linking" || true
-	@test -x $(DEVEL)/tillage_run || { echo "build: FAILED (see $(WS)/build.log)"; exit 1; }
+	@# catkin_make's own status: an old tillage_run left by an earlier build must not pass for a new one.
+	@$(CATKIN) -j$(JOBS) 2>&1 | tee $(WS)/build.log | { grep -E "error|warning|Built target|\[ *[0-9]+%\] Linking" || true; }; \
+	  test $${PIPESTATUS[0]} -eq 0 -a -x $(DEVEL)/tillage_run || { echo "build: FAILED (see $(WS)/build.log)"; exit 1; }
 	@if grep -E "^$(CURDIR)/(src|tests)/.*warning:" $(WS)/build.log; then echo "build: warnings in our code"; exit 1; fi
 	@echo "build: OK ($(DEVEL))"
 
