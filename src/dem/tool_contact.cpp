@@ -130,10 +130,33 @@ class ToolForceEngine final : public ForceEngine {
       // tooth near one seam acts on the grains across it as well.
       const bool section = periodic_.enabled && tools_.periodic_tools == PeriodicTools::section;
       const double section_lo = periodic_.lo, section_hi = periodic_.lo + periodic_.width;
-      std::vector<double> images{0.0};
-      if (periodic_.enabled) images = {0.0, periodic_.width, -periodic_.width};
-      const Vec3 lo = mesh.lower() - Vec3::Constant(r_max + reach_extra);
-      const Vec3 hi = mesh.upper() + Vec3::Constant(r_max + reach_extra);
+      const int n_images = periodic_.enabled ? 3 : 1;
+      const double images[3] = {0.0, periodic_.width, -periodic_.width};
+      // No sphere reaches further than margin, so the box tests below only skip spheres that
+      // would find no triangle within reach; the exact reach is worked out for the few left.
+      const double margin = r_max + reach_extra;
+      const Vec3 lo = mesh.lower() - Vec3::Constant(margin);
+      const Vec3 hi = mesh.upper() + Vec3::Constant(margin);
+      // World y band an image must lie in to come within margin of the mesh (or of the section),
+      // tested before the transform into the link frame.
+      double band_lo = -std::numeric_limits<double>::infinity(), band_hi = -band_lo;
+      if (periodic_.enabled) {
+        const Vec3 a = mesh.lower(), b = mesh.upper();
+        band_lo = std::numeric_limits<double>::infinity();
+        band_hi = -band_lo;
+        for (int corner = 0; corner < 8; ++corner) {
+          const Vec3 local((corner & 1) ? b.x() : a.x(), (corner & 2) ? b.y() : a.y(), (corner & 4) ? b.z() : a.z());
+          const double y = (pose.transform * local).y();
+          band_lo = std::min(band_lo, y);
+          band_hi = std::max(band_hi, y);
+        }
+        band_lo -= margin * (1.0 + 1e-9);
+        band_hi += margin * (1.0 + 1e-9);
+        if (section) {
+          band_lo = std::max(band_lo, section_lo - margin * (1.0 + 1e-9));
+          band_hi = std::min(band_hi, section_hi + margin * (1.0 + 1e-9));
+        }
+      }
       const auto& old = history_[li];
       std::vector<std::vector<std::pair<uint32_t, Contacts>>> fresh(nt);
       std::vector<Vec3> force(nt, Vec3::Zero()), torque(nt, Vec3::Zero());
@@ -151,14 +174,19 @@ class ToolForceEngine final : public ForceEngine {
           const size_t i = static_cast<size_t>(ii);
           const double ri = p.radius[i];
           const PairConstants& pc = table[p.material[i] * nm + tool_mat];
-          double reach = ri;
-          if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, ri);
+          double reach = -1.0;  // worked out once an image passes the box tests
           Contacts now;
-          for (double image_y : images) {
+          for (int image = 0; image < n_images; ++image) {
+            const double image_y = images[image];
             const Vec3 xi = p.x[i] + Vec3(0, image_y, 0);
-            if (section && (xi.y() < section_lo - reach || xi.y() > section_hi + reach)) continue;
+            if (xi.y() < band_lo || xi.y() > band_hi) continue;
             const Vec3 xl = inv * xi;
             if ((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any()) continue;
+            if (reach < 0.0) {
+              reach = ri;
+              if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, ri);
+            }
+            if (section && (xi.y() < section_lo - reach || xi.y() > section_hi + reach)) continue;
             cand.clear();
             query.query(xl - Vec3::Constant(reach), xl + Vec3::Constant(reach), cand);
             // Closest point on every nearby triangle, within reach (and within a section: the

@@ -73,14 +73,15 @@ TEST(Periodic, TooNarrowAPeriodIsRefused) {
   EXPECT_THROW(sim.initialize(), dem::ConfigError);
 }
 
-// A standing tool link of one mesh, in the wall material.
-dem::ToolSet& still_tool(dem::Simulation& sim, const std::string& name, dem::TriangleMesh mesh) {
+// A standing tool link of one mesh, in the wall material, at `pose` in the world.
+dem::ToolSet& still_tool(dem::Simulation& sim, const std::string& name, dem::TriangleMesh mesh,
+                         const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity()) {
   dem::ToolSet& tools = sim.enable_tools();
   dem::ToolLinkSpec s;
   s.name = name;
   s.mesh = std::move(mesh);
   s.material = 1;
-  tools.add(s, std::make_shared<dem::LinearTrajectory>(Eigen::Isometry3d::Identity(), Vec3::Zero(), 0.0));
+  tools.add(s, std::make_shared<dem::LinearTrajectory>(pose, Vec3::Zero(), 0.0));
   return tools;
 }
 
@@ -167,6 +168,30 @@ TEST(Periodic, ARepeatActsInEveryPeriodAndASectionOnlyInItself) {
       EXPECT_TRUE(tools.last_contacts.empty());
     }
   }
+}
+
+// The link frame turned a quarter turn about z: the bar, 40 mm long along its own x, runs along
+// the world's y from -0.12 to -0.08 m, one period below the section; its repeat one period up
+// spans y -0.02 to 0.02 m, and its +x face in the world (its own -y face) is at x = 0.002 m. A
+// sphere at y = 0.01 meets that face through its image at y = -0.09, which lies 11 mm outside the
+// bar's extent in the link's own y: the image test must use the turned link's extent in the world.
+TEST(Periodic, ATurnedRepeatMeetsSpheresAlongItsLengthInTheWorld) {
+  dem::PairParameters pp;
+  dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
+  const double overlap = 1e-4;
+  sim.particles().add_sphere(Vec3(0.002 + kR - overlap, 0.01, 0.05), kR, 2650, 0);
+  Eigen::Isometry3d pose(Eigen::AngleAxisd(0.5 * M_PI, Vec3::UnitZ()));
+  pose.translation() = Vec3(0, -0.1, 0.05);
+  dem::ToolSet& tools = still_tool(sim, "bar", dem::make_box(Vec3(0.04, 0.004, 0.02)), pose);
+  tools.periodic_tools = dem::PeriodicTools::repeat;
+  tools.record_contacts = true;
+  sim.initialize();
+  sim.step();
+  ASSERT_EQ(tools.last_contacts.size(), 1u);
+  const double hertz = hertz_on_plane(overlap);
+  EXPECT_NEAR(tools.last_contacts[0].force.x() / -hertz, 1.0, 1e-6);
+  EXPECT_NEAR(tools.last_contacts[0].force.norm() / hertz, 1.0, 1e-6);
+  EXPECT_NEAR(tools.last_contacts[0].point.y(), 0.01 - kW, 1e-12);  // on the bar, where the image touches it
 }
 
 TEST(Periodic, AToolPartCutOpenByASeamIsRefused) {
