@@ -31,12 +31,6 @@ struct ToolContactRecord {  // one contact of the last step, for tests and metri
   Vec3 force;   // on the tool, world
 };
 
-// How the tool links meet a bin periodic across (PeriodicY). repeat: the links are one repeat of
-// a machine built of repeats (one disc unit), and act in every period, through every image of a
-// sphere. section: the links are the whole machine, wider than the bin, which holds one section of
-// it; only the tool's part inside the section acts, through whichever image of a sphere it touches.
-enum class PeriodicTools { repeat, section };
-
 class ToolSet {
  public:
   // broad_phase: "bullet_bvh" or "grid".

@@ -55,7 +55,9 @@ MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir)
   } else {
     r.raw("tool_links");
   }
-  if (r.has("periodic_tools")) m.periodic_tools = r.choice("periodic_tools", "", {"repeat", "section"});
+  if (r.has("periodic_tools"))
+    m.periodic_tools = r.choice("periodic_tools", "", {"repeat", "section"}) == "section" ? dem::PeriodicTools::section
+                                                                                          : dem::PeriodicTools::repeat;
   if (!m.drives.empty() && !(m.pto_rpm > 0))
     throw ConfigError(r.path() + ": drives need pto_rpm > 0 (allowed (0, 1200] r/min)");
   return m;

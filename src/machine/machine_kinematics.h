@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,9 +40,9 @@ struct MachineSpec {
   // URDF links that become DEM tools (empty: every link with collision geometry). A bin periodic
   // across holds one repeat of a machine built of repeats; list that repeat's links.
   std::vector<std::string> tool_links;
-  // With bin.periodic_y, required: "repeat" (tool_links are one repeat, acting in every period)
-  // or "section" (the links are the whole machine, wider than the bin; dem::PeriodicTools).
-  std::string periodic_tools;
+  // With bin.periodic_y, required: repeat (tool_links are one repeat, acting in every period)
+  // or section (the links are the whole machine, wider than the bin; dem::PeriodicTools).
+  std::optional<dem::PeriodicTools> periodic_tools;
 };
 
 // Reads the scenario's `machine:` section; relative file names are taken from `base_dir`.

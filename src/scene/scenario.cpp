@@ -301,11 +301,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
   }
   r.finish();
   if (s.kind == "tillage" && !s.machine) throw ConfigError(source + ": kind tillage needs a machine: section");
-  if (s.machine && s.bin.periodic_y && s.machine->periodic_tools.empty())
+  if (s.machine && s.bin.periodic_y && !s.machine->periodic_tools)
     throw ConfigError(source + ": machine.periodic_tools is required with bin.periodic_y: true; allowed: repeat (machine.tool_links "
                       "are one repeat of the machine, acting in every period) or section (the links are the whole machine, "
                       "wider than the bin, which holds one section of it)");
-  if (s.machine && !s.bin.periodic_y && !s.machine->periodic_tools.empty())
+  if (s.machine && !s.bin.periodic_y && s.machine->periodic_tools)
     throw ConfigError(source + ": machine.periodic_tools applies only with bin.periodic_y: true");
   if (s.metrics.inversion) {
     bool found = false;

@@ -93,8 +93,8 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     tools.add(t, carrier_);
     joint_of_link_.push_back(l.joint_name);
   }
-  if (spec.periodic_tools == "section") {
-    tools.periodic_tools = dem::PeriodicTools::section;
+  if (spec.periodic_tools) tools.periodic_tools = *spec.periodic_tools;
+  if (spec.periodic_tools == dem::PeriodicTools::section) {
     try {
       // Soil rises at most a ridge's height (0.24 m in our scenes) above its surface.
       dem::check_tools_fold_into_section(tools, sim.config().periodic_y, t0_, surface_ + 0.25);

@@ -111,7 +111,7 @@ TEST(Scenario, APeriodicBinSaysHowItsToolsMeetThePeriod) {
   std::stringstream text;
   text << in.rdbuf();
   const std::string disc = text.str();
-  EXPECT_EQ(parse_scenario(disc, "", path).machine->periodic_tools, "repeat");
+  EXPECT_EQ(parse_scenario(disc, "", path).machine->periodic_tools, dem::PeriodicTools::repeat);
   const std::string key = "  periodic_tools: repeat";
   ASSERT_NE(disc.find(key), std::string::npos);
   std::string y = disc;
@@ -120,6 +120,9 @@ TEST(Scenario, APeriodicBinSaysHowItsToolsMeetThePeriod) {
   EXPECT_NE(missing.find("machine.periodic_tools"), std::string::npos) << missing;
   EXPECT_NE(missing.find("repeat"), std::string::npos) << missing;
   EXPECT_NE(missing.find("section"), std::string::npos) << missing;
+  y = disc;
+  y.replace(y.find(key), key.size(), "  periodic_tools: section");
+  EXPECT_EQ(parse_scenario(y, "", path).machine->periodic_tools, dem::PeriodicTools::section);
   y = disc;
   y.replace(y.find(key), key.size(), "  periodic_tools: wrap");
   const std::string unknown = expect_config_error_from(y, path);
