@@ -319,6 +319,11 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
         missing = [lv["name"] for lv in sc["levels"] if lv["name"] not in {r["level"] for r in rows}]
         if missing:
             out += [f"Not run: {', '.join(missing)}; the reference is `{ref}`.", ""]
+        scenario_dir = os.path.join(runs_dir, scenario)
+        names = [lv["name"] for lv in sc["levels"]] + [n for n, _ in replica_specs(scenario, sc)]
+        builds = tillage_cases.builds_line((n, os.path.join(scenario_dir, n)) for n in names)
+        if builds:
+            out += [builds, ""]
         head = "| level | radius (mm) | particles | dt (s) | wall (s) | " + " | ".join(f"{k} (error)" for k in sc["metrics"]) + " |"
         out += [head, "|" + "---|" * (5 + len(sc["metrics"]))]
         for r in rows:

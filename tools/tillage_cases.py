@@ -178,6 +178,36 @@ def select_only(cases, only, names, what):
     return [case for case in cases if names(case) & wanted]
 
 
+def build_of(run_dir):
+    """The build stamped in a run's case.json, or None (no stamp)."""
+    try:
+        with open(os.path.join(run_dir, "case.json")) as f:
+            return json.load(f).get("build")
+    except (OSError, ValueError, AttributeError):
+        return None
+
+
+def builds_line(named_dirs):
+    """A sentence naming the build that made each run ((name, folder) pairs; folders without a
+    metrics.json are left out), runs grouped by build in the order given; '' when none has run. A page
+    may mix builds (a rebuild leaves the record's runs as they were until they run again), and its
+    reader must see which numbers came from which code."""
+    groups = {}
+    for name, d in named_dirs:
+        if os.path.exists(os.path.join(d, "metrics.json")):
+            groups.setdefault(build_of(d), []).append(name)
+    if not groups:
+        return ""
+    if len(groups) == 1:
+        build, names = next(iter(groups.items()))
+        if build is None:
+            return f"No run here carries a build stamp (case.json) ({len(names)} runs)."
+        return f"Every run here ({len(names)}) is from build `{build}` (case.json)."
+    parts = [f"`{b}`: {', '.join(n)}" if b else f"no stamp: {', '.join(n)}" for b, n in groups.items()]
+    return ("Runs from more than one build (case.json; the run step runs again every case not from the current "
+            "build): " + "; ".join(parts) + ".")
+
+
 def stamp_matches(case_dir, key):
     stamp_path = os.path.join(case_dir, "case.json")
     if not (os.path.exists(stamp_path) and os.path.exists(os.path.join(case_dir, "metrics.json"))):

@@ -8,7 +8,9 @@
 //    ours 4.0 - 7.0 = -3.0: signs differ, missed; with errors 1 and 2 N the 2-sigma band of the
 //    difference is 2 sqrt(1 + 4) = 4.47 N, so that effect is within noise;
 //  - best level by max: ours a 1.0, b 2.0 -> b; paper means a (1 + 2) / 2 = 1.5, b 4.0 -> b: met,
-//    but 2 - 1 is inside its band 2 sqrt(0.5^2 + 0.5^2) = 1.41: within noise.
+//    but 2 - 1 is inside its band 2 sqrt(0.5^2 + 0.5^2) = 1.41: within noise;
+//  - opt, low and high carry the stamp of build aaaa000000000001 (case.json), run_a and run_b none,
+//    and the run that never ran is left out of the page's line on builds.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -40,6 +42,7 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
   EXPECT_NE(got.find("-3.00 (-) ±4.47 | +2.5 (+)"), std::string::npos);
   EXPECT_NE(got.find("| **no** (within noise) |"), std::string::npos);
   EXPECT_NE(got.find("| b (within noise) |"), std::string::npos);
+  EXPECT_NE(got.find("`aaaa000000000001`: opt, low, high; no stamp: run_a, run_b."), std::string::npos);
 }
 
 // tools/accuracy.py report on a toy ladder (radius 4, 2, 1.5 at half dt, 1 mm; values 140, 110,
@@ -51,6 +54,7 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // check (n2 again on two more beds) reports their scatter beside the runs' own error, and a metric
 // with no error of its own (the fall rate: 50, 48, 52) takes that scatter, 2, at every level.
 // Only its fall rate chooses its profile (profile_by), and neither metric alone is within 5 %.
+// The toy's four runs carry one build's stamp (case.json), the noisy ladder's none.
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -75,6 +79,8 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   EXPECT_NE(got.find("`draft_force_N_mean` (±16 %), `soil_fall_rate_pct` (±7.3 %): these runs cannot decide"), std::string::npos)
       << got;
   EXPECT_EQ(got.find("cannot decide"), got.rfind("cannot decide")) << "the toy ladder's reference (2 %) is not too noisy";
+  EXPECT_NE(got.find("## toy\n\nEvery run here (4) is from build `bbbb000000000002` (case.json)."), std::string::npos) << got;
+  EXPECT_NE(got.find("No run here carries a build stamp (case.json) (4 runs)."), std::string::npos) << got;
   // The noisy ladder's seed check: n2 at 120, 110 and 130 +-10 on three beds.
   EXPECT_NE(got.find("`n2` on 3 beds (particle seeds as n2, 5, 6)"), std::string::npos) << got;
   EXPECT_NE(got.find("| 6 | 130 ±10 |"), std::string::npos) << got;
