@@ -43,13 +43,18 @@ bed:
     - {name: topsoil, material: soil, depth: [0.0, 0.2]}
     - {name: plough_pan, material: soil, depth: [0.2, 1.0]}
   layers_per_batch: 6
-  # Read in SI units the printed bond (4000 N/m3 per area, 4000 Pa) needs 1 m of stretch to break,
-  # so no bond breaks in a pass. EDEM's rule that a bond ends with its contact
-  # (ends_with_contact: true) ends 94 % of the bonds in a quick pass - seed 001 reports 95 % - but,
-  # with the contacts at the touching pairs (the paper gives no contact radius), 53 % also end
-  # with the machine standing still and the work zone then shows 94 % "crushing" with no tool at
-  # all: it measures the bed settling, not the teeth. Off until a contact radius can be justified.
-  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007}
+  # Read in SI units the printed bond (4000 N/m3 per area, 4000 Pa) needs 1 m of stretch to break
+  # by stress (12 bonds broke in a quick pass, 0.55 % of the zone). In EDEM a bond belongs to a
+  # contact found with the particles' contact radius and ends with it (ends_with_contact); the paper
+  # gives no contact radius, so it is chosen by a control with no tool in the bin (quick, machine
+  # standing, 1.3 s, 2026-12-16), not by the crushing rate: the share of the zone "crushed" with the
+  # rear wall kept shut is 11.7 % at formation_ratio 1.0 (touching pairs creep apart as the bed
+  # settles), 2.3 % at 1.05, 1.4 % at 1.1, 2.3 % at 1.2 - from 1.05 up only the surface grains that
+  # rattle with no tool (about 1 % of them move 2 mm). 1.05 is the smallest ratio on that floor.
+  # The pass crushes 100 % of the zone at 1.0, 1.05 and 1.1 alike, so the choice does not set the
+  # result.
+  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
+          formation_ratio: 1.05, ends_with_contact: true}
 
 machine:
   tractor: ../machine/tractor.yaml
@@ -65,7 +70,11 @@ machine:
   drives: [{joint: crushing_roller_joint, gear_ratio: 1.8367}]   # 540 / 294 r/min
 
 metrics:
-  crushing_rate: {x: [0.2, 0.5], y: [-0.2, 0.2], depth: [0.0, 0.12]}
+  # Clear of the soil face that slumps when the rear wall opens: with no tool, the surface grains
+  # starting at x 0.2-0.3 m moved 7 mm (median) and 80 % of them more than 2 mm, at 0.3-0.4 m 10 %,
+  # beyond 0.4 m 1 %; in x 0.2-0.5 m that slump alone "crushed" 27-32 % of the zone (open wall,
+  # ratio 1.05-1.3), in x 0.5-0.8 m 3.0 %. The roller has worked 0.5-0.8 m by the pass's end.
+  crushing_rate: {x: [0.5, 0.8], y: [-0.2, 0.2], depth: [0.0, 0.12]}
   steady_fraction: 0.4
   # Loads are averaged until the front is one working depth short of the front wall: the soil a
   # tool fails reaches about a depth ahead of it, and the wall would hold it (the tine's working depth).
