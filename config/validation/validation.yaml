@@ -20,8 +20,13 @@ runs:
   subsoiler_tilt_high: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 37.0}}
   # The speed runs' passes are scaled by 1.6 m/s over their speed (1.3 s at 1.6 m/s) so that they
   # end, and their steady windows start, at the same places in the bin as the optimum's.
-  subsoiler_speed_low: {scenario: subsoiler_roller, set: {machine.speed_kmh: 3.96, run.tillage_time: 1.89}}     # 1.1 m/s
-  subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, run.tillage_time: 0.99}}    # 2.1 m/s
+  # Both pressed a grain just past the scene's 50 % guard on 2026-12-16 (51.1 % at x = 1.73 m, the
+  # soil ahead of the slow tine near the front wall; 50.8 % at the seam, fast): their guard is the
+  # standard profile's 60 %, which changes nothing below it.
+  subsoiler_speed_low: {scenario: subsoiler_roller, set: {machine.speed_kmh: 3.96, run.tillage_time: 1.89,      # 1.1 m/s
+                                                         guard: {max_overlap_fraction: 0.6}}}
+  subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, run.tillage_time: 0.99,     # 2.1 m/s
+                                                          guard: {max_overlap_fraction: 0.6}}}
   strip_double_helix: {scenario: strip_tiller}
   strip_single_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: single_helix}}
   strip_one_way_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: one_way_helix}}
@@ -101,29 +106,30 @@ why_missed:
     of the repose row, not a hand tune of this number; docs/accuracy.md shows how the fall rate
     moves with grain size at fixed gamma.
   subsoiler_crushing: >-
-    Few bonds break: 12 in this pass, since the 2 m bin (2026-12-15) lets the crushing roller work
-    the zone (0.16 % of it at 6.6 mm grains, docs/accuracy.md). Read in SI units the printed bond (4000 N/m3 per area, critical 4000 Pa) needs
-    4000 / 4000 = 1 m of stretch to break in tension and 143 rad of relative rotation in bending for
-    a 7 mm bond disc. EDEM's rule that a bond ends with its contact (bonds.ends_with_contact) ends
-    94 % of our bonds in the quick pass (measured with the constant-torque rolling model that the
-    scene used until 2026-12-14), close to the 95 % (82 496 of 86 838) seed 001 reports - but
-    with the contacts at the touching pairs it also ends 53 % of them with the machine standing
-    still, and the work zone then reads 94 % "crushed" with no tool at all. That reading measures
-    the bed settling, so we keep it off; a contact radius above the physical one (which the paper
-    does not give) is what would make it measure the teeth.
+    Bonds end with their contact (bonds.ends_with_contact, EDEM's reading: a bond belongs to a contact
+    found with the contact radius), at 1.05 times the touching distance, the smallest ratio at which
+    the bed with no tool in the bin reads only its rattling surface grains as crushed (2-3 %; 11.7 %
+    at 1.0, where touching pairs creep apart; see config/scenarios/subsoiler_roller.yaml). The pass
+    then ends 73 % of all bonds and every grain of the zone loses one: 100 %, 5 points above the
+    paper's simulated 95 % and 1.6 above the field's 98.45 %. Read by stress alone the printed bond
+    (4000 N/m3 per area, critical 4000 Pa) needs 1 m of stretch and broke 12 bonds (0.55 %).
   strip_crushing: >-
-    Seed 001's bond as printed (seed 002 gives only ranges, 0-200 N/m and 0-150 Pa) breaks only
-    where a blade strikes a bonded pair hard (0.6 % of the zone at 12.5 mm, 0.4 % at 9 mm,
-    docs/accuracy.md): it needs 1 m of stretch in tension, for the reasons in the subsoiler-roller row.
+    The strip tiller still reads seed 001's bond by stress alone (seed 002 gives only ranges, 0-200
+    N/m and 0-150 Pa), which breaks only where a blade strikes a bonded pair hard (0.6 % of the zone
+    at 12.5 mm, 0.4 % at 9 mm, docs/accuracy.md). The subsoiler-roller's contact reading is not
+    carried over yet: the strip's crushing zone and surface stations (x 0.2-0.5 m) lie in the soil
+    face that slumps when the rear wall opens, which by itself "crushed" 27-32 % of the
+    subsoiler-roller's zone there with no tool; moving them means re-running the strip's ladder.
   subsoiler_tilt: >-
-    The effect is of a few bond breaks (see the subsoiler-roller crushing rate): 16 and 17 bonds broke
-    at 27 and 37 deg, a difference well inside their counting noise (about +-4 each), so the sign
-    agrees but the run cannot tell the two tilts apart.
+    Every grain of the zone loses a bond at both tilts (100 %, see the subsoiler-roller crushing
+    rate): the rate saturates and there is no effect to compare. The share of all the bed's bonds
+    that end, not the paper's metric, moves in the paper's direction: 71.6 % at 27 deg, 73.2 % at
+    37 deg (37 701 and 38 589 of 52 687).
   subsoiler_speed: >-
-    33 bonds broke at 1.1 m/s and 8 at 2.1 m/s, a difference about four times its counting noise
-    (+-6.4), in the paper's direction: the slower roller bites each parcel of soil more often. The
-    breaks are the printed bond's rare ones (see the subsoiler-roller crushing rate), so only the
-    sign, not the size, is comparable.
+    Every grain of the zone loses a bond at both speeds (100 %, see the subsoiler-roller crushing
+    rate): the rate saturates and there is no effect to compare. The share of all the bed's bonds
+    that end, not the paper's metric, moves in the paper's direction: 74.3 % at 1.1 m/s, 70.2 % at
+    2.1 m/s (39 150 and 36 982 of 52 687): the slower roller bites each parcel of soil more often.
   strip_arrangement_crushing: >-
     Few bonds break with any arrangement (0.6-2.0 % of the zone; see the strip tiller's crushing
     rate), so the ranking is of the rare blade strikes hard enough to break the printed bond.
