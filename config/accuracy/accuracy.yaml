@@ -51,15 +51,21 @@ scenarios:
     note: >-
       The bin is 2.0 m long since 2026-12-15 (it was 1.0 m, where the crushing roller, 0.8 m behind
       the tines, never reached the crushing zone and the load window held no roller load), and the
-      counts doubled. The roller's torque falls with the grain size (202, 163, 142, 128 N m at 19,
-      12.5, 9.5, 6.6 mm, order about 2.5; halving the time step at 12.5 mm moves it by 1 %): standard is
-      10.5 % above fine and quick 27 %, so no level below fine is within 5 %; standard's difference
-      is inside its noise (+-43 N m from the roller's tooth strikes, +-17 at fine). The power
-      follows it (6.6, 5.3, 4.6, 4.2 kW for the 0.5 m section; four sections, 17-18.5 kW at
-      standard and fine, against the 19.24 kW seed 001 reports for the 2 m roller, a figure its own
-      table 9 does not reproduce). The draft (215, 160, 161, 172 N, +-88-197 N) is the tine's pull
-      less the PTO-driven roller's push and is within its noise at every level. Fine: 120 000
-      spheres, 1567 s of run after a 445 s bed.
+      counts doubled. Since 2026-12-16 bonds end with their contact (formation_ratio 1.05), which
+      ends 63-80 % of them in a pass instead of a few dozen; the bonds are springs of
+      0.6 N/m, so the loads moved only by their noise (torque 163 to 169 N m at quick, 142 to 140
+      at standard, 128 to 130 at fine). The roller's torque falls with the grain size (206, 169,
+      140, 130 N m at 19, 12.5, 9.5, 6.6 mm, order about 2.8; halving the time step at 12.5 mm
+      moves it to 159 +-10): standard is 8.2 % above fine and quick 30 %, so no level below fine is
+      within 5 %; standard's difference is inside its noise (+-44 N m from the roller's tooth
+      strikes, +-19 at fine), and the fine level's own 2-sigma band (30 %) is too wide to say which
+      level is within 5 % of the converged torque. The power follows it (6.8, 5.4, 4.5, 4.1 kW for
+      the 0.5 m section; four sections, 16-18 kW at standard and fine, against the 19.24 kW seed
+      001 reports for the 2 m roller, a figure its own table 9 does not reproduce). The draft (298,
+      121, 81, 58 N, +-94-215 N) is the tine's pull less the PTO-driven roller's push and is within
+      its noise at every level. Wall times fell (23, 119, 382, 1567 s before, 18, 92, 268, 1262 s
+      now): fewer bonds to carry once they end, and the tool contact's box tests come first again.
+      Fine: 120 000 spheres, 1262 s of run after a 306 s bed.
     levels:
       # 19 mm grains settle into the bed with 43 % overlap, inside the scene's 50 % guard.
       - {name: coarse, profile: quick, radius: 0.01875,

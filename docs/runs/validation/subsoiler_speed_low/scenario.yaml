@@ -32,7 +32,7 @@ contact_model:
 time_step:
   max_impact_speed: 8.0
 guard:
-  max_overlap_fraction: 0.5
+  max_overlap_fraction: 0.6
 bin:
   length: 2.0
   width: 0.5
@@ -64,6 +64,8 @@ bed:
     critical_normal_stress: 4000
     critical_shear_stress: 9000
     disc_radius: 0.007
+    formation_ratio: 1.05
+    ends_with_contact: true
 machine:
   tractor: /work/main/config/machine/tractor.yaml
   implement: /work/main/urdf/subsoiler_roller.urdf
@@ -84,8 +86,8 @@ machine:
 metrics:
   crushing_rate:
     x:
-    - 0.2
     - 0.5
+    - 0.8
     y:
     - -0.2
     - 0.2

@@ -64,6 +64,8 @@ bed:
     critical_normal_stress: 4000
     critical_shear_stress: 9000
     disc_radius: 0.007
+    formation_ratio: 1.05
+    ends_with_contact: true
 machine:
   tractor: /work/main/config/machine/tractor.yaml
   implement: /work/main/urdf/subsoiler_roller.urdf
@@ -84,8 +86,8 @@ machine:
 metrics:
   crushing_rate:
     x:
-    - 0.2
     - 0.5
+    - 0.8
     y:
     - -0.2
     - 0.2
