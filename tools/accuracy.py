@@ -311,7 +311,8 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
            "difference from the reference, relative to it, and `: noise` marks an error smaller than that.", ""]
     csv = ["scenario,level,radius_m,particles,time_step_s,wall_time_s,metric,value,relative_error,sem,noise_2sigma"]
     for scenario, sc in cfg["scenarios"].items():
-        rows, ref, orders, _ = analyse(sc, os.path.join(runs_dir, scenario), scenario)
+        scenario_dir = os.path.join(runs_dir, scenario)
+        rows, ref, orders, _ = analyse(sc, scenario_dir, scenario)
         out += [f"## {scenario}", ""]
         if len(rows) < 2:
             out += [f"Fewer than two levels have run ({len(rows)} of {len(sc['levels'])}); nothing to compare.", ""]
@@ -319,7 +320,6 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
         missing = [lv["name"] for lv in sc["levels"] if lv["name"] not in {r["level"] for r in rows}]
         if missing:
             out += [f"Not run: {', '.join(missing)}; the reference is `{ref}`.", ""]
-        scenario_dir = os.path.join(runs_dir, scenario)
         names = [lv["name"] for lv in sc["levels"]] + [n for n, _ in replica_specs(scenario, sc)]
         builds = tillage_cases.builds_line((n, os.path.join(scenario_dir, n)) for n in names)
         if builds:
@@ -362,7 +362,7 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
             out.append("The reference's own 2σ band is wider than the tolerance for " +
                        ", ".join(f"`{k}` (±{fmt(100 * rows[-1]['own_noise'][k], 2)} %)" for k in wide) +
                        f": these runs cannot decide which level is within {100 * tol:g} % of the converged value.")
-        check, check_csv = seed_check(scenario, sc, os.path.join(runs_dir, scenario), rows[-1])
+        check, check_csv = seed_check(scenario, sc, scenario_dir, rows[-1])
         if check:
             out += [""] + check[:-1]
             csv += check_csv
