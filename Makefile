@@ -40,8 +40,10 @@ demo: build
 
 test: build
 	@rm -rf $(WS)/build/test_results
-	@$(CATKIN) -j$(JOBS) tests 2>&1 | tee $(WS)/build-tests.log | grep -E "error|warning:" || true
-	@if grep -E "^$(CURDIR)/(src|tests)/.*warning:" $(WS)/build-tests.log; then echo "test: warnings in our code"; exit 1; fi
+	@$(CATKIN) -j$(JOBS) tests 2>&1 | tee $(WS)/build-tests.log | { grep -E "error|warning:" || true; }; \
+	  test $${PIPESTATUS[0]} -eq 0 || { echo "test: building the tests FAILED (see $(WS)/build-tests.log)"; \
+	  echo "tests: 0 passed, 1 failed"; exit 1; }
+	@if grep -E "^$(CURDIR)/(src|tests)/.*warning:" $(WS)/build-tests.log; then echo "test: warnings in our code"; echo "tests: 0 passed, 1 failed"; exit 1; fi
 	@$(CATKIN) -j1 run_tests > $(WS)/run_tests.log 2>&1 || true
 	@grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|FAILURE|rostest" $(WS)/run_tests.log | grep -v "RUN" | tail -n 60 || true
 	@bash tools/run_catkin_lint.sh $(WS)/build/test_results/tillage_sim/catkin_lint.xml || true

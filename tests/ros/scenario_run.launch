@@ -4,7 +4,8 @@
        scenario and its expectations (tests/ros/scenarios/<name>.yaml). -->
   <arg name="scenario"/>
   <arg name="implement" default=""/>
-  <arg name="out" default="/tmp/tillage_sim_rostest_$(arg scenario)"/>
+  <!-- A fresh folder per run: files left by an earlier run must not pass for this one's. -->
+  <arg name="out" default="/tmp/$(anon tillage_sim_rostest)_$(arg scenario)"/>
   <arg name="cloud_period" default="0.05"/>
   <include file="$(find tillage_sim)/launch/scenario.launch">
     <arg name="scenario" value="$(arg scenario)"/>

@@ -157,13 +157,14 @@ void check_scenario_run() {
   int killed = -1;
   for (int attempt = 0; attempt < 5 && killed != 0; ++attempt) {
     if (attempt) ros::WallDuration(1.0).sleep();
-    killed = std::system("rosnode kill /recorder > /tmp/tillage_rosnode_kill.log 2>&1");
+    killed = std::system(("rosnode kill /recorder > " + out + "/rosnode_kill.log 2>&1").c_str());
   }
-  ASSERT_EQ(killed, 0) << "rosnode kill /recorder failed: see /tmp/tillage_rosnode_kill.log";
+  ASSERT_EQ(killed, 0) << "rosnode kill /recorder failed: see " << out << "/rosnode_kill.log";
   for (int i = 0; i < 1000 && !std::filesystem::exists(bag); ++i) ros::WallDuration(0.01).sleep();
   ASSERT_TRUE(std::filesystem::exists(bag)) << bag << " was not closed";
   const auto topics = bag_topics(bag);
   for (const auto& t : recorded) EXPECT_TRUE(topics.count(t)) << bag << " lacks " << t;
+  if (!::testing::Test::HasFailure()) std::filesystem::remove_all(out);  // a failed run's folder stays to be read
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -36,10 +37,18 @@ TEST(TillageLockstep, BladePassThroughTheNodeSet) {
   auto h = nh.subscribe<sensor_msgs::PointCloud2>("/soil/height_map", 10, [&](const sensor_msgs::PointCloud2::ConstPtr&) { ++heights; });
   auto o = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/metrics/online", 1000, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr&) { ++online; });
   // The same scenario headless, while the node set prepares its bed.
-  const std::string out = "/tmp/tillage_sim_rostest_blade_pass_headless";
+  // Fresh folders for both runs, so no file from an earlier run can stand in for this one's.
+  std::string node_out;
+  ASSERT_TRUE(ros::NodeHandle("~").getParam("node_out", node_out));
+  char headless_dir[] = "/tmp/tillage_sim_rostest_headless_XXXXXX";
+  ASSERT_NE(mkdtemp(headless_dir), nullptr);
+  const std::string out = headless_dir;
   const std::string cmd = std::string(TILLAGE_RUN_BIN) + " " + TILLAGE_SOURCE_DIR +
                           "/tests/unit/fixtures/scenarios/blade_pass.yaml --quiet --bed-cache '' --threads 2 --out " + out;
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << cmd << ": " << (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                              : "exit status " + std::to_string(WEXITSTATUS(status)));
   const auto j = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(150.0);
   while (metrics.empty() && ros::WallTime::now() < deadline) {
@@ -57,7 +66,7 @@ TEST(TillageLockstep, BladePassThroughTheNodeSet) {
   EXPECT_GT(online, 30);
 
   // Everything but the clocks on the wall.
-  const auto node = nlohmann::json::parse(std::ifstream("/tmp/tillage_sim_rostest_blade_pass/metrics.json"));
+  const auto node = nlohmann::json::parse(std::ifstream(node_out + "/metrics.json"));
   int compared = 0;
   for (const auto& [key, value] : j["metrics"].items()) {
     if (key.find("wall") != std::string::npos || key == "real_time_factor" || key == "tool_time_s") continue;
@@ -67,12 +76,14 @@ TEST(TillageLockstep, BladePassThroughTheNodeSet) {
     ++compared;
   }
   EXPECT_GE(compared, 10);
+  if (!::testing::Test::HasFailure()) std::filesystem::remove_all(out);
   // metrics_node wrote its file when the final metrics arrived.
-  for (int i = 0; i < 200 && !std::filesystem::exists("/tmp/tillage_sim_rostest_blade_pass/metrics_ros.json"); ++i) {
+  for (int i = 0; i < 200 && !std::filesystem::exists(node_out + "/metrics_ros.json"); ++i) {
     ros::spinOnce();
     ros::WallDuration(0.01).sleep();
   }
-  EXPECT_TRUE(std::filesystem::exists("/tmp/tillage_sim_rostest_blade_pass/metrics_ros.json"));
+  EXPECT_TRUE(std::filesystem::exists(node_out + "/metrics_ros.json"));
+  if (!::testing::Test::HasFailure()) std::filesystem::remove_all(node_out);  // a failed run's folder stays to be read
 }
 
 }  // namespace
