@@ -91,6 +91,10 @@ class ToolForceEngine final : public ForceEngine {
     int n = 0;
     Contact c[kMaxContacts];
   };
+  struct NearSphere {
+    uint32_t index;
+    uint8_t images;  // bit k: image k lies in the link's padded world box
+  };
 
  public:
   ToolForceEngine(const MaterialTable& materials, ToolSet& tools, PeriodicY periodic)
@@ -137,25 +141,22 @@ class ToolForceEngine final : public ForceEngine {
       const double margin = r_max + reach_extra;
       const Vec3 lo = mesh.lower() - Vec3::Constant(margin);
       const Vec3 hi = mesh.upper() + Vec3::Constant(margin);
-      // World y band an image must lie in to come within margin of the mesh (or of the section),
-      // tested before the transform into the link frame.
-      double band_lo = -std::numeric_limits<double>::infinity(), band_hi = -band_lo;
-      if (periodic_.enabled) {
-        const Vec3 a = mesh.lower(), b = mesh.upper();
-        band_lo = std::numeric_limits<double>::infinity();
-        band_hi = -band_lo;
-        for (int corner = 0; corner < 8; ++corner) {
-          const Vec3 local((corner & 1) ? b.x() : a.x(), (corner & 2) ? b.y() : a.y(), (corner & 4) ? b.z() : a.z());
-          const double y = (pose.transform * local).y();
-          band_lo = std::min(band_lo, y);
-          band_hi = std::max(band_hi, y);
-        }
-        band_lo -= margin * (1.0 + 1e-9);
-        band_hi += margin * (1.0 + 1e-9);
-        if (section) {
-          band_lo = std::max(band_lo, section_lo - margin * (1.0 + 1e-9));
-          band_hi = std::min(band_hi, section_hi + margin * (1.0 + 1e-9));
-        }
+      // The mesh's box in the world at this pose, padded by margin (and in y cut to the section
+      // and its margin): a sphere image outside it is out of reach of every triangle. Testing it
+      // needs no transform, so a tight first pass over all spheres keeps only the few near the
+      // link, and the costly per-image work below runs on those alone.
+      Vec3 world_lo = Vec3::Constant(std::numeric_limits<double>::infinity()), world_hi = -world_lo;
+      for (const Vec3& v : mesh.vertices) {
+        const Vec3 w = pose.transform * v;
+        world_lo = world_lo.cwiseMin(w);
+        world_hi = world_hi.cwiseMax(w);
+      }
+      const double pad = margin * (1.0 + 1e-9);
+      world_lo.array() -= pad;
+      world_hi.array() += pad;
+      if (section) {
+        world_lo.y() = std::max(world_lo.y(), section_lo - pad);
+        world_hi.y() = std::min(world_hi.y(), section_hi + pad);
       }
       const auto& old = history_[li];
       std::vector<std::vector<std::pair<uint32_t, Contacts>>> fresh(nt);
@@ -163,23 +164,38 @@ class ToolForceEngine final : public ForceEngine {
       std::vector<int> count(nt, 0);
       std::vector<OverlapRecord> worst(nt);
       std::vector<std::vector<ToolContactRecord>> records(nt);
+      near_.resize(nt);
       const long n = static_cast<long>(p.size());
 #pragma omp parallel
       {
         const int th = omp_thread_id();
+        // Each thread keeps the spheres of its own static share, in order, so sums and history
+        // come out in the same order as one pass over all spheres would give them.
+        std::vector<NearSphere>& near = near_[th];
+        near.clear();
+#pragma omp for schedule(static) nowait
+        for (long ii = 0; ii < n; ++ii) {
+          const Vec3& x = p.x[static_cast<size_t>(ii)];
+          if (x.x() < world_lo.x() || x.x() > world_hi.x() || x.z() < world_lo.z() || x.z() > world_hi.z()) continue;
+          uint8_t images_near = 0;
+          for (int image = 0; image < n_images; ++image) {
+            const double y = x.y() + images[image];
+            if (y >= world_lo.y() && y <= world_hi.y()) images_near |= uint8_t(1u << image);
+          }
+          if (images_near) near.push_back({static_cast<uint32_t>(ii), images_near});
+        }
         std::vector<uint32_t> cand;
         std::vector<ClosestPoint> hits, acc;
-#pragma omp for schedule(static)
-        for (long ii = 0; ii < n; ++ii) {
-          const size_t i = static_cast<size_t>(ii);
+        for (const NearSphere& ns : near) {
+          const size_t i = ns.index;
           const double ri = p.radius[i];
           const PairConstants& pc = table[p.material[i] * nm + tool_mat];
           double reach = -1.0;  // worked out once an image passes the box tests
           Contacts now;
           for (int image = 0; image < n_images; ++image) {
+            if (!(ns.images >> image & 1u)) continue;
             const double image_y = images[image];
             const Vec3 xi = p.x[i] + Vec3(0, image_y, 0);
-            if (xi.y() < band_lo || xi.y() > band_hi) continue;
             const Vec3 xl = inv * xi;
             if ((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any()) continue;
             if (reach < 0.0) {
@@ -316,6 +332,7 @@ class ToolForceEngine final : public ForceEngine {
   ToolSet& tools_;
   PeriodicY periodic_;
   std::vector<std::unordered_map<uint32_t, Contacts>> history_;  // per link, keyed by particle id
+  std::vector<std::vector<NearSphere>> near_;                     // per thread, reused across links and steps
   OverlapRecord worst_;
 };
 
