@@ -1,8 +1,10 @@
 #include "metrics/tillage_metrics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace tillage::metrics {
 
@@ -133,11 +135,60 @@ std::vector<double> samples_within(const std::vector<double>& profile, double y_
   return out;
 }
 
-std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count) {
+std::vector<char> resting_on_bed(const dem::Particles& p, double slack) {
+  if (!(slack >= 0.0 && slack <= 1.0)) throw dem::ConfigError("resting_on_bed: slack must lie in [0, 1]");
+  const size_t n = p.size();
+  std::vector<char> out(n, 0);
+  if (n == 0) return out;
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  const double cell = 2.0 * r_max * (1.0 + slack);
+  auto key_of = [&](long i, long j, long k) { return (i * 73856093L) ^ (j * 19349663L) ^ (k * 83492791L); };
+  auto cell_of = [&](const dem::Vec3& x) {
+    return std::array<long, 3>{long(std::floor(x.x() / cell)), long(std::floor(x.y() / cell)), long(std::floor(x.z() / cell))};
+  };
+  std::unordered_map<long, std::vector<uint32_t>> grid;
+  for (size_t i = 0; i < n; ++i) {
+    const auto c = cell_of(p.x[i]);
+    grid[key_of(c[0], c[1], c[2])].push_back(static_cast<uint32_t>(i));
+  }
+  std::vector<uint32_t> parent(n);
+  for (size_t i = 0; i < n; ++i) parent[i] = static_cast<uint32_t>(i);
+  auto root = [&](uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const auto c = cell_of(p.x[i]);
+    for (long di = -1; di <= 1; ++di)
+      for (long dj = -1; dj <= 1; ++dj)
+        for (long dk = -1; dk <= 1; ++dk) {
+          const auto it = grid.find(key_of(c[0] + di, c[1] + dj, c[2] + dk));
+          if (it == grid.end()) continue;
+          for (uint32_t j : it->second) {
+            if (j <= i) continue;
+            const double reach = (1.0 + slack) * (p.radius[i] + p.radius[j]);
+            if ((p.x[i] - p.x[j]).squaredNorm() >= reach * reach) continue;
+            const uint32_t a = root(static_cast<uint32_t>(i)), b = root(j);
+            if (a != b) parent[std::max(a, b)] = std::min(a, b);
+          }
+        }
+  }
+  std::vector<size_t> size(n, 0);
+  for (size_t i = 0; i < n; ++i) ++size[root(static_cast<uint32_t>(i))];
+  const size_t bed = static_cast<size_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  for (size_t i = 0; i < n; ++i) out[i] = root(static_cast<uint32_t>(i)) == bed;
+  return out;
+}
+
+std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count,
+                                    const std::vector<char>* on_bed) {
   if (count < 2) throw dem::ConfigError("surface_profile: at least two samples");
+  if (on_bed && on_bed->size() != p.size()) throw dem::ConfigError("surface_profile: on_bed must flag every particle");
   const double spacing = (y_hi - y_lo) / (count - 1);
   std::vector<double> h(count, -std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < p.size(); ++i) {
+    if (on_bed && !(*on_bed)[i]) continue;
     if (std::fabs(p.x[i].x() - x) > half_width) continue;
     const long k = std::lround((p.x[i].y() - y_lo) / spacing);
     if (k < 0 || k >= count || std::fabs(p.x[i].y() - (y_lo + k * spacing)) > 0.5 * spacing) continue;

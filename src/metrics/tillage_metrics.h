@@ -44,9 +44,16 @@ double batch_means_sem_about_trend(const std::vector<double>& t, const std::vect
 // Least-squares slope of v over t (at least two distinct times).
 double trend_slope(const std::vector<double>& t, const std::vector<double>& v);
 
+// The spheres that rest on the bed: the largest group of spheres linked by contacts (centres
+// closer than (1 + slack) times the sum of their radii). A grain thrown into the air, alone or
+// with a few others, touches no grain of that group, and its top is not the soil's surface.
+std::vector<char> resting_on_bed(const dem::Particles& p, double slack = 0.01);
+
 // Surface heights sampled at `count` equally spaced points along y at fixed x (the highest
 // sphere top within +-half_width in x and +-spacing/2 in y; NaN where no particle is found).
-std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count);
+// With `on_bed` (from resting_on_bed), only the spheres it flags count.
+std::vector<double> surface_profile(const dem::Particles& p, double x, double half_width, double y_lo, double y_hi, int count,
+                                    const std::vector<char>* on_bed = nullptr);
 
 // The finite samples of a profile whose samples lie `spacing` apart from y_lo, at lo <= y <= hi.
 std::vector<double> samples_within(const std::vector<double>& profile, double y_lo, double spacing, double lo, double hi);

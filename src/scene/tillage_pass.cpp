@@ -282,9 +282,11 @@ std::vector<Metric> TillagePass::metrics() const {
     const auto& pr = *scenario_.metrics.surface;
     const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
     std::vector<double> flat, widths;
+    // Grains still in the air (the rotor throws some 2 m up) would stand for the surface.
+    const std::vector<char> on_bed = metrics::resting_on_bed(p);
     for (int k = 0; k < pr.stations; ++k) {
       const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
-      std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples);
+      std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &on_bed);
       const std::vector<double> core = metrics::samples_within(h, pr.y_lo, spacing, pr.flat_y_lo, pr.flat_y_hi);
       if (core.size() >= 2) flat.push_back(metrics::sample_std(core));
       // Worked strip: where the surface soil moved more than the threshold (see worked_threshold).
@@ -310,11 +312,12 @@ std::vector<Metric> TillagePass::metrics() const {
     // Ridge height: how far the soil thrown onto the ridge region stands above the prepared surface.
     const metrics::Box b = region_box(*scenario_.metrics.ridge, surface_);
     const double cell = 0.02;
+    const std::vector<char> on_bed = metrics::resting_on_bed(p);  // not the grains in flight
     std::vector<double> tops;
     for (double x = b.lo.x(); x < b.hi.x(); x += cell) {
       double top = -1e9;
       for (size_t i = 0; i < p.size(); ++i)
-        if (std::fabs(p.x[i].x() - x - 0.5 * cell) < 0.5 * cell && p.x[i].y() >= b.lo.y() && p.x[i].y() < b.hi.y())
+        if (on_bed[i] && std::fabs(p.x[i].x() - x - 0.5 * cell) < 0.5 * cell && p.x[i].y() >= b.lo.y() && p.x[i].y() < b.hi.y())
           top = std::max(top, p.x[i].z() + p.radius[i]);
       if (top > -1e8) tops.push_back(top - surface_);
     }
