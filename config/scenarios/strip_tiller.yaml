@@ -37,9 +37,15 @@ bed:
     - {name: subsoil, material: soil, depth: [0.15, 1.0]}
   layers_per_batch: 6
   compaction: {target_bulk_density: 1540, plate_speed: 0.01}
-  # Seed 001's bond as printed (see config/scenarios/subsoiler_roller.yaml for why
-  # ends_with_contact stays off).
-  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007}
+  # Seed 001's bond as printed, read as EDEM does: it ends with its contact, found at 1.05 times
+  # the touching distance (the ratio chosen for the subsoiler-roller; see
+  # config/scenarios/subsoiler_roller.yaml). Read by stress alone it broke 0.6 % of the zone.
+  # Control with no tool in the bin (quick, machine standing, rear wall opening, 2026-12-16): this
+  # denser bed slumps only at its rear face - surface grains starting at x < 0.1 m moved 70 mm
+  # (median), at 0.1-0.2 m 22 % moved more than 2 mm, beyond 0.2 m none - and the crushing zone
+  # (x 0.2-0.5 m) reads 0.8 % (2965 of 63 260 bonds end, all at the face), x 0.5-0.8 m 0.0 %.
+  bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
+          formation_ratio: 1.05, ends_with_contact: true}
 
 machine:
   tractor: ../machine/tractor.yaml
