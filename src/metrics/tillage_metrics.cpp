@@ -135,8 +135,9 @@ std::vector<double> samples_within(const std::vector<double>& profile, double y_
   return out;
 }
 
-std::vector<char> resting_on_bed(const dem::Particles& p, double slack) {
+std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double slack) {
   if (!(slack >= 0.0 && slack <= 1.0)) throw dem::ConfigError("resting_on_bed: slack must lie in [0, 1]");
+  if (!std::isfinite(floor_z)) throw dem::ConfigError("resting_on_bed: floor_z must be finite");
   const size_t n = p.size();
   std::vector<char> out(n, 0);
   if (n == 0) return out;
@@ -174,10 +175,10 @@ std::vector<char> resting_on_bed(const dem::Particles& p, double slack) {
           }
         }
   }
-  std::vector<size_t> size(n, 0);
-  for (size_t i = 0; i < n; ++i) ++size[root(static_cast<uint32_t>(i))];
-  const size_t bed = static_cast<size_t>(std::max_element(size.begin(), size.end()) - size.begin());
-  for (size_t i = 0; i < n; ++i) out[i] = root(static_cast<uint32_t>(i)) == bed;
+  std::vector<char> on_floor(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    if (p.x[i].z() - p.radius[i] <= floor_z + slack * p.radius[i]) on_floor[root(static_cast<uint32_t>(i))] = 1;
+  for (size_t i = 0; i < n; ++i) out[i] = on_floor[root(static_cast<uint32_t>(i))];
   return out;
 }
 

@@ -44,10 +44,12 @@ double batch_means_sem_about_trend(const std::vector<double>& t, const std::vect
 // Least-squares slope of v over t (at least two distinct times).
 double trend_slope(const std::vector<double>& t, const std::vector<double>& v);
 
-// The spheres that rest on the bed: the largest group of spheres linked by contacts (centres
-// closer than (1 + slack) times the sum of their radii). A grain thrown into the air, alone or
-// with a few others, touches no grain of that group, and its top is not the soil's surface.
-std::vector<char> resting_on_bed(const dem::Particles& p, double slack = 0.01);
+// The spheres that rest on the bin floor (at z = floor_z), directly or through others: groups of
+// spheres linked by contacts (centres closer than (1 + slack) times the sum of their radii) of
+// which one sphere touches the floor. Not the largest group alone: a tine cutting to the floor
+// parts the bed in two. A grain thrown into the air, alone or with a few others, touches no such
+// group, and its top is not the soil's surface.
+std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double slack = 0.01);
 
 // Surface heights sampled at `count` equally spaced points along y at fixed x (the highest
 // sphere top within +-half_width in x and +-spacing/2 in y; NaN where no particle is found).

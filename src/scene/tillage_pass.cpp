@@ -283,7 +283,7 @@ std::vector<Metric> TillagePass::metrics() const {
     const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
     std::vector<double> flat, widths;
     // Grains still in the air (the rotor throws some 2 m up) would stand for the surface.
-    const std::vector<char> on_bed = metrics::resting_on_bed(p);
+    const std::vector<char> on_bed = metrics::resting_on_bed(p, 0.0);
     for (int k = 0; k < pr.stations; ++k) {
       const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
       std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &on_bed);
@@ -312,7 +312,7 @@ std::vector<Metric> TillagePass::metrics() const {
     // Ridge height: how far the soil thrown onto the ridge region stands above the prepared surface.
     const metrics::Box b = region_box(*scenario_.metrics.ridge, surface_);
     const double cell = 0.02;
-    const std::vector<char> on_bed = metrics::resting_on_bed(p);  // not the grains in flight
+    const std::vector<char> on_bed = metrics::resting_on_bed(p, 0.0);  // not the grains in flight
     std::vector<double> tops;
     for (double x = b.lo.x(); x < b.hi.x(); x += cell) {
       double top = -1e9;

@@ -123,17 +123,21 @@ TEST(TillageMetrics, TrenchWidthFromTheSurfaceProfile) {
 }
 
 TEST(TillageMetrics, GrainsInFlightAreNotTheSurface) {
-  // A touching 10 x 10 x 2 lattice of 5 mm spheres (top at 20 mm), one grain 0.3 m above sample 3
-  // and a touching pair of grains 0.5 m above sample 6: only the lattice rests on the bed, and the
-  // profile read on it is flat at 20 mm, while the raw profile takes the grains' tops.
+  // A touching 10 x 10 x 2 lattice of 5 mm spheres on the floor z = 0 (top at 20 mm), parted in
+  // two by a 1 mm slot at y = 50 mm as a tine to the floor leaves it, one grain 0.3 m above sample
+  // 3 and a touching pair of grains 0.5 m above sample 6: both halves rest on the bed, the grains
+  // do not, and the profile read on the bed is flat at 20 mm, while the raw one takes their tops.
   const double r = 0.005;
   dem::Particles p = lattice(10, 10, 2, r);
+  for (auto& x : p.x)
+    if (x.y() > 0.05) x.y() += 0.001;
+  for (size_t i = 0; i < p.size(); ++i) p.x[i].z() -= 1e-6;  // resting: pressed into the floor a little
   const size_t bed = p.size();
   p.add_sphere(dem::Vec3(0.015, (2 * 3 + 1) * r, 0.3), r, 2650, 0);
   p.add_sphere(dem::Vec3(0.015, (2 * 6 + 1) * r, 0.5), r, 2650, 0);
   p.add_sphere(dem::Vec3(0.015, (2 * 6 + 1) * r, 0.5 + 1.999 * r), r, 2650, 0);
   p.x0 = p.x;
-  const std::vector<char> on_bed = resting_on_bed(p);
+  const std::vector<char> on_bed = resting_on_bed(p, 0.0);
   ASSERT_EQ(on_bed.size(), p.size());
   for (size_t i = 0; i < bed; ++i) EXPECT_TRUE(on_bed[i]) << i;
   for (size_t i = bed; i < p.size(); ++i) EXPECT_FALSE(on_bed[i]) << i;
@@ -141,17 +145,19 @@ TEST(TillageMetrics, GrainsInFlightAreNotTheSurface) {
   EXPECT_NEAR(raw[3], 0.3 + r, 1e-12);
   EXPECT_NEAR(raw[6], 0.5 + 2.999 * r, 1e-12);
   const std::vector<double> resting = surface_profile(p, 0.015, 0.01, r, 19 * r, 10, &on_bed);
-  for (double h : resting) EXPECT_NEAR(h, 4 * r, 1e-12);
+  for (double h : resting) EXPECT_NEAR(h, 4 * r - 1e-6, 1e-12);
   EXPECT_NEAR(sample_std(resting), 0.0, 1e-12);
-  // Spheres 1 % apart still touch at the default slack; 2 % apart they do not.
+  // A stack on the floor z = -r: spheres 0.9 % apart still touch at the default slack; 2 % apart
+  // they do not, and the top one is not on the bed.
   dem::Particles two;
   two.add_sphere(dem::Vec3(0, 0, 0), r, 2650, 0);
-  two.add_sphere(dem::Vec3(2.0 * r * 1.009, 0, 0), r, 2650, 0);
-  two.add_sphere(dem::Vec3(2.0 * r * (1.009 + 1.02), 0, 0), r, 2650, 0);
-  const std::vector<char> linked = resting_on_bed(two);
+  two.add_sphere(dem::Vec3(0, 0, 2.0 * r * 1.009), r, 2650, 0);
+  two.add_sphere(dem::Vec3(0, 0, 2.0 * r * (1.009 + 1.02)), r, 2650, 0);
+  const std::vector<char> linked = resting_on_bed(two, -r);
   EXPECT_TRUE(linked[0] && linked[1]);
   EXPECT_FALSE(linked[2]);
-  EXPECT_THROW(resting_on_bed(two, -0.1), dem::ConfigError);
+  EXPECT_THROW(resting_on_bed(two, 0.0, -0.1), dem::ConfigError);
+  EXPECT_THROW(resting_on_bed(two, std::nan("")), dem::ConfigError);
   const std::vector<char> short_mask(2, 1);
   EXPECT_THROW(surface_profile(two, 0.0, 0.01, -0.01, 0.01, 3, &short_mask), dem::ConfigError);
 }
