@@ -114,12 +114,15 @@ why_missed:
     paper's simulated 95 % and 1.6 above the field's 98.45 %. Read by stress alone the printed bond
     (4000 N/m3 per area, critical 4000 Pa) needs 1 m of stretch and broke 12 bonds (0.55 %).
   strip_crushing: >-
-    The strip tiller still reads seed 001's bond by stress alone (seed 002 gives only ranges, 0-200
-    N/m and 0-150 Pa), which breaks only where a blade strikes a bonded pair hard (0.6 % of the zone
-    at 12.5 mm, 0.4 % at 9 mm, docs/accuracy.md). The subsoiler-roller's contact reading is not
-    carried over yet: the strip's crushing zone and surface stations (x 0.2-0.5 m) lie in the soil
-    face that slumps when the rear wall opens, which by itself "crushed" 27-32 % of the
-    subsoiler-roller's zone there with no tool; moving them means re-running the strip's ladder.
+    Bonds end with their contact since 2026-12-16, as in the subsoiler-roller (formation_ratio
+    1.05); with no tool in the bin the bed reads 0.8 % of the zone crushed, all of it at the
+    slumping rear face (config/scenarios/strip_tiller.yaml). The rotor works the whole strip: 79 %
+    of all the bed's bonds end (84, 79, 72 % at 19, 12.5, 9 mm grains) and every grain of the zone
+    loses one, 100 % at every level, 6.7 points above the paper's simulated 93.26 % and 7.0 above
+    the field's 92.97 %. We think the paper's 7 % of grains that kept all their bonds rode in clods
+    that moved whole; here a clod is a handful of 9-19 mm grains, and a blade strike parts any
+    bonded pair by more than 5 % of their radii. Read by stress alone the printed bond broke 0.6 %
+    of the zone.
   subsoiler_tilt: >-
     Every grain of the zone loses a bond at both tilts (100 %, see the subsoiler-roller crushing
     rate): the rate saturates and there is no effect to compare. The share of all the bed's bonds
@@ -131,15 +134,19 @@ why_missed:
     that end, not the paper's metric, moves in the paper's direction: 74.3 % at 1.1 m/s, 70.2 % at
     2.1 m/s (39 150 and 36 982 of 52 687): the slower roller bites each parcel of soil more often.
   strip_arrangement_crushing: >-
-    Few bonds break with any arrangement (0.6-2.0 % of the zone; see the strip tiller's crushing
-    rate), so the ranking is of the rare blade strikes hard enough to break the printed bond.
+    Every arrangement ends a bond of every grain in the zone (100 %): the rate saturates, and no
+    arrangement is best. The share of all the bed's bonds that end, not the paper's metric, is
+    highest for the double helix as in the paper, by about one point: single helix 77.6 %, double
+    helix 78.7 %, one-way helix 78.2 % (49 103, 49 763 and 49 447 of 63 260).
   strip_flatness: >-
-    The flatness is the standard deviation of the highest grain top along the worked strip behind
-    the rotor (the bin is 1.8 m long since 2026-12-15, so the rotor has passed the stations; in
-    the 1 m bin they were still untilled). It falls with the grain size, 68 mm at this profile's
-    12.5 mm grains and 39 +-1.6 mm at the standard profile's 9 mm (docs/accuracy.md), so the
-    paper's 17.3 mm (grains under 40 mm in size, 12 s of work) needs finer grains than we can run
-    here; we do not tune it.
+    The flatness is the standard deviation of the top of the soil resting on the bed along the
+    worked strip behind the rotor. Since 2026-12-16 grains still in flight are left out: the rotor
+    throws some grains 2 m high, and one over a station stood for the surface (with the bonds ending, more
+    soil flies; the standard level read 132 +-26 mm). It is 30, 34 (34 at half dt) and 25 +-2.0 mm
+    at 19, 12.5 and 9 mm grains (docs/accuracy.md), against the paper's 17.3 mm; the bed with no
+    tool in the bin reads 23 mm at 12.5 mm grains, so at this profile much of the figure is the
+    roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in size,
+    worked for 12 s; we do not tune it.
   disc_ridge: >-
     Our ridge is the heap that the neighbouring units' discs throw from two 130 mm deep furrows onto
     a flat bed: that cross-section on a 0.2 m band stands about 0.2-0.26 m high, and so does ours.
@@ -150,21 +157,18 @@ why_missed:
   strip_width: >-
     Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
     that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
-    heave). At this profile's 12.5 mm grains it is 129 mm wider than the field's 300.9 mm (97 mm
-    at 9 mm) and narrows with the grain size (480, 430, 398 mm at 19, 12.5, 9 mm,
-    docs/accuracy.md), so part of the miss is resolution. We think
-    the rest is the bond: the printed bond needs 1 m of stretch to break (see the subsoiler-roller
-    crushing rate), so the soil beside the blades is not cut off at the strip's edge but dragged
-    0.12-0.3 m with it, and the edge fades instead of tearing. Until 2026-12-15 a fixed 20 mm
-    threshold counted the subsoilers' heave too and every grain across the bin; what was left of
-    a width (290 +-81 mm for all three arrangements alike) was the pattern of grain-free samples
-    in their common bed. The arrangements now give 420-430 mm, +-3-5.5 mm.
+    heave). At this profile's 12.5 mm grains it is 73 mm wider than the field's 300.9 mm and narrows
+    with the grain size (434, 374, 350 mm at 19, 12.5, 9 mm, docs/accuracy.md), so part of the miss
+    is resolution. Since the bonds end with their contact (2026-12-16) the soil beside the blades
+    tears off at the strip's edge instead of being dragged 0.12-0.3 m with it: the width fell from
+    430 to 374 mm at 12.5 mm and from 398 to 350 mm at 9 mm, as we had guessed while the printed
+    bond needed 1 m of stretch to break. The arrangements give 374-384 mm, +-8-9 mm.
   disc_angle: >-
     Not understood yet. In our generator a larger adjusting angle turns each disc's concave face
     further across the travel, which widens the furrow it cuts and throws more soil onto the ridge;
     the field trend of seed 003 (a lower ridge at a larger angle) may come from the soil spreading
     over the existing ridge's flanks, which our flat bed does not have (see the ridge height row).
   strip_arrangement_flatness: >-
-    At 12.5 mm grains the flatness is set mostly by the grain size: the three arrangements give
-    67.2-74.8 mm with a scatter of +-4.9-12.9 mm between stations, against the paper's 18.5-26 mm;
-    an order among values this close is not resolved by these runs.
+    At 12.5 mm grains the three arrangements give 33.1-34.2 mm with a scatter of +-2.0-2.2 mm
+    between stations (single helix 34.2, double helix 34.2, one-way helix 33.1 mm), against the
+    paper's 18.5-26 mm: an order among values this close is not resolved by these runs.
