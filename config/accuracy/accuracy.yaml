@@ -89,24 +89,24 @@ scenarios:
       metric zones (x 0.2-0.5 m) were still untilled - their surface grains had moved 4-7 cm,
       pushed by the subsoilers - so the flatness and width measured the heaved bed, not the rotor's
       work. Now the axis ends near x = 0.8 m, the zones' surface grains have been thrown back by
-      0.4-0.76 m (standard), and the load window is 0.72 s (it was 0.3 s). Draft (714, 517, 440 N
-      at 19, 12.5, 9 mm) and torque (219, 157, 137 N m) fall with the grain size; halving the time
-      step at 12.5 mm moves the draft by less than its noise (517 +-42 and 479 +-20 N), the torque
-      by 1 %. The flatness halves from 12.5 to 9 mm (68, 71 at half dt, 39 +-1.6 mm), far beyond
-      its noise: the 9 mm grains leave a finer surface, and the paper's 17 mm needs finer grains
-      still. The strip width is the half-maximum span of the surface soil's motion since
-      2026-12-15 (metrics.surface.band_fraction): 480, 430, 416 at half dt, 398 +-3.7 mm. Before,
-      a fixed 20 mm threshold counted the subsoilers' 60-90 mm heave and every grain across the
-      0.6 m bin (49, 290, 588 mm; one grain-free 10 mm sample also cut a strip in two at 12.5 mm);
-      a 0.1 m threshold still gave 530-570 mm, because the rotor drags the gaps' surface soil
-      0.12-0.3 m beside a strip whose own soil moves 0.4-0.76 m. The width falls with the grain size
-      well beyond its noise (by 50 and 32 mm per level, more than a grain diameter): quick is 8 %
-      above standard, and halving its time step brings it to 4.5 % (430 +-5.5 to 416 +-5.1 mm,
-      about two sigma), the only level below standard within 5 % on the width alone. The crushing rate is no
-      longer zero (6.3, 0.6, 0.4 %): a few bonds break where the rotor works. The fine level
-      (135 000 spheres: about 35 min of bed and 50 min of pass on the two cores) has not run; the
-      pass now ends 0.15 m short of the front wall (run.stop_before_wall), where the old 1 m
-      pass at 6.3 mm had pressed a grain to 64 % of its radius.
+      0.4-0.76 m (standard), and the load window is 0.72 s (it was 0.3 s). Since 2026-12-16 the
+      bonds end with their contact (as in the subsoiler-roller) and the surface is the top of the
+      soil resting on the bed, not of grains in flight (the rotor throws some 2 m high; one over a
+      station stood for the surface). Draft (590, 459, 427 N at 19, 12.5, 9 mm) and torque (214,
+      162, 141 N m) fall with the grain size; halving the time step at 12.5 mm moves the draft and
+      the torque by less than their noise (459 +-41 and 463 +-49 N; 162 +-5 and 166 +-12 N m). The
+      flatness is 30, 34 (34 at half dt) and 25 +-2.0 mm: standard is 28 % below quick, far beyond
+      the noise, so only standard is within 5 % of itself. The bed with no tool reads 23 mm at
+      12.5 mm grains. The strip width (the half-maximum span of the surface soil's motion,
+      metrics.surface.band_fraction) is 434, 374, 368 at half dt, 350 +-8.4 mm: quick is 7 % above
+      standard, about three sigma. Ending bonds narrowed it by 48-56 mm (430 and 398 mm before at
+      12.5 and 9 mm), as the soil beside the blades now tears off at the strip's edge. Before
+      2026-12-15 a fixed 20 mm threshold counted the subsoilers' 60-90 mm heave and every grain
+      across the 0.6 m bin. Every grain of the crushing zone loses a bond at every level (100 %;
+      84, 79, 72 % of all bonds end). The fine level (135 000 spheres: about 35 min of bed and 40-50
+      min of pass on the two cores) has not run; the pass ends 0.15 m short of the front wall
+      (run.stop_before_wall), where the old 1 m pass at 6.3 mm had pressed a grain to 64 % of its
+      radius.
     levels:
       - {name: coarse, profile: quick, radius: 0.01875,
          set: {particles: {count: 5040, radius_mean: 0.01875, radius_std: 0.001875}}}
@@ -118,14 +118,16 @@ scenarios:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
     profile_by: [ridge_height_mm]   # the paper's; the draft and the disc spin are reported
     note: >-
-      The ridge height agrees within its noise at every level (215-236 mm, +-13-15 mm between
-      batches of the ridge's length) and with the time step halved; so does the disc spin. Against
-      the fine level (190 000 spheres of 5.5 mm, 1210 s of run after a 187 s bed; run 2026-12-15)
-      standard's ridge is 3.4 % off and the cheapest level within 5 % (quick 5.4 %, coarse 6.2 %),
-      but the reference's own 2-sigma band is 14 %: no level is told apart from another, and the
-      ridge could choose a cheaper profile if a wider band were accepted. The draft does not
-      converge: it rises by 340-490 N through the load window at every level (the ridge's soil
-      piling up ahead of the unit), and about that rise its error is only +-5-30 N, so the fall
+      The ridge height agrees within its noise at every level (211-230 mm, +-15-28 mm between
+      batches of the ridge's length) and with the time step halved; so does the disc spin. Since
+      2026-12-16 it is the top of the soil resting on the bed, not of grains in flight (quick 226.7
+      -> 224.5 mm). Against the fine level (190 000 spheres of 5.5 mm, 881 s of run after a 153 s
+      bed; run 2026-12-16) coarse is 1.8 %, quick 4.4 %, standard 3.3 % and quick at half dt 7 %
+      off, but the reference's own 2-sigma band is 14 %: no level is told apart from another. The
+      report's "cheapest within 5 %" is then coarse by chance; the profiles are left as they are
+      until the ridge's noise is smaller than the tolerance. The draft does not converge: it rises
+      by 340-490 N through the load window at every level (the ridge's soil piling up ahead of the
+      unit), and about that rise its error is only +-5-30 N, so the fall
       with grain size (1066, 825, 720, 591 N at 16.5, 11, 8, 5.5 mm; order about 1.8) is well
       beyond the noise: standard is 22 % above fine and still falling. The ridge height, the
       paper's metric, chooses the profile; the draft is reported and needs finer grains still.

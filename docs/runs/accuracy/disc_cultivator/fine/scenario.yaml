@@ -73,6 +73,7 @@ machine:
   - disc_3_left
   - disc_3_right
   - depth_wheel_3
+  periodic_tools: repeat
   depth_control:
     mode: float
     working_depth: 0.13

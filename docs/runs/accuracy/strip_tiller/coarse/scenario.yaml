@@ -66,6 +66,8 @@ bed:
     critical_normal_stress: 4000
     critical_shear_stress: 9000
     disc_radius: 0.007
+    formation_ratio: 1.05
+    ends_with_contact: true
 machine:
   tractor: /work/main/config/machine/tractor.yaml
   implement: /work/main/urdf/strip_tiller.urdf
