@@ -1,10 +1,11 @@
 #include "metrics/tillage_metrics.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+
+#include "dem/neighbor_list.h"
 
 namespace tillage::metrics {
 
@@ -143,38 +144,31 @@ std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double
   if (n == 0) return out;
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
-  const double cell = 2.0 * r_max * (1.0 + slack);
-  auto key_of = [&](long i, long j, long k) { return (i * 73856093L) ^ (j * 19349663L) ^ (k * 83492791L); };
-  auto cell_of = [&](const dem::Vec3& x) {
-    return std::array<long, 3>{long(std::floor(x.x() / cell)), long(std::floor(x.y() / cell)), long(std::floor(x.z() / cell))};
-  };
-  std::unordered_map<long, std::vector<uint32_t>> grid;
-  for (size_t i = 0; i < n; ++i) {
-    const auto c = cell_of(p.x[i]);
-    grid[key_of(c[0], c[1], c[2])].push_back(static_cast<uint32_t>(i));
-  }
+  // The engine's own cell grid finds the candidate pairs: its skin covers the slack.
+  dem::NeighborList candidates(std::max(2.0 * r_max * slack, 1e-9 * r_max), 0);
+  candidates.build(p, nullptr);
   std::vector<uint32_t> parent(n);
   for (size_t i = 0; i < n; ++i) parent[i] = static_cast<uint32_t>(i);
   auto root = [&](uint32_t i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  for (size_t i = 0; i < n; ++i) {
-    const auto c = cell_of(p.x[i]);
-    for (long di = -1; di <= 1; ++di)
-      for (long dj = -1; dj <= 1; ++dj)
-        for (long dk = -1; dk <= 1; ++dk) {
-          const auto it = grid.find(key_of(c[0] + di, c[1] + dj, c[2] + dk));
-          if (it == grid.end()) continue;
-          for (uint32_t j : it->second) {
-            if (j <= i) continue;
-            const double reach = (1.0 + slack) * (p.radius[i] + p.radius[j]);
-            if ((p.x[i] - p.x[j]).squaredNorm() >= reach * reach) continue;
-            const uint32_t a = root(static_cast<uint32_t>(i)), b = root(j);
-            if (a != b) parent[std::max(a, b)] = std::min(a, b);
-          }
-        }
-  }
+  auto link = [&](uint32_t i, uint32_t j) {
+    const uint32_t a = root(i), b = root(j);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  const auto& offsets = candidates.offsets();
+  const auto& neighbors = candidates.neighbors();
+  for (uint32_t i = 0; i < n; ++i)
+    for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const uint32_t j = neighbors[k];
+      const double reach = (1.0 + slack) * (p.radius[i] + p.radius[j]);
+      if ((p.x[i] - p.x[j]).squaredNorm() < reach * reach) link(i, j);
+    }
+  // The list leaves out the pairs inside a rigid clump; a clump is one body.
+  std::unordered_map<int32_t, uint32_t> first_of_clump;
+  for (uint32_t i = 0; i < n; ++i)
+    if (p.clump[i] >= 0) link(i, first_of_clump.emplace(p.clump[i], i).first->second);
   std::vector<char> on_floor(n, 0);
   for (size_t i = 0; i < n; ++i)
     if (p.x[i].z() - p.radius[i] <= floor_z + slack * p.radius[i]) on_floor[root(static_cast<uint32_t>(i))] = 1;

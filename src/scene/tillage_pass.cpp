@@ -278,12 +278,14 @@ std::vector<Metric> TillagePass::metrics() const {
     m.push_back({"crushing_rate_pct", metrics::crushing_rate_pct(p, broken, region_box(*scenario_.metrics.crushing_zone, surface_))});
     m.push_back({"bonds_broken", static_cast<double>(breaks.size() - breaks_before_)});
   }
+  // The surface and the ridge are the tops of the soil resting on the bed: grains still in the
+  // air (the rotor throws some 2 m up) would stand for them.
+  const std::vector<char> on_bed =
+      scenario_.metrics.surface || scenario_.metrics.ridge ? metrics::resting_on_bed(p, 0.0) : std::vector<char>{};
   if (scenario_.metrics.surface) {
     const auto& pr = *scenario_.metrics.surface;
     const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
     std::vector<double> flat, widths;
-    // Grains still in the air (the rotor throws some 2 m up) would stand for the surface.
-    const std::vector<char> on_bed = metrics::resting_on_bed(p, 0.0);
     for (int k = 0; k < pr.stations; ++k) {
       const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
       std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &on_bed);
@@ -312,7 +314,6 @@ std::vector<Metric> TillagePass::metrics() const {
     // Ridge height: how far the soil thrown onto the ridge region stands above the prepared surface.
     const metrics::Box b = region_box(*scenario_.metrics.ridge, surface_);
     const double cell = 0.02;
-    const std::vector<char> on_bed = metrics::resting_on_bed(p, 0.0);  // not the grains in flight
     std::vector<double> tops;
     for (double x = b.lo.x(); x < b.hi.x(); x += cell) {
       double top = -1e9;

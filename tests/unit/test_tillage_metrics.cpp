@@ -156,6 +156,13 @@ TEST(TillageMetrics, GrainsInFlightAreNotTheSurface) {
   const std::vector<char> linked = resting_on_bed(two, -r);
   EXPECT_TRUE(linked[0] && linked[1]);
   EXPECT_FALSE(linked[2]);
+  // A rigid clump of two overlapping spheres, the lower one on the floor: the upper one rests too.
+  dem::Particles clumped;
+  clumped.add_sphere(dem::Vec3(0, 0, r), r, 2650, 0);
+  clumped.add_sphere(dem::Vec3(0, 0, 2.5 * r), r, 2650, 0);
+  clumped.clump = {7, 7};
+  const std::vector<char> clump_on_bed = resting_on_bed(clumped, 0.0);
+  EXPECT_TRUE(clump_on_bed[0] && clump_on_bed[1]);
   EXPECT_THROW(resting_on_bed(two, 0.0, -0.1), dem::ConfigError);
   EXPECT_THROW(resting_on_bed(two, std::nan("")), dem::ConfigError);
   const std::vector<char> short_mask(2, 1);
