@@ -43,9 +43,8 @@ TEST(TillageLockstep, BladePassThroughTheNodeSet) {
   char headless_dir[] = "/tmp/tillage_sim_rostest_headless_XXXXXX";
   ASSERT_NE(mkdtemp(headless_dir), nullptr);
   const std::string out = headless_dir;
-  // Passive OpenMP waits: this run and the node set share the cores, and threads spinning at a
-  // barrier while the other process holds the core made a 2 s run take over 160 s.
-  const std::string cmd = "OMP_WAIT_POLICY=passive " + std::string(TILLAGE_RUN_BIN) + " " + TILLAGE_SOURCE_DIR +
+  // It inherits OMP_WAIT_POLICY=passive from tillage_lockstep.test (see there why).
+  const std::string cmd = std::string(TILLAGE_RUN_BIN) + " " + TILLAGE_SOURCE_DIR +
                           "/tests/unit/fixtures/scenarios/blade_pass.yaml --quiet --bed-cache '' --threads 2 --out " + out;
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
