@@ -50,6 +50,18 @@ double crushing_rate_pct(const dem::Particles& p, const std::vector<char>& broke
   return 100.0 * b / n;
 }
 
+double bond_breakage_pct(const dem::Particles& p, const std::vector<IndexPair>& intact, const std::vector<IndexPair>& broken,
+                         const Box& zone) {
+  const auto in_zone = [&](const IndexPair& b) {
+    if (b.first >= p.size() || b.second >= p.size()) throw dem::ConfigError("bond breakage: a bond names a particle not in the set");
+    return inside(p.x0[b.first], zone) && inside(p.x0[b.second], zone);
+  };
+  const auto n_broken = static_cast<size_t>(std::count_if(broken.begin(), broken.end(), in_zone));
+  const auto n = n_broken + static_cast<size_t>(std::count_if(intact.begin(), intact.end(), in_zone));
+  if (n == 0) throw dem::ConfigError("bond breakage: no bond in the work zone");
+  return 100.0 * n_broken / n;
+}
+
 double mean(const std::vector<double>& v) {
   if (v.empty()) throw dem::ConfigError("mean of no samples");
   double s = 0.0;

@@ -2,6 +2,7 @@
 // be tested on a set whose answer is known by construction.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "dem/particles.h"
@@ -23,6 +24,14 @@ double layer_inversion_pct(const dem::Particles& p, int layer, const Box& origin
 // Seeds 001/002 eqs 24/34: crushing rate in percent, particles in `zone` (by initial position)
 // with at least one broken bond over all particles in it. broken[i] flags particle i.
 double crushing_rate_pct(const dem::Particles& p, const std::vector<char>& broken, const Box& zone);
+
+// The same zone read by its bonds: of the bonds whose two particles both started (x0) in `zone`,
+// the percentage that broke. Seed 001's single-tooth run prints 82 496 of 86 838 bonds broken and
+// a simulated rate of about 95 %: its rate is this share, since with 95 % of the bonds broken
+// hardly a particle would keep all of its own. Pairs are particle indices.
+using IndexPair = std::pair<size_t, size_t>;
+double bond_breakage_pct(const dem::Particles& p, const std::vector<IndexPair>& intact, const std::vector<IndexPair>& broken,
+                         const Box& zone);
 
 double mean(const std::vector<double>& v);
 // Sample standard deviation (n - 1): seed 002 eq 35's surface flatness S_k uses it.

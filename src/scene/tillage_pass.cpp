@@ -271,11 +271,18 @@ std::vector<Metric> TillagePass::metrics() const {
     std::unordered_map<uint32_t, size_t> index;
     for (size_t i = 0; i < p.size(); ++i) index[p.id[i]] = i;
     const auto& breaks = sim_.bonds()->breaks();
+    std::vector<metrics::IndexPair> broken_pairs, intact_pairs;
     for (size_t b = breaks_before_; b < breaks.size(); ++b) {
-      broken[index.at(breaks[b].id_i)] = 1;
-      broken[index.at(breaks[b].id_j)] = 1;
+      const size_t i = index.at(breaks[b].id_i), j = index.at(breaks[b].id_j);
+      broken[i] = broken[j] = 1;
+      broken_pairs.push_back({i, j});
     }
-    m.push_back({"crushing_rate_pct", metrics::crushing_rate_pct(p, broken, region_box(*scenario_.metrics.crushing_zone, surface_))});
+    for (const dem::Bond& b : sim_.bonds()->bonds()) intact_pairs.push_back({b.i, b.j});
+    const metrics::Box zone = region_box(*scenario_.metrics.crushing_zone, surface_);
+    // The papers' crushing rate is the share of the zone's bonds that broke (see bond_breakage_pct);
+    // the share of its grains that lost a bond is eq 24 read literally, and saturates first.
+    m.push_back({"crushing_rate_pct", metrics::bond_breakage_pct(p, intact_pairs, broken_pairs, zone)});
+    m.push_back({"grains_with_broken_bond_pct", metrics::crushing_rate_pct(p, broken, zone)});
     m.push_back({"bonds_broken", static_cast<double>(breaks.size() - breaks_before_)});
   }
   // The surface and the ridge are the tops of the soil resting on the bed: grains still in the

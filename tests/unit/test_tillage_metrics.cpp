@@ -56,6 +56,32 @@ TEST(TillageMetrics, CrushingRateOverTheWorkZone) {
   EXPECT_NEAR(crushing_rate_pct(p, broken, zone), 80.0, 1e-12);
 }
 
+// A row of grains bonded to their neighbours with every other bond broken: every grain has lost a
+// bond (the particle count reads 100 %) but half the bonds hold. Bonds reaching out of the zone do
+// not count, broken or not.
+TEST(TillageMetrics, BondBreakageCountsBondsNotGrains) {
+  const dem::Particles p = lattice(10, 1, 1, 0.01);  // centres x = 0.01 .. 0.19
+  const Box zone{dem::Vec3(0, 0, 0), dem::Vec3(0.16, 0.02, 0.02)};  // the first 8 grains
+  std::vector<IndexPair> intact, broken;
+  std::vector<char> lost(p.size(), 0);
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    if (i % 2 == 0) {
+      broken.push_back({i, i + 1});
+      lost[i] = lost[i + 1] = 1;
+    } else {
+      intact.push_back({i + 1, i});
+    }
+  }
+  // In the zone: bonds 0-1 .. 6-7, four broken (0-1, 2-3, 4-5, 6-7) and three whole.
+  EXPECT_NEAR(bond_breakage_pct(p, intact, broken, zone), 100.0 * 4 / 7, 1e-12);
+  EXPECT_NEAR(crushing_rate_pct(p, lost, zone), 100.0, 1e-12);
+  broken.push_back({7, 8});  // one end outside: not the zone's bond
+  EXPECT_NEAR(bond_breakage_pct(p, intact, broken, zone), 100.0 * 4 / 7, 1e-12);
+  const Box empty{dem::Vec3(1, 1, 1), dem::Vec3(2, 2, 2)};
+  EXPECT_THROW(bond_breakage_pct(p, intact, broken, empty), dem::ConfigError);
+  EXPECT_THROW(bond_breakage_pct(p, {{0, 10}}, {}, zone), dem::ConfigError);
+}
+
 TEST(TillageMetrics, SampleStatistics) {
   const std::vector<double> v{2, 4, 4, 4, 5, 5, 7, 9};  // mean 5, squares 32 about it
   EXPECT_DOUBLE_EQ(mean(v), 5.0);
