@@ -106,38 +106,44 @@ why_missed:
     of the repose row, not a hand tune of this number; docs/accuracy.md shows how the fall rate
     moves with grain size at fixed gamma.
   subsoiler_crushing: >-
-    Bonds end with their contact (bonds.ends_with_contact, EDEM's reading: a bond belongs to a contact
-    found with the contact radius), at 1.05 times the touching distance, the smallest ratio at which
-    the bed with no tool in the bin reads only its rattling surface grains as crushed (2-3 %; 11.7 %
-    at 1.0, where touching pairs creep apart; see config/scenarios/subsoiler_roller.yaml). The pass
-    then ends 73 % of all bonds and every grain of the zone loses one: 100 %, 5 points above the
-    paper's simulated 95 % and 1.6 above the field's 98.45 %. Read by stress alone the printed bond
-    (4000 N/m3 per area, critical 4000 Pa) needs 1 m of stretch and broke 12 bonds (0.55 %).
+    The crushing rate is the share of the work zone's bonds that broke (seed 001's single-tooth
+    run: 82 496 of 86 838 bonds broken, 95.0 %, beside its simulated rate of about 95 %). Bonds
+    end with their contact (bonds.ends_with_contact, EDEM's reading: a bond belongs to a contact
+    found with the contact radius), at 1.05 times the touching distance, the smallest ratio at
+    which the bed with no tool in the bin reads only its rattling surface grains as crushed (2-3
+    % of its grains; 11.7 % at 1.0, where touching pairs creep apart; see
+    config/scenarios/subsoiler_roller.yaml). The pass ends 73 % of the bed's bonds and every
+    bond of the zone (100 %, +-0 over five slabs of it; every grain loses one too): 5 points
+    above the paper's simulated 95 % and 1.6 above the field's 98.45 %. Read by stress alone the
+    printed bond (4000 N/m3 per area, critical 4000 Pa) needs 1 m of stretch and broke 12 bonds
+    (0.55 %).
   strip_crushing: >-
-    Bonds end with their contact since 2026-12-16, as in the subsoiler-roller (formation_ratio
-    1.05); with no tool in the bin the bed reads 0.8 % of the zone crushed, all of it at the
-    slumping rear face (config/scenarios/strip_tiller.yaml). The rotor works the whole strip: 79 %
-    of all the bed's bonds end (84, 79, 72 % at 19, 12.5, 9 mm grains) and every grain of the zone
-    loses one, 100 % at every level, 6.7 points above the paper's simulated 93.26 % and 7.0 above
-    the field's 92.97 %. We think the paper's 7 % of grains that kept all their bonds rode in clods
-    that moved whole; here a clod is a handful of 9-19 mm grains, and a blade strike parts any
-    bonded pair by more than 5 % of their radii. Read by stress alone the printed bond broke 0.6 %
-    of the zone.
+    Read as in the subsoiler-roller (the share of the zone's bonds that broke; bonds end with
+    their contact at formation_ratio 1.05 since 2026-12-16; with no tool in the bin 0.8 % of the
+    zone's grains lose a bond, all at the slumping rear face,
+    config/scenarios/strip_tiller.yaml). The rotor works the whole strip: 79 % of all the bed's
+    bonds end (84, 79, 72 % at 19, 12.5, 9 mm grains) and every bond of the zone, 100 % +-0 over
+    five slabs of it, 6.7 points above the paper's simulated 93.26 % and 7.0 above the field's
+    92.97 %. We think the paper's 7 % of bonds that held were in clods that moved whole; here a
+    clod is a handful of 9-19 mm grains on bonds of 0.6 N/m, which hold nothing together, and a
+    blade strike parts any bonded pair by more than 5 % of their radii. Read by stress alone the
+    printed bond broke 0.6 % of the zone.
   subsoiler_tilt: >-
-    Every grain of the zone loses a bond at both tilts (100 %, see the subsoiler-roller crushing
-    rate): the rate saturates and there is no effect to compare. The share of all the bed's bonds
-    that end, not the paper's metric, moves in the paper's direction: 71.6 % at 27 deg, 73.2 % at
-    37 deg (37 701 and 38 589 of 52 687).
+    Every bond of the zone ends at both tilts (100 %, see the subsoiler-roller crushing rate):
+    the rate saturates and there is no effect to compare. The share of all the bed's bonds that
+    end, not the paper's metric, moves in the paper's direction: 71.6 % at 27 deg, 73.2 % at 37
+    deg (37 701 and 38 589 of 52 687).
   subsoiler_speed: >-
-    Every grain of the zone loses a bond at both speeds (100 %, see the subsoiler-roller crushing
-    rate): the rate saturates and there is no effect to compare. The share of all the bed's bonds
-    that end, not the paper's metric, moves in the paper's direction: 74.3 % at 1.1 m/s, 70.2 % at
-    2.1 m/s (39 150 and 36 982 of 52 687): the slower roller bites each parcel of soil more often.
+    Every bond of the zone ends at both speeds (100 %, see the subsoiler-roller crushing rate):
+    the rate saturates and there is no effect to compare. The share of all the bed's bonds that
+    end, not the paper's metric, moves in the paper's direction: 74.3 % at 1.1 m/s, 70.2 % at
+    2.1 m/s (39 150 and 36 982 of 52 687): the slower roller bites each parcel of soil more
+    often.
   strip_arrangement_crushing: >-
-    Every arrangement ends a bond of every grain in the zone (100 %): the rate saturates, and no
+    Every arrangement ends every bond of the zone (100 %): the rate saturates, and no
     arrangement is best. The share of all the bed's bonds that end, not the paper's metric, is
-    highest for the double helix as in the paper, by about one point: single helix 77.6 %, double
-    helix 78.7 %, one-way helix 78.2 % (49 103, 49 763 and 49 447 of 63 260).
+    highest for the double helix as in the paper, by about one point: single helix 77.6 %,
+    double helix 78.7 %, one-way helix 78.2 % (49 103, 49 763 and 49 447 of 63 260).
   strip_flatness: >-
     The flatness is the standard deviation of the top of the soil resting on the bed along the
     worked strip behind the rotor. Since 2026-12-16 grains still in flight are left out: the rotor
