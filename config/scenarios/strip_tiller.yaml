@@ -43,7 +43,8 @@ bed:
   # Control with no tool in the bin (quick, machine standing, rear wall opening, 2026-12-16): this
   # denser bed slumps only at its rear face - surface grains starting at x < 0.1 m moved 70 mm
   # (median), at 0.1-0.2 m 22 % moved more than 2 mm, beyond 0.2 m none - and the crushing zone
-  # (x 0.2-0.5 m) reads 0.8 % (2965 of 63 260 bonds end, all at the face), x 0.5-0.8 m 0.0 %.
+  # (x 0.2-0.5 m) reads 0.8 % of its grains with a bond ended (2965 of the bed's 63 260 bonds end,
+  # all at the face), x 0.5-0.8 m 0.0 %.
   bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
           formation_ratio: 1.05, ends_with_contact: true}
 

@@ -47,12 +47,13 @@ bed:
   # by stress (12 bonds broke in a quick pass, 0.55 % of the zone). In EDEM a bond belongs to a
   # contact found with the particles' contact radius and ends with it (ends_with_contact); the paper
   # gives no contact radius, so it is chosen by a control with no tool in the bin (quick, machine
-  # standing, 1.3 s, 2026-12-16), not by the crushing rate: the share of the zone "crushed" with the
+  # standing, 1.3 s, 2026-12-16), not by the crushing rate: the share of the zone's grains that lost a
+  # bond (grains_with_broken_bond_pct) with the
   # rear wall kept shut is 11.7 % at formation_ratio 1.0 (touching pairs creep apart as the bed
   # settles), 2.3 % at 1.05, 1.4 % at 1.1, 2.3 % at 1.2 - from 1.05 up only the surface grains that
   # rattle with no tool (about 1 % of them move 2 mm). 1.05 is the smallest ratio on that floor.
   # The pass crushes 100 % of the zone at 1.0, 1.05 and 1.1 alike, so the choice does not set the
-  # result.
+  # result; read by bonds (crushing_rate_pct since 2026-12-16) it ends every bond of the zone.
   bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
           formation_ratio: 1.05, ends_with_contact: true}
 
