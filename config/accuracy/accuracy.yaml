@@ -102,11 +102,17 @@ scenarios:
       standard, about three sigma. Ending bonds narrowed it by 48-56 mm (430 and 398 mm before at
       12.5 and 9 mm), as the soil beside the blades now tears off at the strip's edge. Before
       2026-12-15 a fixed 20 mm threshold counted the subsoilers' 60-90 mm heave and every grain
-      across the 0.6 m bin. Every grain of the crushing zone loses a bond at every level (100 %;
-      84, 79, 72 % of all bonds end). The fine level (135 000 spheres: about 35 min of bed and 40-50
-      min of pass on the two cores) has not run; the pass ends 0.15 m short of the front wall
-      (run.stop_before_wall), where the old 1 m pass at 6.3 mm had pressed a grain to 64 % of its
-      radius.
+      across the 0.6 m bin. Every bond of the crushing zone ends at every level (100 %; 84, 79,
+      72 % of all the bed's bonds end). The fine level (135 000 spheres of 6.3 mm, run 2026-12-16 on
+      build 9ef62d6d, whose only change from the other levels' 7e8ecf06 is how the crushing rate is
+      read: the eight crushing validation runs were bit-identical in every other metric) took
+      2714 s of pass after a 2781 s bed; it is the reference now. Flatness 21.8 +-2.3 mm and width
+      320 +-6.3 mm (the paper's 17.3 mm simulated, the field's 300.9 mm) carry on the trend of the
+      coarser levels: standard is 14 % (flatness, inside the fine level's 2-sigma band of 21 %) and
+      9.4 % (width, beyond its 2-sigma band) above fine, so no level below fine is within 5 % and
+      the width has not converged at 6.3 mm. Draft 304 +-22 N and torque 127 +-6 N m keep falling
+      (draft 29 % below standard); the pass ends 0.15 m short of the front wall
+      (run.stop_before_wall), and the deepest overlap was 41 % of a radius.
     levels:
       - {name: coarse, profile: quick, radius: 0.01875,
          set: {particles: {count: 5040, radius_mean: 0.01875, radius_std: 0.001875}}}
