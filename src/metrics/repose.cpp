@@ -12,34 +12,54 @@ ReposeMeasurement measure_repose(const dem::Particles& p, const dem::Vec3& axis,
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   const double bin = bin_width > 0.0 ? bin_width : 2.0 * r_max;
+  // Grains still falling from the outlet are not the heap: a grain faster than one that fell its
+  // own radius (sqrt(2 g r)) is in the stream or bouncing. Velocities left at zero count as resting.
+  const double still = std::sqrt(2.0 * 9.81 * r_max);
+  std::vector<char> resting(p.size(), 1);
+  for (size_t i = 0; i < p.size(); ++i)
+    if (i < p.v.size() && p.v[i].norm() > still) resting[i] = 0;
   ReposeMeasurement m;
-  // Heap radius: the farthest sphere resting near the base (within one diameter of it).
+  double reach = 0.0;
   for (size_t i = 0; i < p.size(); ++i) {
-    if (p.x[i].z() - base_z > 2.0 * r_max) continue;
-    m.heap_radius = std::max(m.heap_radius, std::hypot(p.x[i].x() - axis.x(), p.x[i].y() - axis.y()));
+    if (!resting[i]) continue;
+    m.heap_height = std::max(m.heap_height, p.x[i].z() + p.radius[i] - base_z);
+    reach = std::max(reach, std::hypot(p.x[i].x() - axis.x(), p.x[i].y() - axis.y()));
   }
-  for (size_t i = 0; i < p.size(); ++i) m.heap_height = std::max(m.heap_height, p.x[i].z() + p.radius[i] - base_z);
-  const int bins = std::max(4, static_cast<int>(std::ceil(m.heap_radius / bin)));
+  if (m.heap_height <= 0.0) throw dem::ConfigError("measure_repose: no grain rests on the base");
+  const int bins = std::max(4, static_cast<int>(std::ceil(reach / bin)) + 1);
+  const auto radial_bin = [&](size_t i) {
+    return static_cast<int>(std::hypot(p.x[i].x() - axis.x(), p.x[i].y() - axis.y()) / bin);
+  };
+  // The foot: outwards from the peak, the first radius where the surface (all round) stands less
+  // than two grains high. Grains that rolled off across the plate lie one grain high and are not
+  // the heap; the farthest of them would put the flank on the bare plate.
+  std::vector<double> around(static_cast<size_t>(bins), -1e300);
+  for (size_t i = 0; i < p.size(); ++i)
+    if (resting[i] && radial_bin(i) < bins)
+      around[static_cast<size_t>(radial_bin(i))] = std::max(around[static_cast<size_t>(radial_bin(i))], p.x[i].z() + p.radius[i] - base_z);
+  const int peak = static_cast<int>(std::max_element(around.begin(), around.end()) - around.begin());
+  int foot = peak;
+  while (foot < bins && around[static_cast<size_t>(foot)] >= 4.0 * r_max) ++foot;
+  const double foot_radius = foot * bin;
+  double meets_base = 0.0;
   const double half_sector = 15.0 * dem::kPi / 180.0;
   for (int a = 0; a < azimuths; ++a) {
     const double phi = 2.0 * dem::kPi * a / azimuths;
     std::vector<double> top(static_cast<size_t>(bins), -1e300);
     for (size_t i = 0; i < p.size(); ++i) {
+      if (!resting[i]) continue;
       const double dx = p.x[i].x() - axis.x(), dy = p.x[i].y() - axis.y();
-      const double r = std::hypot(dx, dy);
       double dphi = std::atan2(dy, dx) - phi;
       dphi = std::remainder(dphi, 2.0 * dem::kPi);
-      if (std::fabs(dphi) > half_sector || r >= m.heap_radius) continue;
-      const int k = static_cast<int>(r / bin);
-      if (k >= bins) continue;
-      top[static_cast<size_t>(k)] = std::max(top[static_cast<size_t>(k)], p.x[i].z() + p.radius[i] - base_z);
+      if (std::fabs(dphi) > half_sector || radial_bin(i) >= bins) continue;
+      top[static_cast<size_t>(radial_bin(i))] = std::max(top[static_cast<size_t>(radial_bin(i))], p.x[i].z() + p.radius[i] - base_z);
     }
-    // Least squares z = c + s r over the flank.
+    // Least squares z = c + s r over the flank, between 25 % and 75 % of the foot's radius.
     double sr = 0, sz = 0, srr = 0, srz = 0;
     int n = 0;
     for (int k = 0; k < bins; ++k) {
       const double r = (k + 0.5) * bin;
-      if (r < 0.25 * m.heap_radius || r > 0.75 * m.heap_radius || top[static_cast<size_t>(k)] < -1e299) continue;
+      if (r < 0.25 * foot_radius || r > 0.75 * foot_radius || top[static_cast<size_t>(k)] < -1e299) continue;
       sr += r;
       sz += top[static_cast<size_t>(k)];
       srr += r * r;
@@ -49,7 +69,9 @@ ReposeMeasurement measure_repose(const dem::Particles& p, const dem::Vec3& axis,
     if (n < 2) throw dem::ConfigError("measure_repose: the heap is too small to fit a slope (fewer than 2 surface bins)");
     const double slope = (n * srz - sr * sz) / (n * srr - sr * sr);
     m.per_azimuth_deg.push_back(std::atan(std::fabs(slope)) * 180.0 / dem::kPi);
+    meets_base += slope < 0.0 ? -((sz - slope * sr) / n) / slope : foot_radius;
   }
+  m.heap_radius = meets_base / azimuths;
   double s = 0.0;
   for (double v : m.per_azimuth_deg) s += v;
   m.angle_deg = s / static_cast<double>(m.per_azimuth_deg.size());

@@ -95,7 +95,7 @@ std::vector<Metric> ReposeRig::metrics() const {
   dem::Particles heap;
   const double outlet = s_.funnel.outlet_height;
   for (size_t i = 0; i < all.size(); ++i)
-    if (all.x[i].z() < outlet) heap.add_sphere(all.x[i], all.radius[i], 1000.0, 0);
+    if (all.x[i].z() < outlet) heap.v[heap.add_sphere(all.x[i], all.radius[i], 1000.0, 0)] = all.v[i];
   std::vector<Metric> m{{"particles", static_cast<double>(all.size())},
                         {"discharged_pct", 100.0 * heap.size() / std::max<size_t>(1, all.size())},
                         {"gate_open_time_s", opened_at_},

@@ -1,6 +1,7 @@
 // The angle-of-repose measurement on synthetic heaps whose angle is known by construction.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "metrics/repose.h"
@@ -45,6 +46,25 @@ TEST(ReposeMetric, AveragesTheAzimuths) {
   EXPECT_NEAR(m.per_azimuth_deg[2], 35.0, 2.0);
   double mean = (m.per_azimuth_deg[0] + m.per_azimuth_deg[1] + m.per_azimuth_deg[2]) / 3.0;
   EXPECT_NEAR(m.angle_deg, mean, 1e-12);
+}
+
+TEST(ReposeMetric, TheStreamAndGrainsThatRolledAwayAreNotTheHeap) {
+  // A 39 deg cone of 0.15 m on a 0.5 m plate, with what a funnel run still has at its end: the
+  // stream falling onto its top (a column up to 0.3 m at 1.5 m/s) and 40 grains that rolled to
+  // 0.2-0.34 m across the plate. The angle, the height and the foot are the cone's: reading the
+  // foot at the farthest grain on the plate puts the flank on the flat plate (26.6 deg here),
+  // and the stream's top is not the heap's.
+  dem::Particles p = cone_heap(39.0, 0.15, 0.002, 11);
+  const double cone_top = 0.15 * std::tan(39.0 * dem::kPi / 180.0);
+  for (double z = cone_top; z < 0.3; z += 0.004) p.v[p.add_sphere(dem::Vec3(0.0, 0.0, z), 0.002, 2650, 0)] = {0, 0, -1.5};
+  for (int k = 0; k < 40; ++k) {
+    const double phi = 2.0 * dem::kPi * k / 40.0 + 0.05, rho = 0.2 + 0.14 * k / 39.0;
+    p.add_sphere(dem::Vec3(rho * std::cos(phi), rho * std::sin(phi), 0.002), 0.002, 2650, 0);
+  }
+  const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, 3);
+  EXPECT_NEAR(m.angle_deg, 39.0, 1.5);
+  EXPECT_NEAR(m.heap_height, cone_top, 0.01);
+  EXPECT_NEAR(m.heap_radius, 0.15, 0.01);
 }
 
 TEST(ReposeMetric, TooSmallAHeapIsRefused) {
