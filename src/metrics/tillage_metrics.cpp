@@ -62,6 +62,19 @@ double bond_breakage_pct(const dem::Particles& p, const std::vector<IndexPair>& 
   return 100.0 * n_broken / n;
 }
 
+double bond_breakage_sem_pct(const dem::Particles& p, const std::vector<IndexPair>& intact,
+                             const std::vector<IndexPair>& broken, const Box& zone, int slabs) {
+  if (slabs < 2) throw dem::ConfigError("bond breakage: an error bar needs at least 2 slabs");
+  std::vector<double> rates;
+  for (int k = 0; k < slabs; ++k) {
+    Box slab = zone;
+    slab.lo.x() = zone.lo.x() + (zone.hi.x() - zone.lo.x()) * k / slabs;
+    slab.hi.x() = zone.lo.x() + (zone.hi.x() - zone.lo.x()) * (k + 1) / slabs;
+    rates.push_back(bond_breakage_pct(p, intact, broken, slab));
+  }
+  return standard_error(rates);
+}
+
 double mean(const std::vector<double>& v) {
   if (v.empty()) throw dem::ConfigError("mean of no samples");
   double s = 0.0;
@@ -148,7 +161,7 @@ std::vector<double> samples_within(const std::vector<double>& profile, double y_
   return out;
 }
 
-std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double slack) {
+std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double slack, const dem::PeriodicY& periodic) {
   if (!(slack >= 0.0 && slack <= 1.0)) throw dem::ConfigError("resting_on_bed: slack must lie in [0, 1]");
   if (!std::isfinite(floor_z)) throw dem::ConfigError("resting_on_bed: floor_z must be finite");
   const size_t n = p.size();
@@ -157,7 +170,7 @@ std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   // The engine's own cell grid finds the candidate pairs: its skin covers the slack.
-  dem::NeighborList candidates(std::max(2.0 * r_max * slack, 1e-9 * r_max), 0);
+  dem::NeighborList candidates(std::max(2.0 * r_max * slack, 1e-9 * r_max), 0, periodic);
   candidates.build(p, nullptr);
   std::vector<uint32_t> parent(n);
   for (size_t i = 0; i < n; ++i) parent[i] = static_cast<uint32_t>(i);
@@ -175,7 +188,9 @@ std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double
     for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const uint32_t j = neighbors[k];
       const double reach = (1.0 + slack) * (p.radius[i] + p.radius[j]);
-      if ((p.x[i] - p.x[j]).squaredNorm() < reach * reach) link(i, j);
+      dem::Vec3 d = p.x[i] - p.x[j];
+      d.y() = periodic.wrap(d.y());
+      if (d.squaredNorm() < reach * reach) link(i, j);
     }
   // The list leaves out the pairs inside a rigid clump; a clump is one body.
   std::unordered_map<int32_t, uint32_t> first_of_clump;

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "dem/neighbor_list.h"
 #include "dem/particles.h"
 #include "metrics/bed_metrics.h"
 
@@ -32,6 +33,10 @@ double crushing_rate_pct(const dem::Particles& p, const std::vector<char>& broke
 using IndexPair = std::pair<size_t, size_t>;
 double bond_breakage_pct(const dem::Particles& p, const std::vector<IndexPair>& intact, const std::vector<IndexPair>& broken,
                          const Box& zone);
+// Its error bar: the rate in `slabs` equal slabs of the zone along x (the travel), each worked by
+// other strikes of the tool, as the standard error of their mean. Every slab must hold a bond.
+double bond_breakage_sem_pct(const dem::Particles& p, const std::vector<IndexPair>& intact,
+                             const std::vector<IndexPair>& broken, const Box& zone, int slabs = 5);
 
 double mean(const std::vector<double>& v);
 // Sample standard deviation (n - 1): seed 002 eq 35's surface flatness S_k uses it.
@@ -57,8 +62,10 @@ double trend_slope(const std::vector<double>& t, const std::vector<double>& v);
 // spheres linked by contacts (centres closer than (1 + slack) times the sum of their radii) of
 // which one sphere touches the floor. Not the largest group alone: a tine cutting to the floor
 // parts the bed in two. A grain thrown into the air, alone or with a few others, touches no such
-// group, and its top is not the soil's surface.
-std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double slack = 0.01);
+// group, and its top is not the soil's surface. In a periodic bin a contact across the seam links
+// too (periodic: the bin's lateral period).
+std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double slack = 0.01,
+                                 const dem::PeriodicY& periodic = {});
 
 // Surface heights sampled at `count` equally spaced points along y at fixed x (the highest
 // sphere top within +-half_width in x and +-spacing/2 in y; NaN where no particle is found).

@@ -282,24 +282,15 @@ std::vector<Metric> TillagePass::metrics() const {
     // The papers' crushing rate is the share of the zone's bonds that broke (see bond_breakage_pct);
     // the share of its grains that lost a bond is eq 24 read literally, and saturates first.
     m.push_back({"crushing_rate_pct", metrics::bond_breakage_pct(p, intact_pairs, broken_pairs, zone)});
-    // Its error: the scatter of the rate over five slabs of the zone along the travel, over the
-    // root of their number (each slab is worked by other strikes of the tool).
-    constexpr int kSlabs = 5;
-    std::vector<double> slab_rates;
-    for (int k = 0; k < kSlabs; ++k) {
-      metrics::Box slab = zone;
-      slab.lo.x() = zone.lo.x() + (zone.hi.x() - zone.lo.x()) * k / kSlabs;
-      slab.hi.x() = zone.lo.x() + (zone.hi.x() - zone.lo.x()) * (k + 1) / kSlabs;
-      slab_rates.push_back(metrics::bond_breakage_pct(p, intact_pairs, broken_pairs, slab));
-    }
-    m.push_back({"crushing_rate_pct_sem", metrics::standard_error(slab_rates)});
+    m.push_back({"crushing_rate_pct_sem", metrics::bond_breakage_sem_pct(p, intact_pairs, broken_pairs, zone, 5)});
     m.push_back({"grains_with_broken_bond_pct", metrics::crushing_rate_pct(p, broken, zone)});
     m.push_back({"bonds_broken", static_cast<double>(breaks.size() - breaks_before_)});
   }
   // The surface and the ridge are the tops of the soil resting on the bed: grains still in the
   // air (the rotor throws some 2 m up) would stand for them.
-  const std::vector<char> on_bed =
-      scenario_.metrics.surface || scenario_.metrics.ridge ? metrics::resting_on_bed(p, 0.0) : std::vector<char>{};
+  const std::vector<char> on_bed = scenario_.metrics.surface || scenario_.metrics.ridge
+                                       ? metrics::resting_on_bed(p, 0.0, 0.01, sim_.config().periodic_y)
+                                       : std::vector<char>{};
   if (scenario_.metrics.surface) {
     const auto& pr = *scenario_.metrics.surface;
     const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);

@@ -82,6 +82,42 @@ TEST(TillageMetrics, BondBreakageCountsBondsNotGrains) {
   EXPECT_THROW(bond_breakage_pct(p, {{0, 10}}, {}, zone), dem::ConfigError);
 }
 
+TEST(TillageMetrics, BondBreakageErrorBarIsTheScatterOverSlabs) {
+  // Twelve grains in a row (x = 0.01 .. 0.23 m); the zone x 0-0.24 m in three slabs of 0.08 m:
+  // grains 0-3, 4-7, 8-11. Slab 1's bonds 0-1, 1-2, 2-3 hold (0 %); slab 2 has 4-5 whole and 6-7
+  // broken (50 %); slab 3's 8-9, 9-10, 10-11 broke (100 %). Bonds 3-4 and 7-8 cross a slab's edge
+  // and belong to none. The error bar is the sample deviation of {0, 50, 100} (50) over root 3.
+  const dem::Particles p = lattice(12, 1, 1, 0.01);
+  const Box zone{dem::Vec3(0, 0, 0), dem::Vec3(0.24, 0.02, 0.02)};
+  const std::vector<IndexPair> intact{{0, 1}, {1, 2}, {2, 3}, {4, 5}, {3, 4}, {7, 8}};
+  const std::vector<IndexPair> broken{{6, 7}, {8, 9}, {9, 10}, {10, 11}};
+  EXPECT_NEAR(bond_breakage_sem_pct(p, intact, broken, zone, 3), 50.0 / std::sqrt(3.0), 1e-12);
+  // Two slabs, grains 0-5 and 6-11: 0 of 5 and 4 of 5 (7-8 now inside), so {0, 80}: 40.
+  EXPECT_NEAR(bond_breakage_sem_pct(p, intact, broken, zone, 2), 40.0, 1e-12);
+  EXPECT_THROW(bond_breakage_sem_pct(p, intact, broken, zone, 1), dem::ConfigError);
+  // A slab with no bond has no rate: refused, not read as 0.
+  EXPECT_THROW(bond_breakage_sem_pct(p, {{0, 1}}, {}, zone, 3), dem::ConfigError);
+}
+
+TEST(TillageMetrics, ASeamDoesNotPartGrainsThatTouchAcrossIt) {
+  // A bin periodic in y over [-0.1, 0.1): grain A lies on the floor at y = 0.096 m; grain B, at
+  // y = -0.096 m and 6 mm higher, touches A only across the seam (8 mm in y, 6 mm in z: 10 mm,
+  // the sum of the radii). B rests on the bed through A; without the period it would be in flight.
+  const double r = 0.005;
+  dem::Particles p;
+  p.add_sphere(dem::Vec3(0.05, 0.096, r), r, 2650, 0);
+  p.add_sphere(dem::Vec3(0.05, -0.096, r + 0.006), r, 2650, 0);
+  p.add_sphere(dem::Vec3(0.05, 0.0, 0.3), r, 2650, 0);  // thrown up: in flight either way
+  p.x0 = p.x;
+  const dem::PeriodicY period{true, -0.1, 0.2};
+  const std::vector<char> seam = resting_on_bed(p, 0.0, 0.01, period);
+  EXPECT_TRUE(seam[0] && seam[1]);
+  EXPECT_FALSE(seam[2]);
+  const std::vector<char> open = resting_on_bed(p, 0.0);
+  EXPECT_TRUE(open[0]);
+  EXPECT_FALSE(open[1]);
+}
+
 TEST(TillageMetrics, SampleStatistics) {
   const std::vector<double> v{2, 4, 4, 4, 5, 5, 7, 9};  // mean 5, squares 32 about it
   EXPECT_DOUBLE_EQ(mean(v), 5.0);
