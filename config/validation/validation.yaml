@@ -96,8 +96,11 @@ why_missed:
     surface energy, JKR pulls two grains apart only with 1.5 pi gamma R* = 0.5625 gamma / (rho g r^2)
     times their weight: 28 at the 1.8 mm grains the 18 mm outlet lets through, so the soil arches
     and hardly flows. The paper calibrated 4.19 J/m2 for EDEM's grain size, which it does not give;
-    we do not rescale it by hand. A size-consistent calibration (tillage_doe calibrate-repose at our
-    grain size, or gamma scaled with r^2 to keep that ratio) is the open step.
+    we do not rescale it by hand. A sweep of gamma at this profile (2026-12-17) shows that no gamma
+    calibrates this rig here: at 1, 2 and 3 J/m2 under 0.6 % of the soil leaves the funnel, and even
+    with no cohesion only 57.5 % has left it after 3 s (39 % at 0.5 J/m2) - an outlet of five grain
+    diameters runs close to jamming. The calibration needs the finer grains (1.2 mm, 7.5 diameters:
+    40 000 grains and 10 s of flow a run) and is the open step.
   plough_fall_rate: >-
     At the quick profile's 11 mm grains the same surface energy holds two grains together with only
     0.75 times their weight (28 times at the repose rig's 1.8 mm): the printed gamma makes a crumbly
