@@ -1,5 +1,6 @@
 #include "scene/repose_rig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -7,20 +8,29 @@ namespace tillage::scene {
 
 using dem::Vec3;
 
-dem::TriangleMesh make_funnel(double r0, double r1, double h, int segments) {
+dem::TriangleMesh make_funnel(double r0, double r1, double h, int segments, int rings) {
+  if (segments < 3 || rings < 1) throw dem::ConfigError("funnel mesh: segments >= 3 and rings >= 1");
   dem::TriangleMesh m;
-  for (int ring = 0; ring < 2; ++ring)
+  for (int ring = 0; ring <= rings; ++ring) {
+    const double z = h * ring / rings, r = r0 + (r1 - r0) * ring / rings;
     for (int k = 0; k < segments; ++k) {
-      const double a = 2 * dem::kPi * k / segments, r = ring ? r1 : r0;
-      m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), ring ? h : 0.0);
+      const double a = 2 * dem::kPi * k / segments;
+      m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
     }
-  for (int k = 0; k < segments; ++k) {
-    const uint32_t a = k, b = (k + 1) % segments, c = a + segments, d = b + segments;
-    m.triangles.push_back({a, b, d});
-    m.triangles.push_back({a, d, c});
   }
+  for (int ring = 0; ring < rings; ++ring)
+    for (int k = 0; k < segments; ++k) {
+      const uint32_t a = ring * segments + k, b = ring * segments + (k + 1) % segments;
+      const uint32_t c = a + segments, d = b + segments;
+      m.triangles.push_back({a, b, d});
+      m.triangles.push_back({a, d, c});
+    }
   m.finalize();
   return m;
+}
+
+int funnel_rings(double top_radius, double height, int segments) {
+  return std::max(1, static_cast<int>(std::ceil(height / (2 * dem::kPi * top_radius / segments))));
 }
 
 ReposeRig::ReposeRig(const Scenario& s, dem::Simulation& sim) : s_(s), sim_(sim) {
@@ -30,7 +40,9 @@ ReposeRig::ReposeRig(const Scenario& s, dem::Simulation& sim) : s_(s), sim_(sim)
   dem::ToolSet& tools = sim.enable_tools();
   dem::ToolLinkSpec funnel;
   funnel.name = "funnel";
-  funnel.mesh = make_funnel(0.5 * f.outlet_diameter, 0.5 * f.top_diameter, f.height, 96);
+  const int segments = 96;
+  funnel.mesh = make_funnel(0.5 * f.outlet_diameter, 0.5 * f.top_diameter, f.height, segments,
+                            funnel_rings(0.5 * f.top_diameter, f.height, segments));
   funnel.material = steel;
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
   at.translation() = axis_ + Vec3(0, 0, f.outlet_height);

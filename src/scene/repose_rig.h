@@ -31,7 +31,13 @@ class ReposeRig {
   size_t filled_ = 0;
 };
 
-// Funnel wall: an open frustum about +z, outlet radius at z = 0 and top radius at z = height.
-dem::TriangleMesh make_funnel(double outlet_radius, double top_radius, double height, int segments);
+// Funnel wall: an open frustum about +z, outlet radius at z = 0 and top radius at z = height,
+// `segments` facets round and cut into `rings` bands up its height. The bands change no facet
+// (each stays one plane); they keep every triangle's box small, so a grain inside the funnel
+// meets no triangle's box but those of the wall beside it.
+dem::TriangleMesh make_funnel(double outlet_radius, double top_radius, double height, int segments, int rings);
+
+// Bands enough that no triangle is taller than a facet is wide at the top.
+int funnel_rings(double top_radius, double height, int segments);
 
 }  // namespace tillage::scene

@@ -2,6 +2,7 @@
 // edges, torque bookkeeping, and passive rotation by soil contact.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -9,6 +10,7 @@
 #include "dem/tool_contact.h"
 #include "dem_fixtures.h"
 #include "metrics/bed_metrics.h"
+#include "scene/repose_rig.h"
 #include "scene/scene_builder.h"
 
 namespace tillage::test {
@@ -265,6 +267,38 @@ TEST(Mesh, SphericalCapDiscHasTheRequestedDiameterAndConcavity) {
   EXPECT_NEAR(hi.x() - lo.x(), 0.46, 1e-9);
   EXPECT_NEAR(-lo.y(), 0.04, 1e-9);                // apex of the convex face
   EXPECT_NEAR(hi.y(), 0.004, 1e-9);                // rim of the back face
+}
+
+// Seed 000's funnel (outlet 9 mm, top 60 mm, 133 mm high, 96 facets). Cutting it into bands must
+// leave every facet where it was: from a point on the axis at height z the wall lies at the
+// facet plane's distance r(z) cos(pi/n) cos(beta), beta the facet's slope from the vertical,
+// tan(beta) = (r1 - r0) cos(pi/n) / h; and no band's triangle may reach across the funnel.
+TEST(Mesh, FunnelBandsKeepTheFacetsAndShrinkTheTriangles) {
+  const double r0 = 0.009, r1 = 0.060, h = 0.133;
+  const int n = 96, rings = scene::funnel_rings(r1, h, n);
+  EXPECT_EQ(rings, static_cast<int>(std::ceil(h / (2 * dem::kPi * r1 / n))));
+  const double c = std::cos(dem::kPi / n), cos_beta = std::cos(std::atan((r1 - r0) * c / h));
+  for (int bands : {1, rings}) {
+    const dem::TriangleMesh m = scene::make_funnel(r0, r1, h, n, bands);
+    ASSERT_EQ(m.size(), static_cast<size_t>(2 * n * bands));
+    double tallest = 0.0;
+    for (size_t t = 0; t < m.size(); ++t) {
+      double lo = 1.0, hi = -1.0;
+      for (uint32_t v : m.triangles[t]) {
+        lo = std::min(lo, m.vertices[v].z());
+        hi = std::max(hi, m.vertices[v].z());
+      }
+      tallest = std::max(tallest, hi - lo);
+    }
+    EXPECT_NEAR(tallest, h / bands, 1e-12) << bands;
+    for (double z : {0.02, 0.0665, 0.11}) {
+      const Vec3 axis(0, 0, z);
+      double nearest = 1.0;
+      for (uint32_t t = 0; t < m.size(); ++t) nearest = std::min(nearest, (dem::closest_point_on_triangle(m, t, axis).point - axis).norm());
+      EXPECT_NEAR(nearest, (r0 + (r1 - r0) * z / h) * c * cos_beta, 1e-12) << bands << " bands, z " << z;
+    }
+  }
+  EXPECT_THROW(scene::make_funnel(r0, r1, h, n, 0), dem::ConfigError);
 }
 
 }  // namespace
