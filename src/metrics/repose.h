@@ -15,13 +15,13 @@ struct ReposeMeasurement {
   double heap_radius = 0.0;           // m, where the fitted flank meets the base (mean)
 };
 
-// axis: the heap's vertical axis (x, y); base_z: the plate. Grains moving faster than sqrt(2 g r)
-// (still falling from the outlet, or bouncing) are left out. The heap's foot is where the surface,
-// outwards from its peak, first stands less than two grains high (grains that rolled off across
-// the plate are not the heap). The surface at each radius is the highest sphere top within a sector
-// of +-15 deg around each azimuth; the flank is fitted between 25 % and 75 % of the foot's radius
-// (clear of the rounded top and the spread foot).
-ReposeMeasurement measure_repose(const dem::Particles& p, const dem::Vec3& axis_point, double base_z, int azimuths = 3,
-                                 double bin_width = 0.0);
+// axis: the heap's vertical axis (x, y); base_z: the plate; gravity: the scene's |g| (m/s2).
+// Grains moving faster than sqrt(2 g r) (still falling from the outlet, or bouncing) are left out.
+// The heap's foot is where the surface, outwards from its peak, first stands less than two grains
+// high (grains that rolled off across the plate are not the heap). The surface at each radius is
+// the highest sphere top within a sector of +-15 deg around each azimuth; the flank is fitted
+// between 25 % and 75 % of the foot's radius (clear of the rounded top and the spread foot).
+ReposeMeasurement measure_repose(const dem::Particles& p, const dem::Vec3& axis_point, double base_z, double gravity,
+                                 int azimuths = 3, double bin_width = 0.0);
 
 }  // namespace tillage::metrics

@@ -117,7 +117,7 @@ std::vector<Metric> ReposeRig::metrics() const {
   metrics::ReposeMeasurement r;
   try {
     if (heap.size() < 50) throw dem::ConfigError("fewer than 50 grains left the funnel");
-    r = metrics::measure_repose(heap, axis_, 0.0, s_.funnel.azimuths);
+    r = metrics::measure_repose(heap, axis_, 0.0, sim_.config().gravity.norm(), s_.funnel.azimuths);
   } catch (const dem::ConfigError&) {
     m.push_back({"angle_of_repose_deg", std::nan("")});
     return m;

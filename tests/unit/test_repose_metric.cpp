@@ -9,6 +9,8 @@
 namespace tillage::metrics {
 namespace {
 
+constexpr double kG = 9.81;
+
 // A cone of equal spheres filling z <= (R - r) tan(angle): a hexagonal-ish packing on a jittered
 // grid, so the surface is as rough as a real heap's.
 dem::Particles cone_heap(double angle_deg, double radius, double r, unsigned seed, double tilt_azimuth_deg = -1) {
@@ -31,7 +33,7 @@ dem::Particles cone_heap(double angle_deg, double radius, double r, unsigned see
 TEST(ReposeMetric, RecoversTheConeAngle) {
   for (double angle : {25.0, 39.0, 50.0}) {
     const dem::Particles p = cone_heap(angle, 0.15, 0.002, 7);
-    const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, 3);
+    const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, kG, 3);
     EXPECT_NEAR(m.angle_deg, angle, 1.5) << angle;
     EXPECT_EQ(m.per_azimuth_deg.size(), 3u);
     EXPECT_NEAR(m.heap_radius, 0.15, 0.01);
@@ -41,7 +43,7 @@ TEST(ReposeMetric, RecoversTheConeAngle) {
 TEST(ReposeMetric, AveragesTheAzimuths) {
   // Half the heap is 10 deg steeper: azimuth 0 (on the boundary), 120 (steep), 240 (shallow).
   const dem::Particles p = cone_heap(35.0, 0.15, 0.002, 3, 0.0);
-  const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, 3);
+  const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, kG, 3);
   EXPECT_NEAR(m.per_azimuth_deg[1], 45.0, 2.0);
   EXPECT_NEAR(m.per_azimuth_deg[2], 35.0, 2.0);
   double mean = (m.per_azimuth_deg[0] + m.per_azimuth_deg[1] + m.per_azimuth_deg[2]) / 3.0;
@@ -61,16 +63,21 @@ TEST(ReposeMetric, TheStreamAndGrainsThatRolledAwayAreNotTheHeap) {
     const double phi = 2.0 * dem::kPi * k / 40.0 + 0.05, rho = 0.2 + 0.14 * k / 39.0;
     p.add_sphere(dem::Vec3(rho * std::cos(phi), rho * std::sin(phi), 0.002), 0.002, 2650, 0);
   }
-  const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, 3);
+  const ReposeMeasurement m = measure_repose(p, dem::Vec3::Zero(), 0.0, kG, 3);
   EXPECT_NEAR(m.angle_deg, 39.0, 1.5);
   EXPECT_NEAR(m.heap_height, cone_top, 0.01);
   EXPECT_NEAR(m.heap_radius, 0.15, 0.01);
+  // Where one grain's fall through its own radius reaches 1.5 m/s (g = 1.5^2 / (2 r) = 562.5),
+  // the stream is "still" and its column tops the heap at 0.3 m: the scene's gravity is used.
+  const ReposeMeasurement heavy = measure_repose(p, dem::Vec3::Zero(), 0.0, 600.0, 3);
+  EXPECT_NEAR(heavy.heap_height, 0.3, 0.005);
+  EXPECT_THROW(measure_repose(p, dem::Vec3::Zero(), 0.0, 0.0, 3), dem::ConfigError);
 }
 
 TEST(ReposeMetric, TooSmallAHeapIsRefused) {
   dem::Particles p;
   p.add_sphere(dem::Vec3::Zero(), 0.002, 2650, 0);
-  EXPECT_THROW(measure_repose(p, dem::Vec3::Zero(), -0.002, 3), dem::ConfigError);
+  EXPECT_THROW(measure_repose(p, dem::Vec3::Zero(), -0.002, kG, 3), dem::ConfigError);
 }
 
 }  // namespace
