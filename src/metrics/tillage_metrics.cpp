@@ -257,27 +257,6 @@ double worked_threshold(const std::vector<double>& profile, double y_lo, double 
   return std::max(floor, fraction * median_of(std::move(core)));
 }
 
-std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold) {
-  // An empty sample (NaN: no sphere there) says nothing about the soil, so between two samples of
-  // one band it stays in the band; at a band's edge it does not widen it. Grains wider than the
-  // spacing leave such holes, and each hole used to cut one strip into fragments.
-  std::vector<double> widths;
-  long first = -1, last = -1;
-  for (size_t k = 0; k <= profile.size(); ++k) {
-    const bool known = k < profile.size() && std::isfinite(profile[k]);
-    if (k < profile.size() && !known) continue;
-    const bool in = known && std::fabs(profile[k] - untilled) > threshold;
-    if (in) {
-      if (first < 0) first = static_cast<long>(k);
-      last = static_cast<long>(k);
-    } else if (first >= 0) {
-      widths.push_back(static_cast<double>(last - first + 1) * spacing);
-      first = last = -1;
-    }
-  }
-  return widths;
-}
-
 HeightGrid height_grid(const std::vector<dem::Vec3>& c, const std::vector<double>& r, double cell) {
   if (c.size() != r.size()) throw dem::ConfigError("height_grid: one radius per centre");
   if (!(cell > 0)) throw dem::ConfigError("height_grid: cell must be > 0 m");

@@ -76,14 +76,10 @@ std::vector<double> surface_profile(const dem::Particles& p, double x, double ha
 // The finite samples of a profile whose samples lie `spacing` apart from y_lo, at lo <= y <= hi.
 std::vector<double> samples_within(const std::vector<double>& profile, double y_lo, double spacing, double lo, double hi);
 
-// Widths (m) of the bands across a profile where the surface departs from the untilled height by
-// more than `threshold` (tilled strips dip or heave, ridges rise), for samples `spacing` apart.
-// Empty (NaN) samples inside a band are bridged; a band ends at a known sample outside it.
-std::vector<double> band_widths(const std::vector<double>& profile, double spacing, double untilled, double threshold);
-
 // Width (m) from the first to the last sample that departs from `untilled` by more than
-// `threshold` (NaN samples are skipped), 0 when none does: the extent of one strip whose middle may
-// dip below the threshold (a subsoiler's shank runs there) without splitting it.
+// `threshold`, 0 when none does: the extent of one strip whose middle may dip below the threshold
+// (a subsoiler's shank runs there) without splitting it. An empty sample (NaN: no grain there)
+// says nothing of the soil: inside the strip it stays in it, at an edge it does not widen it.
 double band_span(const std::vector<double>& profile, double spacing, double untilled, double threshold);
 
 // The displacement above which a sample of a worked profile counts as tilled: `fraction` of the

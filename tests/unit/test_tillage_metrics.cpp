@@ -178,9 +178,7 @@ TEST(TillageMetrics, TrenchWidthFromTheSurfaceProfile) {
   const std::vector<double> h = surface_profile(p, 0.02, 0.02, -0.495, 0.495, 100);  // samples on the sphere columns
   EXPECT_NEAR(h[0], 0.02, 1e-12);
   EXPECT_NEAR(h[50], 0.01, 1e-12);
-  const std::vector<double> w = band_widths(h, 0.01, 0.02, 0.005);
-  ASSERT_EQ(w.size(), 1u);
-  EXPECT_NEAR(w[0], 0.30, 0.01);
+  EXPECT_NEAR(band_span(h, 0.01, 0.02, 0.005), 0.30, 0.01);
   EXPECT_NEAR(sample_std({h.begin(), h.begin() + 30}), 0.0, 1e-12);  // flat untilled surface
 }
 
@@ -246,23 +244,17 @@ TEST(TillageMetrics, WorkedStripFromTheSurfaceSoilsMotion) {
   const std::vector<double> w = worked_profile(p, 0.02, 0.02, -0.495, 0.495, 100, 0.015);
   EXPECT_NEAR(w[0], 0.0, 1e-12);
   EXPECT_NEAR(w[50], 0.1, 1e-12);
-  const std::vector<double> bands = band_widths(w, 0.01, 0.0, 0.02);
-  ASSERT_EQ(bands.size(), 1u);
-  EXPECT_NEAR(bands[0], 0.30, 0.01);
+  EXPECT_NEAR(band_span(w, 0.01, 0.0, 0.02), 0.30, 0.01);
 }
 
 TEST(TillageMetrics, AnEmptySampleInsideAStripDoesNotCutIt) {
-  // Samples 10 mm apart; NaN where no grain lies. A hole between worked samples stays in the
-  // strip (samples 1-4: 40 mm); a hole at a strip's edge does not widen it (sample 7 alone, its
-  // neighbours a hole and an unworked sample; sample 10 at the end, after a hole).
+  // Samples 10 mm apart; NaN where no grain lies. The holes between worked samples 2 and 5 stay
+  // in the strip (40 mm); the holes at its edges (samples 1 and 6) do not widen it; an unworked
+  // sample past each hole ends it. Nothing known reads 0.
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<double> moved = {0.0, 0.3, nan, nan, 0.3, 0.0, nan, 0.3, nan, 0.01, 0.3, nan};
-  const std::vector<double> bands = band_widths(moved, 0.01, 0.0, 0.1);
-  ASSERT_EQ(bands.size(), 3u);
-  EXPECT_NEAR(bands[0], 0.04, 1e-12);
-  EXPECT_NEAR(bands[1], 0.01, 1e-12);
-  EXPECT_NEAR(bands[2], 0.01, 1e-12);
-  EXPECT_TRUE(band_widths({nan, nan}, 0.01, 0.0, 0.1).empty());
+  const std::vector<double> moved = {0.0, nan, 0.3, nan, nan, 0.3, nan, 0.01};
+  EXPECT_NEAR(band_span(moved, 0.01, 0.0, 0.1), 0.04, 1e-12);
+  EXPECT_EQ(band_span({nan, nan}, 0.01, 0.0, 0.1), 0.0);
 }
 
 TEST(TillageMetrics, HalfTheStripsMotionEndsAStripThatFades) {
@@ -273,8 +265,8 @@ TEST(TillageMetrics, HalfTheStripsMotionEndsAStripThatFades) {
   const std::vector<double> moved = {nan, 0.2, 0.6, 0.7, 0.8, 0.3, nan};
   const double half = worked_threshold(moved, -0.3, 0.1, -0.1, 0.1, 0.1, 0.5);
   EXPECT_NEAR(half, 0.35, 1e-12);
-  EXPECT_NEAR(band_widths(moved, 0.1, 0.0, half).at(0), 0.3, 1e-12);
-  EXPECT_NEAR(band_widths(moved, 0.1, 0.0, 0.1).at(0), 0.5, 1e-12);
+  EXPECT_NEAR(band_span(moved, 0.1, 0.0, half), 0.3, 1e-12);
+  EXPECT_NEAR(band_span(moved, 0.1, 0.0, 0.1), 0.5, 1e-12);
   EXPECT_NEAR(worked_threshold(moved, -0.3, 0.1, -0.1, 0.1, 0.5, 0.5), 0.5, 1e-12);
   EXPECT_NEAR(worked_threshold(moved, -0.3, 0.1, -0.1, 0.1, 0.1, 0.0), 0.1, 1e-12);    // fraction off
   EXPECT_NEAR(worked_threshold(moved, -0.3, 0.1, 0.25, 0.35, 0.1, 0.5), 0.1, 1e-12);   // no grain in the core
@@ -283,15 +275,11 @@ TEST(TillageMetrics, HalfTheStripsMotionEndsAStripThatFades) {
 
 TEST(TillageMetrics, AStripsSpanRunsAcrossADipInItsMiddle) {
   // A strip of samples 1-5 (10 mm apart) whose middle sample moved less than the threshold, a hole
-  // at sample 4 and an unworked sample past each edge: its span is 50 mm, as two bands of 20 and
-  // 10 mm would not say; nothing worked spans 0.
+  // at sample 4 and an unworked sample past each edge: its span is 50 mm, not the 20 mm of its
+  // first run of samples above the threshold; nothing worked spans 0.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<double> moved = {0.05, 0.4, 0.5, 0.2, nan, 0.45, 0.05, nan};
   EXPECT_NEAR(band_span(moved, 0.01, 0.0, 0.3), 0.05, 1e-12);
-  const std::vector<double> bands = band_widths(moved, 0.01, 0.0, 0.3);
-  ASSERT_EQ(bands.size(), 2u);
-  EXPECT_NEAR(bands[0], 0.02, 1e-12);
-  EXPECT_NEAR(bands[1], 0.01, 1e-12);  // sample 5 (its hole neighbour does not widen it)
   EXPECT_EQ(band_span(moved, 0.01, 0.0, 0.6), 0.0);
 }
 
