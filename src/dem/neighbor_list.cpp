@@ -53,7 +53,7 @@ int NeighborList::Grid::cell_of(const Vec3& x) const {
   return (iz * ny + iy) * nx + ix;
 }
 
-NeighborList::Grid NeighborList::make_grid(const Particles& p) const {
+NeighborList::Grid NeighborList::make_grid(const Particles& p, double cells_per_particle) const {
   Grid g;
   if (p.size() == 0) return g;
   Vec3 lo = p.x[0], hi = p.x[0];
@@ -65,8 +65,7 @@ NeighborList::Grid NeighborList::make_grid(const Particles& p) const {
   }
   g.cell = 2.0 * r_max + range_ + skin_;
   const Vec3 ext = hi - lo;
-  // Keep the grid within a few cells per particle even for a sparse, spread-out scene.
-  const double max_cells = 4.0 * static_cast<double>(p.size()) + 64.0;
+  const double max_cells = cells_per_particle * static_cast<double>(p.size()) + 64.0;
   while (true) {
     const double cells = std::ceil(ext.x() / g.cell + 1e-9) * std::ceil(ext.y() / g.cell + 1e-9) *
                          std::ceil(ext.z() / g.cell + 1e-9);
@@ -92,7 +91,9 @@ NeighborList::Grid NeighborList::make_grid(const Particles& p) const {
 }
 
 std::vector<uint32_t> NeighborList::spatial_order(const Particles& p) const {
-  const Grid g = make_grid(p);
+  // Coarse cells are enough for memory locality. The order of the particles fixes the order of
+  // the force sums, so it stays on the grid every recorded run was sorted on (4 cells a particle).
+  const Grid g = make_grid(p, 4.0);
   const size_t n = p.size();
   const size_t cells = static_cast<size_t>(g.nx) * g.ny * g.nz;
   std::vector<uint32_t> count(cells + 1, 0), cell(n);
@@ -108,7 +109,11 @@ std::vector<uint32_t> NeighborList::spatial_order(const Particles& p) const {
 
 void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of_new) {
   const size_t n = p.size();
-  const Grid g = make_grid(p);
+  // The pairs found, and their order (by index), do not depend on the cells; the cost does. A
+  // dense heap with a few grains spread across a wide plate grew 4-cells-a-particle cells to four
+  // grain diameters, and each grain then tested ~70 others per cell. 64 a particle keeps the
+  // cells at the contact reach in such a scene, for 256 bytes a particle.
+  const Grid g = make_grid(p, 64.0);
   const size_t cells = static_cast<size_t>(g.nx) * g.ny * g.nz;
   cell_start_.assign(cells + 1, 0);
   cell_index_.resize(n);

@@ -50,7 +50,9 @@ class NeighborList {
     int nx = 1, ny = 1, nz = 1;
     int cell_of(const Vec3& x) const;
   };
-  Grid make_grid(const Particles& p) const;
+  // Cells no smaller than one contact's reach, grown until there are at most cells_per_particle
+  // cells a particle (a sparse, spread-out scene must not ask for a grid the size of its box).
+  Grid make_grid(const Particles& p, double cells_per_particle) const;
 
   double skin_;
   PeriodicY periodic_;

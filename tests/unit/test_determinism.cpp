@@ -1,11 +1,14 @@
 // Same input and thread count give identical results: two runs of the same pour, through
-// neighbour rebuilds and spatial re-sorting, end bit for bit equal.
+// neighbour rebuilds and spatial re-sorting, end bit for bit equal; and the neighbour list holds
+// exactly the pairs a search of every pair finds, in index order, however the grid is cut.
 #include <gtest/gtest.h>
 
 #include <omp.h>
 
 #include <cstring>
+#include <random>
 
+#include "dem/neighbor_list.h"
 #include "scene/runner.h"
 
 namespace tillage::scene {
@@ -36,6 +39,33 @@ TEST(Determinism, SameInputSameThreadsSameBits) {
   size_t differing = 0;
   for (size_t i = 0; i < a.size(); ++i) differing += std::memcmp(a[i].data(), b[i].data(), sizeof(double) * 3) != 0;
   EXPECT_EQ(differing, 0u);
+}
+
+// A heap of 3375 touching 1.2 mm grains in a 40 mm cube, and 30 grains rolled out across a
+// 0.5 m plate (what a funnel run looks like): the box is sparse, the heap dense.
+TEST(NeighborList, HoldsEveryPairWithinReachOfADenseHeapOnAWidePlate) {
+  dem::Particles p;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.0002, 0.0002), plate(-0.25, 0.25);
+  const double r = 0.0012;
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 15; ++j)
+      for (int k = 0; k < 15; ++k)
+        p.add_sphere(dem::Vec3(i * 2.1 * r + jitter(rng), j * 2.1 * r + jitter(rng), k * 2.1 * r + jitter(rng)), r, 2650, 0);
+  for (int k = 0; k < 30; ++k) p.add_sphere(dem::Vec3(plate(rng), plate(rng), r), r, 2650, 0);
+  const double skin = 0.3 * r, range = 0.0001;
+  dem::NeighborList list(skin, 0);
+  list.set_interaction_range(range);
+  list.build(p, nullptr);
+  std::vector<uint32_t> expected_offsets{0}, expected;
+  for (uint32_t i = 0; i < p.size(); ++i) {
+    for (uint32_t j = i + 1; j < p.size(); ++j)
+      if ((p.x[j] - p.x[i]).norm() < 2 * r + range + skin) expected.push_back(j);
+    expected_offsets.push_back(static_cast<uint32_t>(expected.size()));
+  }
+  EXPECT_GT(expected.size(), 9000u);  // nearly all of the 3 x 14 x 15 x 15 = 9450 lattice pairs
+  EXPECT_EQ(list.offsets(), expected_offsets);
+  EXPECT_EQ(list.neighbors(), expected);
 }
 
 }  // namespace
