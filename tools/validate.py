@@ -135,6 +135,9 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
     builds = tillage_cases.builds_line((r, os.path.join(runs_dir, r)) for r in runs_used(cfg))
     if builds:
         out += [builds, ""]
+    other = [f"{r} (`{spec['profile']}`)" for r, spec in (cfg.get("runs") or {}).items() if "profile" in spec]
+    if other:
+        out += ["Runs at another profile: " + ", ".join(other) + ".", ""]
     out += ["## Headline metrics at the papers' optimum conditions", "",
            "| metric | run | ours | paper (simulated) | paper (measured) | difference | goal | met |",
            "|---|---|---|---|---|---|---|---|"]
@@ -209,6 +212,11 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
         out += ["", "## Misses, and why we think so", ""]
         for m in misses:
             out.append(f"- **{m}**: {why.get(m, 'not explained yet.')}")
+    notes = cfg.get("notes", {}) or {}
+    if notes:
+        out += ["", "## Notes", ""]
+        for k, text in notes.items():
+            out.append(f"- **{k}**: {text}")
     if figures_dir:
         fig = headline_figure(cfg, runs_dir, figures_dir)
         if fig:

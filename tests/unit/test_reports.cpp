@@ -43,6 +43,8 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
   EXPECT_NE(got.find("| **no** (within noise) |"), std::string::npos);
   EXPECT_NE(got.find("| b (within noise) |"), std::string::npos);
   EXPECT_NE(got.find("`aaaa000000000001`: opt, low, high; no stamp: run_a, run_b."), std::string::npos);
+  EXPECT_NE(got.find("Runs at another profile: opt (`fine`)."), std::string::npos);  // low keeps the page's
+  EXPECT_NE(got.find("- **draft_close**: Calibrated on this run"), std::string::npos);
 }
 
 // tools/accuracy.py report on a toy ladder (radius 4, 2, 1.5 at half dt, 1 mm; values 140, 110,
