@@ -195,6 +195,12 @@ void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, con
   for (const Metric& m : metrics) j["metrics"][m.key] = m.value;
   j["active_modules"] = runner.active_modules();
   j["time_step_check"] = runner.simulation().time_step_report().message;
+  for (const InteractionSpec& is : runner.scenario().interactions)
+    if (is.surface_energy_radius > 0.0)
+      j["surface_energy_scaled"].push_back({{"pair", {is.a, is.b}},
+                                            {"given_J_m2", is.surface_energy_given},
+                                            {"calibrated_at_radius_m", is.surface_energy_radius},
+                                            {"used_J_m2", is.params.surface_energy}});
   std::ostringstream csv;
   csv << std::setprecision(10);
   const TimeSeries& ts = runner.timeseries();

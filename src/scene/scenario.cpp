@@ -127,6 +127,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     is.params.friction = m.number("friction", 0.0, 10.0);
     is.params.rolling_friction = m.number("rolling_friction", 0.0, 0.0, 1.0);
     is.params.surface_energy = m.number("surface_energy", 0.0, 0.0, 1000.0);
+    is.surface_energy_given = is.params.surface_energy;
+    is.surface_energy_radius = m.number("surface_energy_radius", 0.0, 0.0, 1.0);
+    if (is.surface_energy_radius > 0.0 && !(is.surface_energy_given > 0.0))
+      throw ConfigError(m.path() + ".surface_energy_radius: scales a surface_energy > 0, and this pair has none");
     m.finish();
     s.interactions.push_back(is);
   }
@@ -148,6 +152,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
     b.finish();
   }
   parse_particles(r.child("particles"), s.particles);
+  for (InteractionSpec& is : s.interactions)
+    if (is.surface_energy_radius > 0.0)
+      is.params.surface_energy = is.surface_energy_given * s.particles.radius_mean / is.surface_energy_radius;
   if (r.has("bed")) {
     YamlReader b = r.child("bed");
     if (b.has("layers")) {

@@ -19,7 +19,12 @@ struct MaterialSpec {
 
 struct InteractionSpec {
   std::string a, b;
-  dem::PairParameters params;
+  dem::PairParameters params;  // as the scene uses them (surface energy scaled to its grains)
+  // m: the surface energy given was calibrated on grains of this mean radius, and the scene's
+  // grains (particles.radius_mean) get it times their radius over this one, which keeps the
+  // soil's bulk tensile strength (pull-off over d^2) as the grains are coarsened; 0: as given.
+  double surface_energy_radius = 0.0;
+  double surface_energy_given = 0.0;  // J/m2, before that scaling
 };
 
 struct ShapeShare {

@@ -89,6 +89,26 @@ TEST(Scenario, MalformedYamlAndUnknownNamesAreRefused) {
   EXPECT_NE(expect_config_error(kMinimal, "fast").find("profile 'fast'"), std::string::npos);
 }
 
+TEST(Scenario, ASurfaceEnergyCalibratedOnOtherGrainsIsScaledByTheRadius) {
+  // 0.2 J/m2 calibrated on grains of 1.2 mm; this scene's grains are 5 mm, a profile's 11 mm:
+  // 0.2 x 5 / 1.2 and 0.2 x 11 / 1.2. A pair with no surface energy has nothing to scale.
+  std::string y = std::string(kMinimal) + "profiles: {coarse: {particles: {radius_mean: 0.011}}}\n";
+  y.replace(y.find("friction: 0.6}"), 14, "friction: 0.6, surface_energy: 0.2, surface_energy_radius: 0.0012}");
+  const Scenario base = parse_scenario(y);
+  EXPECT_NEAR(base.interactions[0].params.surface_energy, 0.2 * 0.005 / 0.0012, 1e-12);
+  EXPECT_DOUBLE_EQ(base.interactions[0].surface_energy_given, 0.2);
+  EXPECT_EQ(base.interactions[1].params.surface_energy, 0.0);
+  EXPECT_NEAR(parse_scenario(y, "coarse").interactions[0].params.surface_energy, 0.2 * 0.011 / 0.0012, 1e-12);
+  std::string none = kMinimal;
+  none.replace(none.find("friction: 0.6}"), 14, "friction: 0.6, surface_energy_radius: 0.0012}");
+  EXPECT_NE(expect_config_error(none).find("surface_energy_radius"), std::string::npos);
+  std::string negative = y;
+  negative.replace(negative.find("surface_energy_radius: 0.0012"), 29, "surface_energy_radius: -0.0012");
+  const std::string msg = expect_config_error(negative);
+  EXPECT_NE(msg.find("surface_energy_radius"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("allowed [0, 1]"), std::string::npos) << msg;
+}
+
 TEST(Scenario, FlatnessWidthDefaultsToTheProfileAndMustLieInsideIt) {
   const std::string surface = "metrics: {surface: {x: [0.02, 0.08], y: [-0.04, 0.04]";
   const Scenario whole = parse_scenario(std::string(kMinimal) + surface + "}}\n");
