@@ -12,13 +12,20 @@ materials:
   - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
 
 interactions:
-  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.19}
+# Seed 000 printed 4.19 J/m2 for EDEM's grains, whose size it does not give; at the grains this
+# outlet passes it holds the soil in the funnel (docs/validation.md). The surface energy below is
+# ours, from a sweep on this rig at its `calibration` profile (1.2 mm grains) toward the paper's
+# measured 39 deg, everything else as printed: 0 / 0.2 / 0.4 / 0.5 J/m2 gave 20.7 / 25.5 / 33.7 /
+# 35.7 deg, and at 0.6 the outlet arches (docs/validation.md). surface_energy_radius carries it to
+# other grain sizes.
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 0.5,
+     surface_energy_radius: 0.0012}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 
 contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
 time_step: {max_impact_speed: 2.0}
-# JKR with 4.19 J/m2 on a 1 MPa soil pulls touching grains 5-10 % into each other at no load; the
-# column in the closed funnel adds more. The guard stops only beyond 40 % (max_overlap_pct reported).
+# The column in the closed funnel and the fall onto the plate press grains about a quarter of their
+# radius into each other on this 1 MPa soil. The guard stops only beyond 40 % (max_overlap_pct reported).
 guard: {max_overlap_fraction: 0.4}
 
 bin: {length: 0.5, width: 0.5, depth: 0.4, wall_material: steel}   # the base plate and far walls
@@ -35,6 +42,11 @@ profiles:
   quick:
     particles: {count: 6000, radius_mean: 0.0018, radius_std: 0.00018}
     funnel: {flow_time: 3.0}
+  # The coarsest grains the 18 mm outlet passes freely (7.5 diameters; at the quick profile's 5 it
+  # nearly jams even without cohesion), as many as make a heap ~15 grains high: the validation run.
+  calibration:
+    particles: {count: 12000, radius_mean: 0.0012, radius_std: 0.00012}
+    funnel: {flow_time: 6.0}
   standard: {}
   fine:
     particles: {count: 40000, radius_mean: 0.0012, radius_std: 0.00012}

@@ -4,7 +4,7 @@
 # implement's parameter file (config/implements), regenerated into the run's folder.
 profile: quick
 runs:
-  repose: {scenario: angle_of_repose}
+  repose: {scenario: angle_of_repose, profile: calibration}   # the coarsest grains the outlet passes freely
   plough_optimum: {scenario: in_situ_plough}
   plough_width_low: {scenario: in_situ_plough, implement: {plough.width: 0.228}}
   plough_width_high: {scenario: in_situ_plough, implement: {plough.width: 0.312}}
@@ -92,22 +92,29 @@ best_of:
 # Why we think a goal is missed, printed only next to a miss (docs/validation.md says which).
 why_missed:
   repose_angle: >-
-    The soil stays in the funnel (discharged_pct in results/validation/repose). With the paper's
-    surface energy, JKR pulls two grains apart only with 1.5 pi gamma R* = 0.5625 gamma / (rho g r^2)
-    times their weight: 28 at the 1.8 mm grains the 18 mm outlet lets through, so the soil arches
-    and hardly flows. The paper calibrated 4.19 J/m2 for EDEM's grain size, which it does not give;
-    we do not rescale it by hand. A sweep of gamma at this profile (2026-12-17) shows that no gamma
-    calibrates this rig here: at 1, 2 and 3 J/m2 under 0.6 % of the soil leaves the funnel, and even
-    with no cohesion only 57.5 % has left it after 3 s (39 % at 0.5 J/m2) - an outlet of five grain
-    diameters runs close to jamming. The calibration needs the finer grains (1.2 mm, 7.5 diameters:
-    40 000 grains and 10 s of flow a run) and is the open step.
+    Seed 000's 4.19 J/m2 was for EDEM's grains, whose size it does not give; at the grains this
+    18 mm outlet passes it holds the soil in the funnel (JKR pull-off 28 times a 1.8 mm grain's
+    weight), and at the quick profile's five diameters the outlet nearly jams even without
+    cohesion. So this run is at the `calibration` profile (12 000 grains of 1.2 mm, 7.5
+    diameters), where we swept the soil-soil surface energy alone, everything else as printed,
+    one run each (2026-12-17): 20.7 / 25.5 / 33.7 deg at 0 / 0.2 / 0.4 J/m2 (5 s of flow), 35.7
+    deg at 0.5 (6 s; azimuths 37.9 / 35.5 / 33.7, all the soil out, heap at rest), and at 0.6
+    the outlet arches: 0.9 % of the soil leaves the funnel and there is no heap. The scenario
+    carries 0.5, the most cohesive soil swept that still flows. Near the jam the surface energy
+    alone cannot lift the heap the last 3 deg; the paper calibrated four parameters together
+    (surface energy, restitution, rolling and static friction, Box-Behnken; `tillage_doe
+    calibrate-repose`), and a second one - rolling friction - is the next step. The plough and
+    disc scenes still use the printed 4.19 J/m2 at their grains; carrying the calibrated value to
+    them (surface_energy_radius: 0.5 x 11 / 1.2 = 4.6 J/m2 at their quick profile's 11 mm)
+    re-runs their records and ladders.
   plough_fall_rate: >-
     At the quick profile's 11 mm grains the same surface energy holds two grains together with only
     0.75 times their weight (28 times at the repose rig's 1.8 mm): the printed gamma makes a crumbly
     soil here and a sticky one there. The slice breaks up and is pushed aside rather than turned
-    into the furrow as a slab (inversion about 24 %). The cure is the size-consistent calibration
-    of the repose row, not a hand tune of this number; docs/accuracy.md shows how the fall rate
-    moves with grain size at fixed gamma.
+    into the furrow as a slab (inversion about 24 %). The cure is a size-consistent surface energy,
+    not a hand tune of this number: the repose rig now gives one (0.5 J/m2 at 1.2 mm grains, 4.6
+    J/m2 at these 11 mm by surface_energy_radius), not yet carried to this scene (see the repose
+    note); docs/accuracy.md shows how the fall rate moves with grain size at fixed gamma.
   subsoiler_crushing: >-
     The crushing rate is the share of the work zone's bonds that broke (seed 001's single-tooth
     run: 82 496 of 86 838 bonds broken, 95.0 %, beside its simulated rate of about 95 %). Bonds

@@ -17,7 +17,8 @@ interactions:
   restitution: 0.282
   friction: 0.629
   rolling_friction: 0.051
-  surface_energy: 4.19
+  surface_energy: 0.5
+  surface_energy_radius: 0.0012
 - pair:
   - soil
   - steel
@@ -45,12 +46,12 @@ funnel:
   height: 0.133
   outlet_height: 0.15
   material: steel
-  flow_time: 3.0
+  flow_time: 6.0
 particles:
   material: soil
-  count: 6000
-  radius_mean: 0.0018
-  radius_std: 0.00018
+  count: 12000
+  radius_mean: 0.0012
+  radius_std: 0.00012
   seed: 21
 run:
   settle_time: 0.5
