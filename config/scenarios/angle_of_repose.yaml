@@ -52,9 +52,11 @@ profiles:
     particles: {count: 40000, radius_mean: 0.0012, radius_std: 0.00012}
     funnel: {flow_time: 10.0}
   ci:                           # rostest size (checks the plumbing, not the paper): the paper's
-    # surface energy holds grains this coarse in the funnel, so this heap is cohesionless
+    # surface energy holds grains this coarse in the funnel, so this heap is cohesionless. The
+    # outlet is 4.5 of these grains wide: after 1 s of flow 61 % was out and no slope could be fitted
+    # (since the funnel wall is banded); after 2 s all of it is.
     particles: {count: 1200, radius_mean: 0.002, radius_std: 0.0002}
-    funnel: {flow_time: 1.0}
+    funnel: {flow_time: 2.0}
     run: {settle_time: 0.3}
     interactions:
       - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051}
