@@ -144,7 +144,8 @@ scenarios:
       - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.008}
       - {name: fine, profile: fine, radius: 0.0055}
-# Not here: angle_of_repose. With the paper's surface energy the soil does not leave the funnel at
-# any grain size the 18 mm outlet passes (docs/validation.md), so its angle is undefined at every
-# resolution and there is no error to measure.
+# Not here yet: angle_of_repose. Its coarsest grains that flow through the 18 mm outlet are the
+# `calibration` profile's 1.2 mm (about 25 min a run on 2 cores); the heap's volume is fixed, so a
+# finer level costs about (1.2 mm / r)^4 as much: some 50 min at 1.0 mm and 2 h at 0.8 mm a run,
+# and a calibrated soil is needed first (docs/validation.md).
 within: 0.05     # `standard` should be the cheapest level with every headline metric this close
