@@ -11,11 +11,7 @@ materials:
   - {name: soil, density: 2650, shear_modulus: 1.0e6, poisson: 0.3}
   - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
 interactions:
-# Seed 000's loam as calibrated on its repose rig here (config/scenarios/angle_of_repose.yaml): the
-# printed 4.19 J/m2 and 0.051 give no heap at grains the rig's outlet passes; 0.5 J/m2 at 1.2 mm
-# grains, carried to this scene's grains by surface_energy_radius, and rolling friction 0.1.
-  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.5,
-     surface_energy_radius: 0.0012}
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.19}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
 time_step: {max_impact_speed: 3.0}

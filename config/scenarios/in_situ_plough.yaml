@@ -1,7 +1,7 @@
 # Seed 000 (Liu et al., 2024): the optimised in-situ inversion plough body (278.392 mm,
 # 40.522 deg share angle, 23.211 deg cutting angle) at 200 mm and 5.75 km/h through the
-# greenhouse brown loam (Hertz-Mindlin + JKR; restitution 0.282 and static friction 0.629 as
-# printed, surface energy and rolling friction from our repose calibration; soil-steel 0.3 / 0.5 / 0.05).
+# calibrated greenhouse brown loam (Hertz-Mindlin + JKR: surface energy 4.19 J/m2, restitution
+# 0.282, rolling friction 0.051, static friction 0.629; soil-steel 0.3 / 0.5 / 0.05).
 # Reports the soil fall rate F = Vb / Va of the furrow box (eq 4; paper 81.17 % predicted,
 # 78.62 % measured) and the share of the 0-100 mm layer turned below 100 mm.
 scenario: in_situ_plough
@@ -13,11 +13,7 @@ materials:
   - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
 
 interactions:
-# Seed 000's loam as calibrated on its repose rig here (config/scenarios/angle_of_repose.yaml): the
-# printed 4.19 J/m2 and 0.051 give no heap at grains the rig's outlet passes; 0.5 J/m2 at 1.2 mm
-# grains, carried to this scene's grains by surface_energy_radius, and rolling friction 0.1.
-  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.5,
-     surface_energy_radius: 0.0012}
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.19}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 
 contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
