@@ -101,9 +101,12 @@ why_missed:
     deg at 0.5 (6 s; azimuths 37.9 / 35.5 / 33.7, all the soil out, heap at rest), and at 0.6
     the outlet arches: 0.9 % of the soil leaves the funnel and there is no heap. The scenario
     carries 0.5, the most cohesive soil swept that still flows. Near the jam the surface energy
-    alone cannot lift the heap the last 3 deg; the paper calibrated four parameters together
+    alone cannot lift the heap the last 3 deg: 0.54 J/m2 rested at 35.2 deg (8 s of flow; 0.55
+    read 40.2 deg on a heap still being fed, 96 % out). The paper calibrated four parameters together
     (surface energy, restitution, rolling and static friction, Box-Behnken; `tillage_doe
-    calibrate-repose`), and a second one - rolling friction - is the next step. The plough and
+    calibrate-repose`); a second one, the rolling friction at the top of its range (0.1, printed
+    0.051), gave 39.6 deg at 0.5 J/m2, but on a heap not yet at rest after 8.5 s (2026-12-17), so
+    the scenario does not carry it until a run to rest confirms it. The plough and
     disc scenes still use the printed 4.19 J/m2 at their grains; carrying the calibrated value to
     them (surface_energy_radius: 0.5 x 11 / 1.2 = 4.6 J/m2 at their quick profile's 11 mm)
     re-runs their records and ladders.
