@@ -25,7 +25,7 @@ write_atomically = tillage_cases.write_atomically
 
 
 def cmd_run(args):
-    cfg = load_yaml(args.config)
+    cfg = check_config(load_yaml(args.config), args.config)
     profile = cfg.get("profile", "quick")
     runs = tillage_cases.select_only(list(cfg["runs"].items()), args.only, lambda r: {r[0]}, f"a run of {args.config}")
     failed = []
@@ -41,6 +41,31 @@ def cmd_run(args):
         print(f"validate: {len(failed)} run(s) failed: {', '.join(failed)}", file=sys.stderr)
         return 1
     return 0
+
+
+# Every key a validation config may hold, so that a misspelt one (`require:` for `requires:`) is an
+# error naming it rather than a goal silently checked without it.
+CONFIG_KEYS = {"profile", "runs", "headline", "effects", "best_of", "why_missed", "notes"}
+ENTRY_KEYS = {
+    "headline": {"id", "run", "metric", "unit", "paper", "target", "tolerance", "band", "requires"},
+    "effects": {"id", "factor", "metric", "low", "high", "paper"},
+    "best_of": {"id", "factor", "metric", "best", "runs", "paper"},
+}
+
+
+def check_config(cfg, path):
+    if not isinstance(cfg, dict):
+        raise ValueError(f"{path}: not a mapping of {', '.join(sorted(CONFIG_KEYS))}")
+    unknown = sorted(set(cfg) - CONFIG_KEYS)
+    if unknown:
+        raise ValueError(f"{path}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(CONFIG_KEYS))})")
+    for section, allowed in ENTRY_KEYS.items():
+        for i, entry in enumerate(cfg.get(section) or []):
+            unknown = sorted(set(entry) - allowed)
+            if unknown:
+                raise ValueError(f"{path}: {section}[{i}] ({entry.get('id', 'no id')}): unknown key {unknown[0]!r} "
+                                 f"(allowed: {', '.join(sorted(allowed))})")
+    return cfg
 
 
 # ---- the papers' side -------------------------------------------------------------------------
@@ -111,6 +136,21 @@ def noise_note(diff, band):
     return "" if band is None or diff is None or math.isnan(diff) or abs(diff) > band else " (within noise)"
 
 
+def failed_conditions(runs_dir, h):
+    """A headline's `requires` (metric: value) that its run does not satisfy, as page text; '' if none.
+
+    A number can be in range and still not be the quantity the paper measured: a repose angle read from
+    a heap that is still being fed is one such case, so the heap's own at-rest flag gates it."""
+    failed = []
+    for metric, want in (h.get("requires") or {}).items():
+        got = our_value(runs_dir, h["run"], metric)
+        if got is None:
+            continue  # a run that never ran is already a miss, shown as "not run"
+        if math.isnan(got) or not math.isclose(got, want):
+            failed.append(f"{metric} {fmt(got, 0)}, needs {fmt(float(want), 0)}")
+    return "; ".join(failed)
+
+
 def fmt(v, digits=2):
     if v is None:
         return "not run"
@@ -160,10 +200,13 @@ def report(cfg, tables, runs_dir, figures_dir=None, tables_path="config/validati
             diff = "" if ours is None or math.isnan(ours) else f"{ours - target:+.2f} {unit}"
             goal = f"within {h['tolerance']} {unit} of the {h['target']}"
             sim, meas = fmt(p.get("simulated")) if "simulated" in p else "-", fmt(p.get("measured")) if "measured" in p else "-"
+        failed = failed_conditions(runs_dir, h)
+        met = met and not failed
         verdicts.append((h["id"], met))
         if not met:
             misses.append(h["id"])
-        out.append(f"| `{h['metric']}` | {h['run']} | {fmt(ours)} | {sim} | {meas} | {diff} | {goal} | {'yes' if met else '**no**'} |")
+        verdict = "yes" if met else "**no**" + (f" ({failed})" if failed else "")
+        out.append(f"| `{h['metric']}` | {h['run']} | {fmt(ours)} | {sim} | {meas} | {diff} | {goal} | {verdict} |")
     out += ["", "## Directions of effects", "",
             "Ours: the metric at the high level minus at the low level, the other factors at the optimum; `±` is "
             "twice the combined standard error of the two runs where they report one, and `within noise` marks an "
@@ -254,7 +297,7 @@ def headline_figure(cfg, runs_dir, figures_dir):
 
 
 def cmd_report(args):
-    cfg = load_yaml(args.config)
+    cfg = check_config(load_yaml(args.config), args.config)
     tables = load_yaml(args.tables)
     text, verdicts = report(cfg, tables, os.path.abspath(args.runs), args.figures or None,
                             os.path.relpath(os.path.abspath(args.tables), ROOT))

@@ -45,10 +45,12 @@ runs:
   disc_angle_high: {scenario: disc_cultivator, implement: {disc_cultivator.adjusting_angle_deg: 51.9}}
 
 # Our value at the papers' conditions next to theirs. goal: within `tolerance` (percentage points for % metrics) of `target`
-# (which paper value), or inside `band`.
+# (which paper value), or inside `band`; and each metric of `requires` at its value.
 headline:
+  # The angle of a heap still being fed (or still sliding) is not a repose angle: the rig's own
+  # at-rest flag gates the goal.
   - {id: repose_angle, run: repose, metric: angle_of_repose_deg, unit: deg, paper: {measured: 39.0, simulated: 37.75},
-     target: measured, tolerance: 2.0}
+     target: measured, tolerance: 2.0, requires: {heap_rested: 1}}
   - {id: plough_fall_rate, run: plough_optimum, metric: soil_fall_rate_pct, unit: "%", paper: {simulated: 81.17, measured: 78.62},
      target: simulated, tolerance: 5.0}
   - {id: subsoiler_crushing, run: subsoiler_optimum, metric: crushing_rate_pct, unit: "%", paper: {simulated: 95.0, measured: 98.45},

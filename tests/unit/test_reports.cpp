@@ -1,8 +1,10 @@
 // The report generators on stored run outputs.
-// tools/validate.py report: a five-goal
+// tools/validate.py report: a six-goal
 // config whose verdicts are worked out by hand reproduces tests/unit/fixtures/validation/expected.md:
 //  - draft 10.5 N against the paper's simulated 10.0 N within 1 N: met, +0.50 N;
 //  - ridge 120 mm against the 50-100 mm band: missed, +20.00 mm above;
+//  - low's draft 7.0 N is within 1 N of the measured 7.5 N, but that goal requires settled = 1 and
+//    low reports 0: missed, and the page says why;
 //  - a run that never ran: "not run", missed;
 //  - effect of X from the table rows (-1: 1, 2; +1: 3, 5): paper (3 + 5) / 2 - (1 + 2) / 2 = +2.5;
 //    ours 4.0 - 7.0 = -3.0: signs differ, missed; with errors 1 and 2 N the 2-sigma band of the
@@ -36,7 +38,8 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string got = slurp(doc), want = slurp(f + "/expected.md");
   EXPECT_EQ(got, want);
-  EXPECT_NE(got.find("2 of 5 goals met."), std::string::npos);
+  EXPECT_NE(got.find("2 of 6 goals met."), std::string::npos);
+  EXPECT_NE(got.find("| -0.50 N | within 1.0 N of the measured | **no** (settled 0, needs 1) |"), std::string::npos);
   EXPECT_NE(got.find("| +0.50 N |"), std::string::npos);
   EXPECT_NE(got.find("+20.00 mm above"), std::string::npos);
   EXPECT_NE(got.find("-3.00 (-) ±4.47 | +2.5 (+)"), std::string::npos);
@@ -137,6 +140,21 @@ TEST(ValidationReport, AMissingConfigFailsWithoutWritingThePage) {
                           " --figures '' 2> /dev/null";
   EXPECT_NE(std::system(cmd.c_str()), 0);
   EXPECT_FALSE(std::ifstream(doc).good());
+}
+
+TEST(ValidationReport, AMisspeltKeyIsNamedAndNoPageIsWritten) {
+  const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/validation";
+  const std::string doc = "/tmp/tillage_validation_report_misspelt.md", err = doc + ".stderr";
+  std::remove(doc.c_str());
+  const std::string cmd = "/usr/bin/python3 " + src + "/tools/validate.py report --config " + f +
+                          "/bad_misspelt_requires.yaml --tables " + f + "/paper_tables.yaml --runs " + f + "/runs --doc " + doc +
+                          " --figures '' 2> " + err;
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  EXPECT_FALSE(std::ifstream(doc).good());
+  const std::string message = slurp(err);
+  EXPECT_NE(message.find("headline[0] (not_at_rest): unknown key 'require'"), std::string::npos) << message;
+  EXPECT_NE(message.find("(allowed: band, id, metric, paper, requires, run, target, tolerance, unit)"), std::string::npos)
+      << message;
 }
 
 }  // namespace
