@@ -99,19 +99,19 @@ why_missed:
     weight), and at the quick profile's five diameters the outlet nearly jams even without
     cohesion. So this run is at the `calibration` profile (12 000 grains of 1.2 mm, 7.5
     diameters), where we swept the soil-soil surface energy alone, everything else as printed,
-    one run each (2026-12-17): 20.7 / 25.5 / 33.7 deg at 0 / 0.2 / 0.4 J/m2 (5 s of flow), 35.7
-    deg at 0.5 (6 s; azimuths 37.9 / 35.5 / 33.7, all the soil out, heap at rest), and at 0.6
-    the outlet arches: 0.9 % of the soil leaves the funnel and there is no heap. The scenario
-    carries 0.5, the most cohesive soil swept that still flows. Near the jam the surface energy
-    alone cannot lift the heap the last 3 deg: 0.54 J/m2 rested at 35.2 deg (8 s of flow; 0.55
-    read 40.2 deg on a heap still being fed, 96 % out). The paper calibrated four parameters together
-    (surface energy, restitution, rolling and static friction, Box-Behnken; `tillage_doe
-    calibrate-repose`); a second one, the rolling friction at the top of its range (0.1, printed
-    0.051), gave 39.6 deg at 0.5 J/m2, but on a heap not yet at rest after 8.5 s (2026-12-17), so
-    the scenario does not carry it until a run to rest confirms it. The plough and
-    disc scenes still use the printed 4.19 J/m2 at their grains; carrying the calibrated value to
-    them (surface_energy_radius: 0.5 x 11 / 1.2 = 4.6 J/m2 at their quick profile's 11 mm)
-    re-runs their records and ladders.
+    one run each (2026-12-17): 20.7 / 25.5 / 33.7 / 35.7 / 35.2 deg at 0 / 0.2 / 0.4 / 0.5 / 0.54
+    J/m2, each heap at rest, and at 0.6 the outlet arches: 0.9 % of the soil leaves the funnel and
+    there is no heap (0.55 read 40.2 deg on a heap still being fed, 96 % out, which the goal's
+    `heap_rested` condition now refuses). The scenario carries 0.5, the most cohesive soil swept
+    that still flows. The surface energy alone stops near 36 deg, so the second parameter was the
+    rolling friction, raised from the printed 0.051 to 0.1, the top of the paper's range: 36.3 deg
+    at rest (azimuths 39.0 / 35.8 / 34.2; the heap read 39.6 deg at 8.5 s while it was still
+    slumping, and rested at 8.9 s). That is 2.7 deg short of the measured 39 deg and 1.4 deg short
+    of the paper's own EDEM 37.75 deg, with a spread of 4.8 deg between the azimuths of one heap
+    (the paper took 3 azimuths of 5 repeats). The paper calibrated four parameters together
+    (surface energy, restitution, rolling and static friction, Box-Behnken over 29 runs; `tillage_doe
+    calibrate-repose` builds that design), which at 30 min a run here is a job of its own, not a
+    hand step per number.
   plough_fall_rate: >-
     At the quick profile's 11 mm grains the same surface energy holds two grains together with only
     0.75 times their weight (28 times at the repose rig's 1.8 mm): the printed gamma makes a crumbly

@@ -16,7 +16,7 @@ interactions:
   - soil
   restitution: 0.282
   friction: 0.629
-  rolling_friction: 0.051
+  rolling_friction: 0.1
   surface_energy: 0.5
   surface_energy_radius: 0.0012
 - pair:
@@ -46,7 +46,7 @@ funnel:
   height: 0.133
   outlet_height: 0.15
   material: steel
-  flow_time: 6.0
+  flow_time: 10.0
 particles:
   material: soil
   count: 12000
