@@ -18,22 +18,24 @@ scenarios:
     profile_by: [soil_fall_rate_pct]
     note: >-
       The pass does not reach the front wall, and the soil metrics are read once from the tilled
-      bed; their error is the scatter between four beds of the quick level (seed check below):
-      1.7 points of fall rate, 1.3 of inversion. The fall rate converges (48.7, 57.1, 60.6,
-      61.9 % from 16.5 to 6 mm grains, order about 3); standard is 2.1 % from fine, inside that
-      noise, and halving the time step at the quick size moves it by 1.7 points. The inversion
-      (21-25 %) moves by less than its noise past 16.5 mm. The draft does not converge yet: it
-      keeps falling (884, 679, 583, 509 N, order about 2.2) and rises by about 200 N through the
-      load window at every level; about that rise its error is 8-13 N (the beds scatter by 8 N),
-      so standard's 15 % above fine is real. The draft is reported but does not choose the profile
-      (profile_by): for it only fine itself qualifies, and since it is still falling at 6 mm a finer
-      reference would be needed to say where it settles. A draft from standard (8 mm) is about 15 %
-      above the fine level's.
+      bed; their error is the scatter between four beds of the quick level (seed check below): 1.3
+      points of fall rate, 1.3 of inversion. Since 2026-12-17 the soil is the repose rig's calibrated
+      loam (0.5 J/m2 at 1.2 mm carried by surface_energy_radius, rolling friction 0.1; it was the
+      printed 4.19 J/m2 and 0.051). The fall rate rises with finer grains and levels off (50.3,
+      53.3, 59.8, 58.4 % from 16.5 to 6 mm; it was 48.7, 57.1, 60.6, 61.9 with the printed soil):
+      standard is 2.3 % from fine, inside the beds' noise, and quick 8.8 % off. Halving the time step
+      at the quick size moves it by 2.6 points, about twice the beds' scatter. The inversion (22.6-28.5
+      %) moves by less than its noise past 16.5 mm. The draft does not converge yet: it keeps falling
+      (935, 721, 615, 530 N, order about 2.1) with errors of 9-32 N (the beds scatter by 8 N), so
+      standard's 16 % above fine is real; it is reported but does not choose the profile
+      (profile_by), and since it is still falling at 6 mm a finer reference would be needed to say
+      where it settles. The calibrated soil presses grains harder: up to 67 % of their radius on the
+      quick beds (the scene's guard is 75 %).
     levels:
-      # 16.5 mm grains of the scene's seed 11: the share presses one to 65 % of its radius; the
-      # guard is let up to 75 % here, as for the validation run at the share's large angle.
+      # 16.5 mm grains of the scene's seed 11: the share presses one to 65 % of its radius, inside
+      # the scene's 75 % guard.
       - {name: coarse, profile: quick, radius: 0.0165,
-         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}, guard: {max_overlap_fraction: 0.75}}}
+         set: {particles: {count: 7700, radius_mean: 0.0165, radius_std: 0.00165}}}
       - {name: quick, profile: quick, radius: 0.011}
       - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.008}
@@ -124,19 +126,18 @@ scenarios:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]
     profile_by: [ridge_height_mm]   # the paper's; the draft and the disc spin are reported
     note: >-
-      The ridge height agrees within its noise at every level (211-230 mm, +-15-28 mm between
-      batches of the ridge's length) and with the time step halved; so does the disc spin. Since
-      2026-12-16 it is the top of the soil resting on the bed, not of grains in flight (quick 226.7
-      -> 224.5 mm). Against the fine level (190 000 spheres of 5.5 mm, 881 s of run after a 153 s
-      bed; run 2026-12-16) coarse is 1.8 %, quick 4.4 %, standard 3.3 % and quick at half dt 7 %
-      off, but the reference's own 2-sigma band is 14 %: no level is told apart from another. The
-      report's "cheapest within 5 %" is then coarse by chance; the profiles are left as they are
-      until the ridge's noise is smaller than the tolerance. The draft does not converge: it rises
-      by 340-490 N through the load window at every level (the ridge's soil piling up ahead of the
-      unit), and about that rise its error is only +-5-30 N, so the fall
-      with grain size (1066, 825, 720, 591 N at 16.5, 11, 8, 5.5 mm; order about 1.8) is well
-      beyond the noise: standard is 22 % above fine and still falling. The ridge height, the
-      paper's metric, chooses the profile; the draft is reported and needs finer grains still.
+      Since 2026-12-17 the soil is the repose rig's calibrated loam (0.5 J/m2 at 1.2 mm carried by
+      surface_energy_radius, rolling friction 0.1; it was the printed 4.19 J/m2 and 0.051). The
+      ridge height falls steadily with the grain size (243.7, 236.3, 228.9, 220.5 mm at 16.5, 11, 8,
+      5.5 mm; 211-230 mm in no order with the printed soil), but each step of 7-8 mm is inside the
+      +-11-15 mm between batches of the ridge's length, and halving the time step moves quick by 0.8
+      mm. Against the fine level (190 000 spheres of 5.5 mm, 1092 s of run) standard is 3.8 % off and
+      quick 7.2 %, but the reference's own 2-sigma band is 12 %: the trend says standard is the
+      cheapest level within 5 %, the noise cannot yet confirm it, and since the ridge still falls at
+      5.5 mm the converged height may lie lower. The draft does not converge: it falls with grain size
+      (1155, 839, 728, 625 N, order about 2.3) far beyond its +-5-24 N, so standard is 16 % above
+      fine and still falling. The ridge height, the paper's metric, chooses the profile; the draft is
+      reported and needs finer grains still.
     levels:
       - {name: coarse, profile: quick, radius: 0.0165,
          set: {particles: {count: 8600, radius_mean: 0.0165, radius_std: 0.00165}}}

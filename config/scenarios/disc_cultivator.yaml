@@ -11,7 +11,12 @@ materials:
   - {name: soil, density: 2650, shear_modulus: 1.0e6, poisson: 0.3}
   - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
 interactions:
-  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.19}
+# Seed 000's loam as calibrated on its repose rig here (config/scenarios/angle_of_repose.yaml): the
+# printed 4.19 J/m2 holds the soil in the rig's funnel at grains its outlet passes; the rig gives
+# 0.5 J/m2 at 1.2 mm grains, carried to this scene's grains by surface_energy_radius (4.6 J/m2 at
+# 11 mm), and rolling friction 0.1 (36.3 deg against the measured 39, docs/validation.md).
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.5,
+     surface_energy_radius: 0.0012}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
 time_step: {max_impact_speed: 3.0}

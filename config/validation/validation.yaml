@@ -9,10 +9,7 @@ runs:
   plough_width_low: {scenario: in_situ_plough, implement: {plough.width: 0.228}}
   plough_width_high: {scenario: in_situ_plough, implement: {plough.width: 0.312}}
   plough_share_low: {scenario: in_situ_plough, implement: {plough.share_angle_deg: 35.0}}
-  # At 45 deg the slice presses the 1 MPa soil to 66 % overlap just before the pass ends; the guard
-  # (which changes nothing below its bound) is let up to 75 % for this run.
-  plough_share_high: {scenario: in_situ_plough, implement: {plough.share_angle_deg: 45.0},
-                      set: {guard: {max_overlap_fraction: 0.75}}}
+  plough_share_high: {scenario: in_situ_plough, implement: {plough.share_angle_deg: 45.0}}
   plough_cutting_low: {scenario: in_situ_plough, implement: {plough.cutting_angle_deg: 25.0}}
   plough_cutting_high: {scenario: in_situ_plough, implement: {plough.cutting_angle_deg: 30.0}}
   subsoiler_optimum: {scenario: subsoiler_roller}
@@ -113,13 +110,18 @@ why_missed:
     calibrate-repose` builds that design), which at 30 min a run here is a job of its own, not a
     hand step per number.
   plough_fall_rate: >-
-    At the quick profile's 11 mm grains the same surface energy holds two grains together with only
-    0.75 times their weight (28 times at the repose rig's 1.8 mm): the printed gamma makes a crumbly
-    soil here and a sticky one there. The slice breaks up and is pushed aside rather than turned
-    into the furrow as a slab (inversion about 24 %). The cure is a size-consistent surface energy,
-    not a hand tune of this number: the repose rig now gives one (0.5 J/m2 at 1.2 mm grains, 4.6
-    J/m2 at these 11 mm by surface_energy_radius), not yet carried to this scene (see the repose
-    note); docs/accuracy.md shows how the fall rate moves with grain size at fixed gamma.
+    The slice breaks up and is pushed aside rather than turned into the furrow as a slab (inversion
+    about 24 %). Until 2026-12-17 the scene used the printed 4.19 J/m2 at its 11 mm grains, which
+    holds two grains with 0.75 times their weight (28 times at the repose rig's 1.8 mm), and read
+    57.1 %. It now uses the repose rig's calibrated soil (0.5 J/m2 at 1.2 mm, carried by
+    surface_energy_radius to 4.6 J/m2 at 11 mm, and rolling friction 0.1): 53.3 %, inversion 23.9 %,
+    and 58.4 % at the fine profile's 6 mm grains (docs/accuracy.md). So a size-consistent surface
+    energy does not close the gap; the stickier soil moved the quick fall rate 3.8 points down (the
+    beds scatter by 1.3). The three effects kept their sign and came nearer the paper's sizes (-5.0 /
+    -2.5 / -3.0 against -2.4 / -2.75 / -2.2; they were -5.7 / -1.3 / -6.3). We think the gap is in
+    the slab: the paper's soil turns as a coherent slice over a 584 mm body, and at 11 mm grains the
+    200 x 278 mm slice is about 9 grains deep and 13 wide, held by contact cohesion alone with no
+    bonds.
   subsoiler_crushing: >-
     The crushing rate is the share of the work zone's bonds that broke (seed 001's single-tooth
     run: 82 496 of 86 838 bonds broken, 95.0 %, beside its simulated rate of about 95 %). Bonds
@@ -184,11 +186,24 @@ why_missed:
     tears off at the strip's edge instead of being dragged 0.12-0.3 m with it: the width fell from
     430 to 374 mm at 12.5 mm and from 398 to 350 mm at 9 mm, as we had guessed while the printed
     bond needed 1 m of stretch to break. The arrangements give 374-384 mm, +-8-9 mm.
+  disc_speed: >-
+    The paper's effect of speed over its coded range is +13.7 mm of ridge (seed 003, table 3), a
+    fifth of the noise of our two runs' difference (+-64 mm): ours, -0.3 mm, is within that noise
+    and its sign is not resolved (it was +1.0 mm, also within noise, with the printed soil before
+    2026-12-17). Resolving a 14 mm effect at 2 sigma would need about (64 / 14)^2 = 21 times the
+    samples: a longer pass or more beds.
   disc_angle: >-
-    Not understood yet. In our generator a larger adjusting angle turns each disc's concave face
-    further across the travel, which widens the furrow it cuts and throws more soil onto the ridge;
-    the field trend of seed 003 (a lower ridge at a larger angle) may come from the soil spreading
-    over the existing ridge's flanks, which our flat bed does not have (see the ridge height row).
+    Seed 003 does not say how its adjusting angle gamma sets the discs' deflection alpha (the disc
+    plane's angle to the travel in top view) and tilt beta; in our reading of its angle-adjusting
+    part (src/implements/disc_cultivator.cpp) the deflection is gamma. The paper's own analysis
+    points both ways. Its text after the motion equations says a larger deflection ridges more
+    soil, which is what our flat bed does (133 to 227 mm, +93 +-49 mm: the wider cut feeds the
+    heap). Its eq 13 instead lowers the ridge with the deflection through the throw height
+    (vm cos alpha)^2 / 2g: at 4.6 km/h 64.8 mm at 28.1 deg and 31.7 mm at 51.9 deg, -33 mm, the sign
+    of its field effect (-13.7 mm, table 3), measured on existing ridges where the throw, not the
+    furrow's volume, sets the height over the crest. A reading in which gamma lowers the deflection
+    would flip our sign; without the paper's geometry we keep our reading rather than pick the one
+    that matches a sign.
   strip_arrangement_flatness: >-
     At 12.5 mm grains the three arrangements give 33.1-34.2 mm with a scatter of +-2.0-2.2 mm
     between stations (single helix 34.2, double helix 34.2, one-way helix 33.1 mm), against the

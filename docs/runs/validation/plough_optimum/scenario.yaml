@@ -16,8 +16,9 @@ interactions:
   - soil
   restitution: 0.282
   friction: 0.629
-  rolling_friction: 0.051
-  surface_energy: 4.19
+  rolling_friction: 0.1
+  surface_energy: 0.5
+  surface_energy_radius: 0.0012
 - pair:
   - soil
   - steel
@@ -33,7 +34,7 @@ contact_model:
 time_step:
   max_impact_speed: 3.0
 guard:
-  max_overlap_fraction: 0.6
+  max_overlap_fraction: 0.75
 bin:
   length: 1.4
   width: 0.7
