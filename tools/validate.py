@@ -46,6 +46,7 @@ def cmd_run(args):
 # Every key a validation config may hold, so that a misspelt one (`require:` for `requires:`) is an
 # error naming it rather than a goal silently checked without it.
 CONFIG_KEYS = {"profile", "runs", "headline", "effects", "best_of", "why_missed", "notes"}
+RUN_KEYS = {"scenario", "profile", "set", "implement"}  # tillage_cases.prepare_case's spec
 ENTRY_KEYS = {
     "headline": {"id", "run", "metric", "unit", "paper", "target", "tolerance", "band", "requires"},
     "effects": {"id", "factor", "metric", "low", "high", "paper"},
@@ -59,6 +60,10 @@ def check_config(cfg, path):
     unknown = sorted(set(cfg) - CONFIG_KEYS)
     if unknown:
         raise ValueError(f"{path}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(CONFIG_KEYS))})")
+    for run_id, spec in (cfg.get("runs") or {}).items():
+        unknown = sorted(set(spec or {}) - RUN_KEYS)
+        if unknown:
+            raise ValueError(f"{path}: runs.{run_id}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(RUN_KEYS))})")
     for section, allowed in ENTRY_KEYS.items():
         for i, entry in enumerate(cfg.get(section) or []):
             unknown = sorted(set(entry) - allowed)

@@ -155,6 +155,15 @@ TEST(ValidationReport, AMisspeltKeyIsNamedAndNoPageIsWritten) {
   EXPECT_NE(message.find("headline[0] (not_at_rest): unknown key 'require'"), std::string::npos) << message;
   EXPECT_NE(message.find("(allowed: band, id, metric, paper, requires, run, target, tolerance, unit)"), std::string::npos)
       << message;
+
+  const std::string run_cmd = "/usr/bin/python3 " + src + "/tools/validate.py report --config " + f +
+                              "/bad_misspelt_implement.yaml --tables " + f + "/paper_tables.yaml --runs " + f + "/runs --doc " +
+                              doc + " --figures '' 2> " + err;
+  EXPECT_NE(std::system(run_cmd.c_str()), 0);
+  EXPECT_FALSE(std::ifstream(doc).good());
+  const std::string run_message = slurp(err);
+  EXPECT_NE(run_message.find("runs.low: unknown key 'implment' (allowed: implement, profile, scenario, set)"), std::string::npos)
+      << run_message;
 }
 
 }  // namespace
