@@ -100,6 +100,9 @@ def generate_implement(tree, overrides, case_dir):
     tree["machine"]["implement"] = os.path.join(case_dir, "urdf", name + ".urdf")
 
 
+SPEC_KEYS = {"scenario", "profile", "set", "implement"}  # what prepare_case reads of a spec
+
+
 def prepare_case(case_dir, spec):
     """spec: {scenario, profile, set: {...}, implement: {...}}. Writes scenario.yaml and case.json."""
     case_dir = os.path.abspath(case_dir)

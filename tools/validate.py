@@ -46,7 +46,6 @@ def cmd_run(args):
 # Every key a validation config may hold, so that a misspelt one (`require:` for `requires:`) is an
 # error naming it rather than a goal silently checked without it.
 CONFIG_KEYS = {"profile", "runs", "headline", "effects", "best_of", "why_missed", "notes"}
-RUN_KEYS = {"scenario", "profile", "set", "implement"}  # tillage_cases.prepare_case's spec
 ENTRY_KEYS = {
     "headline": {"id", "run", "metric", "unit", "paper", "target", "tolerance", "band", "requires"},
     "effects": {"id", "factor", "metric", "low", "high", "paper"},
@@ -54,22 +53,21 @@ ENTRY_KEYS = {
 }
 
 
+def refuse_unknown_keys(mapping, allowed, where):
+    unknown = sorted(set(mapping or {}) - allowed)
+    if unknown:
+        raise ValueError(f"{where}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(allowed))})")
+
+
 def check_config(cfg, path):
     if not isinstance(cfg, dict):
         raise ValueError(f"{path}: not a mapping of {', '.join(sorted(CONFIG_KEYS))}")
-    unknown = sorted(set(cfg) - CONFIG_KEYS)
-    if unknown:
-        raise ValueError(f"{path}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(CONFIG_KEYS))})")
+    refuse_unknown_keys(cfg, CONFIG_KEYS, path)
     for run_id, spec in (cfg.get("runs") or {}).items():
-        unknown = sorted(set(spec or {}) - RUN_KEYS)
-        if unknown:
-            raise ValueError(f"{path}: runs.{run_id}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(RUN_KEYS))})")
+        refuse_unknown_keys(spec, tillage_cases.SPEC_KEYS, f"{path}: runs.{run_id}")
     for section, allowed in ENTRY_KEYS.items():
         for i, entry in enumerate(cfg.get(section) or []):
-            unknown = sorted(set(entry) - allowed)
-            if unknown:
-                raise ValueError(f"{path}: {section}[{i}] ({entry.get('id', 'no id')}): unknown key {unknown[0]!r} "
-                                 f"(allowed: {', '.join(sorted(allowed))})")
+            refuse_unknown_keys(entry, allowed, f"{path}: {section}[{i}] ({entry.get('id', 'no id')})")
     return cfg
 
 
