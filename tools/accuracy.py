@@ -38,7 +38,7 @@ sem_key = tillage_cases.sem_key
 
 
 def cmd_run(args):
-    cfg = load_yaml(args.config)
+    cfg = check_config(load_yaml(args.config), args.config)
     cases = ordered_cases(cfg)
     cases = tillage_cases.select_only(cases, args.only, lambda c: {c[0], f"{c[0]}/{c[1]}"},
                                       f"a scenario or scenario/level of {args.config}")
@@ -54,6 +54,50 @@ def cmd_run(args):
         print(f"accuracy: {len(failed)} level(s) failed: {', '.join(failed)}", file=sys.stderr)
         return 1
     return 0
+
+
+# Every key an accuracy config may hold, so that a misspelt one (`radious:`, `profile-by:`) is an
+# error naming it rather than a level run, or a profile chosen, without it.
+CONFIG_KEYS = {"scenarios", "within"}
+SCENARIO_KEYS = {"metrics", "profile_by", "note", "levels", "replicas"}
+LEVEL_KEYS = {"name", "profile", "radius", "set"}
+REPLICA_KEYS = {"level", "seeds"}
+
+
+def positive_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0
+
+
+def check_config(cfg, path):
+    if not isinstance(cfg, dict) or not isinstance(cfg.get("scenarios"), dict):
+        raise ValueError(f"{path}: needs `scenarios:`, a mapping of scenario name to its metrics and levels")
+    tillage_cases.refuse_unknown_keys(cfg, CONFIG_KEYS, path)
+    within = cfg.get("within", 0.05)
+    if not (positive_number(within) and within < 1):
+        raise ValueError(f"{path}: within must be a relative tolerance in (0, 1), got {within!r}")
+    for scenario, sc in cfg["scenarios"].items():
+        where = f"{path}: scenarios.{scenario}"
+        if not isinstance(sc, dict):
+            raise ValueError(f"{where}: not a mapping of {', '.join(sorted(SCENARIO_KEYS))}")
+        tillage_cases.refuse_unknown_keys(sc, SCENARIO_KEYS, where)
+        if not sc.get("metrics") or not sc.get("levels"):
+            raise ValueError(f"{where}: needs metrics (a list of metric names) and levels (coarse to fine)")
+        names = set()
+        for i, lv in enumerate(sc["levels"]):
+            if not isinstance(lv, dict):
+                raise ValueError(f"{where}.levels[{i}]: not a mapping of {', '.join(sorted(LEVEL_KEYS))}, got {lv!r}")
+            at = f"{where}.levels[{i}] ({lv.get('name', 'no name')})"
+            tillage_cases.refuse_unknown_keys(lv, LEVEL_KEYS, at)
+            missing = [k for k in ("name", "profile", "radius") if k not in lv]
+            if missing:
+                raise ValueError(f"{at}: needs {', '.join(missing)}")
+            if not positive_number(lv["radius"]):
+                raise ValueError(f"{at}: radius must be the mean particle radius in m, > 0, got {lv['radius']!r}")
+            if lv["name"] in names:
+                raise ValueError(f"{at}: a second level named {lv['name']!r} (each level has its own folder)")
+            names.add(lv["name"])
+        tillage_cases.refuse_unknown_keys(sc.get("replicas"), REPLICA_KEYS, f"{where}.replicas")
+    return cfg
 
 
 def ordered_cases(cfg):
@@ -234,6 +278,33 @@ def analyse(sc, scenario_dir, scenario=""):
     return rows, ref["level"], orders, None
 
 
+def trend_errors(rows, k, order):
+    """{level: relative error from the reference by the fitted trend v = v_inf + c r^order} over the
+    levels at the default time step, the reference included, weighted by 1/sem^2 (equally if a level
+    has no error of its own). None without a positive order or with fewer than three such levels.
+    Where each run's noise is wider than the tolerance the points cannot say which level is within
+    it; the trend through all of them can."""
+    pts = [r for r in rows[:-1] if not r["half_dt"]] + [rows[-1]]
+    pts = [r for r in pts if math.isfinite(r["values"][k])]
+    if order is None or not math.isfinite(order) or order <= 0 or len(pts) < 3 or pts[-1] is not rows[-1]:
+        return None
+    sems = [r["sems"][k] for r in pts]
+    weighted = all(e is not None and math.isfinite(e) and e > 0 for e in sems)
+    w = [1.0 / e ** 2 if weighted else 1.0 for e in sems]
+    x = [r["radius"] ** order for r in pts]
+    y = [r["values"][k] for r in pts]
+    s0, sx, sxx = sum(w), sum(wi * xi for wi, xi in zip(w, x)), sum(wi * xi * xi for wi, xi in zip(w, x))
+    sy, sxy = sum(wi * yi for wi, yi in zip(w, y)), sum(wi * xi * yi for wi, xi, yi in zip(w, x, y))
+    det = s0 * sxx - sx * sx
+    if det <= 0:
+        return None
+    c = (s0 * sxy - sx * sy) / det
+    at_ref = (sy * sxx - sx * sxy) / det + c * x[-1]
+    if at_ref == 0:
+        return None
+    return {r["level"]: abs(c * (xi - x[-1]) / at_ref) for r, xi in zip(pts[:-1], x)}
+
+
 def profile_metrics(scenario, sc):
     """The metrics that choose the `standard` profile (`profile_by`, default every headline metric)."""
     chosen = sc.get("profile_by") or sc["metrics"]
@@ -347,8 +418,18 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
                        f"({fmt(best['wall'], 3)} s of wall time).")
         else:
             out.append(f"No level below `{ref}` has every {which} within {100 * tol:g} % of it.")
+            trends = {k: trend_errors(rows, k, orders[k]) for k in deciding}
             within_noise = cheapest_within(rows, deciding, tol, or_noise=True)
-            if within_noise:
+            if all(trends.values()):
+                ok = [r for r in rows[:-1] if all(trends[k].get(r["level"], math.inf) <= tol for k in deciding)]
+                by_trend = min(ok, key=lambda r: r["wall"]) if ok else None
+                out.append("By the trend fitted through the levels at the default time step and the reference (value = "
+                           "v∞ + c radius^order, weighted by 1/±²) the errors from its value at `" + ref + "` are " +
+                           "; ".join(f"`{k}` " + ", ".join(f"{n} {fmt(100 * e, 2)} %" for n, e in trends[k].items())
+                                     for k in deciding) +
+                           ": the cheapest level within " + f"{100 * tol:g} % by the trend is " +
+                           (f"`{by_trend['level']}` ({fmt(by_trend['wall'], 3)} s)." if by_trend else "none."))
+            elif within_noise:
                 out.append(f"The cheapest level whose every miss is within the noise is `{within_noise['level']}` "
                            f"({fmt(within_noise['wall'], 3)} s).")
         if len(sc["metrics"]) > 1:
@@ -376,7 +457,7 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
 
 
 def cmd_report(args):
-    cfg = load_yaml(args.config)
+    cfg = check_config(load_yaml(args.config), args.config)
     doc, csv = report(cfg, os.path.abspath(args.runs), args.figures or None, os.path.dirname(os.path.abspath(args.doc)))
     write_atomically(args.doc, doc)
     write_atomically(args.csv, csv)

@@ -165,6 +165,14 @@ def in_record(record, *parts):
     return os.path.join(record, *parts) if record else None
 
 
+def refuse_unknown_keys(mapping, allowed, where):
+    """Both tools' config checks: a misspelt key is an error that names it, its place and the keys
+    allowed there, not a setting silently dropped."""
+    unknown = sorted(set(mapping or {}) - allowed)
+    if unknown:
+        raise ValueError(f"{where}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(allowed))})")
+
+
 def select_only(cases, only, names, what):
     """The cases that --only names, in their order; names(case) is the set of names that select one
     (a run id; a scenario and its scenario/level). A name that selects nothing is refused with the

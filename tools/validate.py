@@ -53,21 +53,15 @@ ENTRY_KEYS = {
 }
 
 
-def refuse_unknown_keys(mapping, allowed, where):
-    unknown = sorted(set(mapping or {}) - allowed)
-    if unknown:
-        raise ValueError(f"{where}: unknown key {unknown[0]!r} (allowed: {', '.join(sorted(allowed))})")
-
-
 def check_config(cfg, path):
     if not isinstance(cfg, dict):
         raise ValueError(f"{path}: not a mapping of {', '.join(sorted(CONFIG_KEYS))}")
-    refuse_unknown_keys(cfg, CONFIG_KEYS, path)
+    tillage_cases.refuse_unknown_keys(cfg, CONFIG_KEYS, path)
     for run_id, spec in (cfg.get("runs") or {}).items():
-        refuse_unknown_keys(spec, tillage_cases.SPEC_KEYS, f"{path}: runs.{run_id}")
+        tillage_cases.refuse_unknown_keys(spec, tillage_cases.SPEC_KEYS, f"{path}: runs.{run_id}")
     for section, allowed in ENTRY_KEYS.items():
         for i, entry in enumerate(cfg.get(section) or []):
-            refuse_unknown_keys(entry, allowed, f"{path}: {section}[{i}] ({entry.get('id', 'no id')})")
+            tillage_cases.refuse_unknown_keys(entry, allowed, f"{path}: {section}[{i}] ({entry.get('id', 'no id')})")
     return cfg
 
 

@@ -60,6 +60,8 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // with no error of its own (the fall rate: 50, 48, 52) takes that scatter, 2, at every level.
 // Only its fall rate chooses its profile (profile_by), and neither metric alone is within 5 %.
 // The toy's four runs carry one build's stamp (case.json), the noisy ladder's none.
+// A third ladder has no level within 5 % by its points, so the trend through all of them decides
+// (the numbers, from numpy.polyfit rather than our fit, are in the fixture's comment).
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -91,6 +93,11 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   EXPECT_NE(got.find("| 6 | 130 ±10 |"), std::string::npos) << got;
   EXPECT_NE(got.find("`draft_force_N_mean` 10 (8.3 % of the mean) against ±10 from each run; `soil_fall_rate_pct` 2 (4 % of the mean)."),
             std::string::npos) << got;
+  EXPECT_NE(got.find("By the trend fitted through the levels at the default time step and the reference (value = v∞ + c "
+                     "radius^order, weighted by 1/±²) the errors from its value at `t1` are `draft_force_N_mean` t4 41 %, "
+                     "t2 8.9 %, t14 3 %: the cheapest level within 5 % by the trend is `t14` (200 s)."),
+            std::string::npos) << got;
+  EXPECT_EQ(got.find("by the trend"), got.rfind("by the trend")) << "the toy and noisy ladders need no trend";
   EXPECT_NE(slurp(csv).find("noisy,n2_seed6,0.002,100,0.0001,10.0,draft_force_N_mean,130.0,0.3,10.0,0.256"), std::string::npos)
       << slurp(csv);
   EXPECT_NE(slurp(csv).find("toy,r2,0.002,800,0.0002,80.0,draft_force_N_mean,110.0,0.1,2.0,0.04472135"),
@@ -164,6 +171,30 @@ TEST(ValidationReport, AMisspeltKeyIsNamedAndNoPageIsWritten) {
   const std::string run_message = slurp(err);
   EXPECT_NE(run_message.find("runs.low: unknown key 'implment' (allowed: implement, profile, scenario, set)"), std::string::npos)
       << run_message;
+}
+
+// The accuracy config is checked as the validation config is: a misspelt level key and a negative
+// radius (the order's abscissa is log(radius)) are each named with the allowed keys or range, exit
+// non-zero, and leave no page or CSV behind.
+TEST(AccuracyReport, ABadLevelIsNamedAndNothingIsWritten) {
+  const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
+  const std::string doc = "/tmp/tillage_accuracy_report_bad.md", csv = doc + ".csv", err = doc + ".stderr";
+  const auto report = [&](const std::string& config) {
+    std::remove(doc.c_str());
+    std::remove(csv.c_str());
+    const std::string cmd = "/usr/bin/python3 " + src + "/tools/accuracy.py report --config " + f + "/" + config + " --runs " + f +
+                            "/runs --doc " + doc + " --csv " + csv + " --figures '' 2> " + err;
+    EXPECT_NE(std::system(cmd.c_str()), 0) << cmd;
+    EXPECT_FALSE(std::ifstream(doc).good()) << config;
+    EXPECT_FALSE(std::ifstream(csv).good()) << config;
+    return slurp(err);
+  };
+  const std::string misspelt = report("bad_misspelt_radius.yaml");
+  EXPECT_NE(misspelt.find("scenarios.toy.levels[1] (r2): unknown key 'radious' (allowed: name, profile, radius, set)"),
+            std::string::npos) << misspelt;
+  const std::string negative = report("bad_negative_radius.yaml");
+  EXPECT_NE(negative.find("scenarios.toy.levels[1] (r2): radius must be the mean particle radius in m, > 0, got -0.002"),
+            std::string::npos) << negative;
 }
 
 }  // namespace
