@@ -54,20 +54,23 @@ scenarios:
       The bin is 2.0 m long since 2026-12-15 (it was 1.0 m, where the crushing roller, 0.8 m behind
       the tines, never reached the crushing zone and the load window held no roller load), and the
       counts doubled. Since 2026-12-16 bonds end with their contact (formation_ratio 1.05), which
-      ends 63-80 % of them in a pass instead of a few dozen; the bonds are springs of
-      0.6 N/m, so the loads moved only by their noise (torque 163 to 169 N m at quick, 142 to 140
-      at standard, 128 to 130 at fine). The roller's torque falls with the grain size (206, 169,
-      140, 130 N m at 19, 12.5, 9.5, 6.6 mm, order about 2.8; halving the time step at 12.5 mm
-      moves it to 159 +-10): standard is 8.2 % above fine and quick 30 %, so no level below fine is
-      within 5 %; standard's difference is inside its noise (+-44 N m from the roller's tooth
-      strikes, +-19 at fine), and the fine level's own 2-sigma band (30 %) is too wide to say which
-      level is within 5 % of the converged torque. The power follows it (6.8, 5.4, 4.5, 4.1 kW for
-      the 0.5 m section; four sections, 16-18 kW at standard and fine, against the 19.24 kW seed
-      001 reports for the 2 m roller, a figure its own table 9 does not reproduce). The draft (298,
-      121, 81, 58 N, +-94-215 N) is the tine's pull less the PTO-driven roller's push and is within
-      its noise at every level. Wall times fell (23, 119, 382, 1567 s before, 18, 92, 268, 1262 s
-      now): fewer bonds to carry once they end, and the tool contact's box tests come first again.
-      Fine: 120 000 spheres, 1262 s of run after a 306 s bed.
+      ends 63-80 % of them in a pass instead of a few dozen; the bonds are springs of 0.6 N/m, so the
+      loads moved only by their noise (torque 163 to 169 N m at quick, 142 to 140 at 9.5 mm, 128 to
+      130 at fine). The roller's torque falls with the grain size (206, 169, 140.5, 139.8, 130 N m at
+      19, 12.5, 9.5, 8, 6.6 mm, order about 2.6; halving the time step at 12.5 mm moves it to 159
+      +-10). Each run's torque carries +-19-44 N m from the roller's tooth strikes over its 0.52 s
+      window, so the fine level's own 2-sigma band is 30 % and no single run can show a level within
+      5 %: 9.5 and 8 mm read 8.2 and 7.7 % above fine, both inside their noise. The trend through the
+      five sizes puts 9.5 mm 6.5 % and 8 mm 2.7 % above fine, so since 2026-12-17 the standard
+      profile is 8 mm (67 000 spheres, 516 s of run after a 215 s bed, deepest overlap 53 % of a
+      radius under the profile's 60 % guard); 9.5 mm, the standard profile before, is the medium
+      level (245 s). The power follows the torque (6.8, 5.4, 4.5, 4.4, 4.1 kW for the 0.5 m section;
+      four sections, 16-17 kW at standard and fine, against the 19.24 kW seed 001 reports for the 2 m
+      roller, a figure its own table 9 does not reproduce). The draft (298, 121, 81, 33, 58 N,
+      +-94-215 N) is the tine's pull less the PTO-driven roller's push and is within its noise at
+      every level. The 9.5 mm level re-run on build 0229b8b6 gave the loads of its 496dd30d record
+      bit for bit, so the quick, half-dt and fine records of that build stand. Fine: 120 000 spheres,
+      1262 s of run after a 306 s bed.
     levels:
       # 19 mm grains settle into the bed with 43 % overlap, inside the scene's 50 % guard.
       - {name: coarse, profile: quick, radius: 0.01875,
@@ -76,9 +79,11 @@ scenarios:
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
       # At 9.5 mm with the scene's 50 % guard the pass stopped at t = 1.08 s with one grain at 52.9 %
       # of its radius at x = -0.22 m, in the soil slumped out behind the open rear wall, away from
-      # every tool's working zone and metric region (2026-12-15): the guard is let up to 60 % here,
-      # as the scenario's standard profile does.
-      - {name: standard, profile: standard, radius: 0.0095, set: {guard: {max_overlap_fraction: 0.6}}}
+      # every tool's working zone and metric region (2026-12-15): the standard profile lets the guard
+      # up to 60 %. 9.5 mm was the standard profile until 2026-12-17.
+      - {name: medium, profile: standard, radius: 0.0095,
+         set: {particles: {count: 40000, radius_mean: 0.0095, radius_std: 0.00095}}}
+      - {name: standard, profile: standard, radius: 0.008}
       - {name: fine, profile: fine, radius: 0.0066}
   strip_tiller:
     metrics: [draft_force_N_mean, shaft_torque_Nm_mean, surface_flatness_mm, strip_width_mm]
@@ -91,36 +96,40 @@ scenarios:
       metric zones (x 0.2-0.5 m) were still untilled - their surface grains had moved 4-7 cm,
       pushed by the subsoilers - so the flatness and width measured the heaved bed, not the rotor's
       work. Now the axis ends near x = 0.8 m, the zones' surface grains have been thrown back by
-      0.4-0.76 m (standard), and the load window is 0.72 s (it was 0.3 s). Since 2026-12-16 the
+      0.4-0.76 m (9 mm grains), and the load window is 0.72 s (it was 0.3 s). Since 2026-12-16 the
       bonds end with their contact (as in the subsoiler-roller) and the surface is the top of the
       soil resting on the bed, not of grains in flight (the rotor throws some 2 m high; one over a
-      station stood for the surface). Draft (590, 459, 427 N at 19, 12.5, 9 mm) and torque (214,
-      162, 141 N m) fall with the grain size; halving the time step at 12.5 mm moves the draft and
-      the torque by less than their noise (459 +-41 and 463 +-49 N; 162 +-5 and 166 +-12 N m). The
-      flatness is 30, 34 (34 at half dt) and 25 +-2.0 mm: standard is 28 % below quick, far beyond
-      the noise, so only standard is within 5 % of itself. The bed with no tool reads 23 mm at
+      station stood for the surface). Since 2026-12-17 the standard profile is 7 mm (103 300
+      spheres; it was 9 mm, now the medium level, whose flatness was 14 % and width 9.4 % above
+      fine): flatness 21.4 +-3.1 mm and width 324 +-2.4 mm, 1.7 % and 1.2 % from fine, so standard
+      is the cheapest level within 5 % of the reference on the paper's two metrics, at 1605 s of pass
+      after an 1881 s bed. The flatness is 30, 34 (34 at half dt), 25, 21.4 and 21.8 mm at 19, 12.5,
+      9, 7 and 6.3 mm, against the paper's 17.3 mm simulated; the bed with no tool reads 23 mm at
       12.5 mm grains. The strip width (the half-maximum span of the surface soil's motion,
-      metrics.surface.band_fraction) is 434, 374, 368 at half dt, 350 +-8.4 mm: quick is 7 % above
-      standard, about three sigma. Ending bonds narrowed it by 48-56 mm (430 and 398 mm before at
-      12.5 and 9 mm), as the soil beside the blades now tears off at the strip's edge. Before
-      2026-12-15 a fixed 20 mm threshold counted the subsoilers' 60-90 mm heave and every grain
-      across the 0.6 m bin. Every bond of the crushing zone ends at every level (100 %; 84, 79,
-      72 % of all the bed's bonds end). The fine level (135 000 spheres of 6.3 mm, run 2026-12-16 on
-      build 9ef62d6d, whose only change from the other levels' 7e8ecf06 is how the crushing rate is
-      read: the eight crushing validation runs were bit-identical in every other metric) took
-      2714 s of pass after a 2781 s bed; it is the reference now. Flatness 21.8 +-2.3 mm and width
-      320 +-6.3 mm (the paper's 17.3 mm simulated, the field's 300.9 mm) carry on the trend of the
-      coarser levels: standard is 14 % (flatness, inside the fine level's 2-sigma band of 21 %) and
-      9.4 % (width, beyond its 2-sigma band) above fine, so no level below fine is within 5 % and
-      the width has not converged at 6.3 mm. Draft 304 +-22 N and torque 127 +-6 N m keep falling
-      (draft 29 % below standard); the pass ends 0.15 m short of the front wall
-      (run.stop_before_wall), and the deepest overlap was 41 % of a radius.
+      metrics.surface.band_fraction) narrows with the grain size, 434, 374 (368 at half dt), 350, 324
+      and 320 mm, toward the field's 300.9 mm, and its steps shrink (60, 24, 26, 4 mm), so at 7 mm it
+      is close to converged. Ending bonds narrowed it by 48-56 mm (430 and 398 mm before at 12.5 and
+      9 mm), as the soil beside the blades now tears off at the strip's edge. Before 2026-12-15 a
+      fixed 20 mm threshold counted the subsoilers' 60-90 mm heave and every grain across the 0.6 m
+      bin. Draft (590, 459, 427, 327, 304 N) and torque (214, 162, 141, 126.9, 126.6 N m) fall with
+      the grain size; the torque has levelled off at 7 mm (0.3 % from fine) while the draft, 7.8 %
+      above fine inside its noise (+-22-26 N), is still falling, and halving the time step at 12.5
+      mm moves both by less than their noise (459 +-41 and 463 +-49 N; 162 +-5 and 166 +-12 N m).
+      Every bond of the crushing zone ends at every level (100 %; 84, 79, 72, 69 % of all the bed's
+      bonds end from 19 to 7 mm). The 9 mm level re-run today on build 0229b8b6 gave every metric
+      of its 7e8ecf06 record bit for bit, so the quick, half-dt (7e8ecf06) and fine (9ef62d6d, whose
+      only change is how the crushing rate is read) records stand. The fine level: 135 000 spheres of
+      6.3 mm, 2714 s of pass after a 2781 s bed; the pass ends 0.15 m short of the front wall
+      (run.stop_before_wall), and the deepest overlap was 41 % of a radius (43 % at 7 mm).
     levels:
       - {name: coarse, profile: quick, radius: 0.01875,
          set: {particles: {count: 5040, radius_mean: 0.01875, radius_std: 0.001875}}}
       - {name: quick, profile: quick, radius: 0.0125}
       - {name: quick_half_dt, profile: quick, radius: 0.0125, set: {time_step: {rayleigh_fraction: 0.1}}}
-      - {name: standard, profile: standard, radius: 0.009}
+      # 9 mm was the standard profile until 2026-12-17.
+      - {name: medium, profile: standard, radius: 0.009,
+         set: {particles: {count: 48600, radius_mean: 0.009, radius_std: 0.0009}}}
+      - {name: standard, profile: standard, radius: 0.007}
       - {name: fine, profile: fine, radius: 0.0063}
   disc_cultivator:
     metrics: [ridge_height_mm, draft_force_N_mean, passive_spin_rad_s_mean]

@@ -30,7 +30,7 @@ time_step: {max_impact_speed: 7.0}   # blade tips: 240 r/min x 0.25 m = 6.3 m/s
 guard: {max_overlap_fraction: 0.5}
 
 bin: {length: 1.8, width: 0.6, depth: 0.4, wall_material: steel}
-particles: {material: soil, count: 48600, radius_mean: 0.009, radius_std: 0.0009, seed: 17}
+particles: {material: soil, count: 103300, radius_mean: 0.007, radius_std: 0.0007, seed: 17}
 bed:
   layers:
     - {name: topsoil, material: soil, depth: [0.0, 0.15]}
@@ -63,7 +63,7 @@ metrics:
   # Flatness over the worked strip (eq 35); the profile reaches into the gaps for the strip width.
   # Worked = moved more than half as far as the strip's own surface soil (its median over
   # flatness_y; the half-maximum width), and more than 0.1 m, above the 60-90 mm by which the
-  # subsoilers alone heave the surface ahead of the rotor (standard, x0 1.1-1.6 m). No fixed
+  # subsoilers alone heave the surface ahead of the rotor (9 mm grains, x0 1.1-1.6 m). No fixed
   # threshold finds the edge: the rotor drags the gaps' soil 0.12-0.3 m and the strip's 0.4-0.76 m,
   # so at 20 mm or 0.1 m almost the whole 0.6 m bin counted as worked (530-590 mm).
   surface: {x: [0.2, 0.5], y: [-0.3, 0.3], flatness_y: [-0.15, 0.15], stations: 5, samples: 61,

@@ -31,13 +31,14 @@ contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangentia
 time_step: {max_impact_speed: 8.0}   # tooth tips: 294 r/min x 0.25 m = 7.7 m/s
 # The teeth strike grains at up to 7.7 m/s: a 12.5 mm grain of this soft soil backed by the bed is
 # pressed to 42.6 % of its radius (quick pass, 2026-12-15) and springs back; the guard, which is there
-# for a run that blows up, is let up to 50 % (the fine level's 6.6 mm grains peak at 49.9 %). At the
-# standard profile's 9.5 mm one grain in the soil slumped out behind the open rear wall, away from
-# the tools and the metric zones, reached 52.9 %: that profile lets the guard up to 60 %.
+# for a run that blows up, is let up to 50 % (the fine level's 6.6 mm grains peak at 49.9 %). At
+# 9.5 mm (the standard profile until 2026-12-17) one grain in the soil slumped out behind the open
+# rear wall, away from the tools and the metric zones, reached 52.9 %, and at the standard profile's
+# 8 mm the deepest is 53.1 % (2026-12-17): that profile lets the guard up to 60 %.
 guard: {max_overlap_fraction: 0.5}
 
 bin: {length: 2.0, width: 0.5, depth: 0.4, wall_material: steel, periodic_y: true}
-particles: {material: soil, count: 40000, radius_mean: 0.0095, radius_std: 0.00095, seed: 13}
+particles: {material: soil, count: 67000, radius_mean: 0.008, radius_std: 0.0008, seed: 13}
 bed:
   layers:
     - {name: topsoil, material: soil, depth: [0.0, 0.2]}

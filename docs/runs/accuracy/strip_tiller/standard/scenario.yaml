@@ -40,9 +40,9 @@ bin:
   wall_material: steel
 particles:
   material: soil
-  count: 48600
-  radius_mean: 0.009
-  radius_std: 0.0009
+  count: 103300
+  radius_mean: 0.007
+  radius_std: 0.0007
   seed: 17
 bed:
   layers:

@@ -41,9 +41,9 @@ bin:
   periodic_y: true
 particles:
   material: soil
-  count: 40000
-  radius_mean: 0.0095
-  radius_std: 0.00095
+  count: 67000
+  radius_mean: 0.008
+  radius_std: 0.0008
   seed: 13
 bed:
   layers:
