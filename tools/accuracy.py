@@ -419,7 +419,6 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
         else:
             out.append(f"No level below `{ref}` has every {which} within {100 * tol:g} % of it.")
             trends = {k: trend_errors(rows, k, orders[k]) for k in deciding}
-            within_noise = cheapest_within(rows, deciding, tol, or_noise=True)
             if all(trends.values()):
                 ok = [r for r in rows[:-1] if all(trends[k].get(r["level"], math.inf) <= tol for k in deciding)]
                 by_trend = min(ok, key=lambda r: r["wall"]) if ok else None
@@ -427,9 +426,9 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
                            "v∞ + c radius^order, weighted by 1/±²) the errors from its value at `" + ref + "` are " +
                            "; ".join(f"`{k}` " + ", ".join(f"{n} {fmt(100 * e, 2)} %" for n, e in trends[k].items())
                                      for k in deciding) +
-                           ": the cheapest level within " + f"{100 * tol:g} % by the trend is " +
+                           f": the cheapest level within {100 * tol:g} % by the trend is " +
                            (f"`{by_trend['level']}` ({fmt(by_trend['wall'], 3)} s)." if by_trend else "none."))
-            elif within_noise:
+            elif within_noise := cheapest_within(rows, deciding, tol, or_noise=True):
                 out.append(f"The cheapest level whose every miss is within the noise is `{within_noise['level']}` "
                            f"({fmt(within_noise['wall'], 3)} s).")
         if len(sc["metrics"]) > 1:

@@ -165,10 +165,10 @@ why_missed:
     The flatness is the standard deviation of the top of the soil resting on the bed along the
     worked strip behind the rotor. Since 2026-12-16 grains still in flight are left out: the rotor
     throws some grains 2 m high, and one over a station stood for the surface (with the bonds ending, more
-    soil flies; the standard level read 132 +-26 mm). It is 30, 34 (34 at half dt), 25 +-2.0 and
-    21.8 +-2.3 mm at 19, 12.5, 9 and 6.3 mm grains (docs/accuracy.md), against the paper's 17.3 mm; the bed with no
-    tool in the bin reads 23 mm at 12.5 mm grains, so at this profile much of the figure is the
-    roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in size,
+    soil flies; the 9 mm level read 132 +-26 mm). It is 30, 34 (34 at half dt), 25 +-2.0, 21.4 +-3.1
+    and 21.8 +-2.3 mm at 19, 12.5, 9, 7 (the standard profile) and 6.3 mm grains (docs/accuracy.md),
+    against the paper's 17.3 mm; the bed with no tool in the bin reads 23 mm at 12.5 mm grains, so
+    at this profile much of the figure is the roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in size,
     worked for 12 s; we do not tune it.
   disc_ridge: >-
     Our ridge is the heap that the neighbouring units' discs throw from two 130 mm deep furrows onto
@@ -181,8 +181,9 @@ why_missed:
     Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
     that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
     heave). At this profile's 12.5 mm grains it is 73 mm wider than the field's 300.9 mm and narrows
-    with the grain size (434, 374, 350, 320 mm at 19, 12.5, 9, 6.3 mm, docs/accuracy.md), so most of
-    the miss is resolution: at 6.3 mm it is 19 mm (6 %) wider than the field's strip. Since the bonds end with their contact (2026-12-16) the soil beside the blades
+    with the grain size (434, 374, 350, 324, 320 mm at 19, 12.5, 9, 7, 6.3 mm, docs/accuracy.md), so
+    most of the miss is resolution: at the standard profile's 7 mm it is 23 mm (7.7 %) and at 6.3 mm
+    19 mm (6 %) wider than the field's strip. Since the bonds end with their contact (2026-12-16) the soil beside the blades
     tears off at the strip's edge instead of being dragged 0.12-0.3 m with it: the width fell from
     430 to 374 mm at 12.5 mm and from 398 to 350 mm at 9 mm, as we had guessed while the printed
     bond needed 1 m of stretch to break. The arrangements give 374-384 mm, +-8-9 mm.
