@@ -222,15 +222,21 @@ def noise_2sigma(sem, sem_ref, ref):
     return 2.0 * math.hypot(sem, sem_ref) / abs(ref)
 
 
-def slope(xs, ys):
-    """Least-squares slope of ys over xs (None with fewer than two finite points)."""
-    pts = [(x, y) for x, y in zip(xs, ys) if math.isfinite(x) and math.isfinite(y)]
+def line_fit(xs, ys, weights=None):
+    """Weighted least-squares line y = a + b x through the finite points, as (a, b); None with fewer
+    than two points or with every x the same."""
+    ws = weights if weights is not None else [1.0] * len(xs)
+    pts = [(x, y, w) for x, y, w in zip(xs, ys, ws) if math.isfinite(x) and math.isfinite(y)]
     if len(pts) < 2:
         return None
-    mx = sum(p[0] for p in pts) / len(pts)
-    my = sum(p[1] for p in pts) / len(pts)
-    sxx = sum((p[0] - mx) ** 2 for p in pts)
-    return None if sxx == 0 else sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+    s0 = sum(w for _, _, w in pts)
+    mx = sum(w * x for x, _, w in pts) / s0
+    my = sum(w * y for _, y, w in pts) / s0
+    sxx = sum(w * (x - mx) ** 2 for x, _, w in pts)
+    if sxx == 0:
+        return None
+    b = sum(w * (x - mx) * (y - my) for x, y, w in pts) / sxx
+    return my - b * mx, b
 
 
 def bed_scatter(scenario, sc, scenario_dir):
@@ -274,7 +280,8 @@ def analyse(sc, scenario_dir, scenario=""):
     for k in sc["metrics"]:
         xs = [math.log(r["radius"]) for r in size_levels]
         ys = [math.log(r["errors"][k]) if r["errors"][k] > 0 else float("nan") for r in size_levels]
-        orders[k] = slope(xs, ys)
+        fit = line_fit(xs, ys)
+        orders[k] = fit[1] if fit else None
     return rows, ref["level"], orders, None
 
 
@@ -293,13 +300,11 @@ def trend_errors(rows, k, order):
     w = [1.0 / e ** 2 if weighted else 1.0 for e in sems]
     x = [r["radius"] ** order for r in pts]
     y = [r["values"][k] for r in pts]
-    s0, sx, sxx = sum(w), sum(wi * xi for wi, xi in zip(w, x)), sum(wi * xi * xi for wi, xi in zip(w, x))
-    sy, sxy = sum(wi * yi for wi, yi in zip(w, y)), sum(wi * xi * yi for wi, xi, yi in zip(w, x, y))
-    det = s0 * sxx - sx * sx
-    if det <= 0:
+    fit = line_fit(x, y, w)
+    if fit is None:
         return None
-    c = (s0 * sxy - sx * sy) / det
-    at_ref = (sy * sxx - sx * sxy) / det + c * x[-1]
+    c = fit[1]
+    at_ref = fit[0] + c * x[-1]
     if at_ref == 0:
         return None
     return {r["level"]: abs(c * (xi - x[-1]) / at_ref) for r, xi in zip(pts[:-1], x)}
