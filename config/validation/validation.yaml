@@ -2,17 +2,20 @@
 # generated from the runs' metrics.json and config/validation/paper_tables.yaml.
 # runs: a scenario, its profile, and overrides - `set`: scenario keys; `implement`: keys of the
 # implement's parameter file (config/implements), regenerated into the run's folder.
+# The headline runs are at the `standard` profile, the cheapest level within 5 % of the finest
+# (docs/accuracy.md); the effect pairs and the arrangements stay at `quick`, where a factor's two
+# levels are compared with each other on the same bed rather than with a paper's number.
 profile: quick
 runs:
   repose: {scenario: angle_of_repose, profile: calibration}   # the coarsest grains the outlet passes freely
-  plough_optimum: {scenario: in_situ_plough}
+  plough_optimum: {scenario: in_situ_plough, profile: standard}
   plough_width_low: {scenario: in_situ_plough, implement: {plough.width: 0.228}}
   plough_width_high: {scenario: in_situ_plough, implement: {plough.width: 0.312}}
   plough_share_low: {scenario: in_situ_plough, implement: {plough.share_angle_deg: 35.0}}
   plough_share_high: {scenario: in_situ_plough, implement: {plough.share_angle_deg: 45.0}}
   plough_cutting_low: {scenario: in_situ_plough, implement: {plough.cutting_angle_deg: 25.0}}
   plough_cutting_high: {scenario: in_situ_plough, implement: {plough.cutting_angle_deg: 30.0}}
-  subsoiler_optimum: {scenario: subsoiler_roller}
+  subsoiler_optimum: {scenario: subsoiler_roller, profile: standard}
   subsoiler_tilt_low: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 27.0}}
   subsoiler_tilt_high: {scenario: subsoiler_roller, implement: {subsoiler_roller.tooth_tilt_deg: 37.0}}
   # The speed runs' passes are scaled by 1.6 m/s over their speed (1.3 s at 1.6 m/s) so that they
@@ -24,10 +27,11 @@ runs:
                                                          guard: {max_overlap_fraction: 0.6}}}
   subsoiler_speed_high: {scenario: subsoiler_roller, set: {machine.speed_kmh: 7.56, run.tillage_time: 0.99,     # 2.1 m/s
                                                           guard: {max_overlap_fraction: 0.6}}}
+  strip_optimum: {scenario: strip_tiller, profile: standard}
   strip_double_helix: {scenario: strip_tiller}
   strip_single_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: single_helix}}
   strip_one_way_helix: {scenario: strip_tiller, implement: {strip_tiller.arrangement: one_way_helix}}
-  disc_optimum: {scenario: disc_cultivator}
+  disc_optimum: {scenario: disc_cultivator, profile: standard}
   # The paper's coded +-1 levels (table 2: depth 0.06-0.15 m, speed 4-7 km/h, angle 20-60 deg over
   # +-1.682), one factor at a time about the optimum (0.13 m, 4.6 km/h, 52 deg).
   disc_depth_low: {scenario: disc_cultivator, set: {machine.depth_control.working_depth: 0.078},
@@ -52,11 +56,11 @@ headline:
      target: simulated, tolerance: 5.0}
   - {id: subsoiler_crushing, run: subsoiler_optimum, metric: crushing_rate_pct, unit: "%", paper: {simulated: 95.0, measured: 98.45},
      target: simulated, tolerance: 5.0}
-  - {id: strip_crushing, run: strip_double_helix, metric: crushing_rate_pct, unit: "%", paper: {simulated: 93.26, measured: 92.97},
+  - {id: strip_crushing, run: strip_optimum, metric: crushing_rate_pct, unit: "%", paper: {simulated: 93.26, measured: 92.97},
      target: simulated, tolerance: 5.0}
-  - {id: strip_flatness, run: strip_double_helix, metric: surface_flatness_mm, unit: mm, paper: {simulated: 17.3, measured: 18.4},
+  - {id: strip_flatness, run: strip_optimum, metric: surface_flatness_mm, unit: mm, paper: {simulated: 17.3, measured: 18.4},
      target: simulated, tolerance: 5.0}
-  - {id: strip_width, run: strip_double_helix, metric: strip_width_mm, unit: mm, paper: {measured: 300.9}, target: measured,
+  - {id: strip_width, run: strip_optimum, metric: strip_width_mm, unit: mm, paper: {measured: 300.9}, target: measured,
      tolerance: 5.0}
   - {id: disc_ridge, run: disc_optimum, metric: ridge_height_mm, unit: mm, paper: {band: [50, 100]}, band: [50, 100]}
 
@@ -111,17 +115,18 @@ why_missed:
     hand step per number.
   plough_fall_rate: >-
     The slice breaks up and is pushed aside rather than turned into the furrow as a slab (inversion
-    about 24 %). Until 2026-12-17 the scene used the printed 4.19 J/m2 at its 11 mm grains, which
-    holds two grains with 0.75 times their weight (28 times at the repose rig's 1.8 mm), and read
-    57.1 %. It now uses the repose rig's calibrated soil (0.5 J/m2 at 1.2 mm, carried by
-    surface_energy_radius to 4.6 J/m2 at 11 mm, and rolling friction 0.1): 53.3 %, inversion 23.9 %,
-    and 58.4 % at the fine profile's 6 mm grains (docs/accuracy.md). So a size-consistent surface
-    energy does not close the gap; the stickier soil moved the quick fall rate 3.8 points down (the
-    beds scatter by 1.3). The three effects kept their sign and came nearer the paper's sizes (-5.0 /
-    -2.5 / -3.0 against -2.4 / -2.75 / -2.2; they were -5.7 / -1.3 / -6.3). We think the gap is in
-    the slab: the paper's soil turns as a coherent slice over a 584 mm body, and at 11 mm grains the
-    200 x 278 mm slice is about 9 grains deep and 13 wide, held by contact cohesion alone with no
-    bonds.
+    about 23 %). Until 2026-12-17 the scene used the printed 4.19 J/m2 at the quick profile's 11 mm
+    grains, which holds two grains with 0.75 times their weight (28 times at the repose rig's
+    1.8 mm), and read 57.1 % there. It now uses the repose rig's calibrated soil (0.5 J/m2 at
+    1.2 mm, carried by surface_energy_radius to each grain size, and rolling friction 0.1): 59.8 %
+    and inversion 22.6 % at this run's standard profile (8 mm grains), 53.3 % at quick (11 mm) and
+    58.4 % at fine (6 mm, docs/accuracy.md). So a finer soil or a size-consistent surface energy
+    does not close the gap of about 21 points (at quick the stickier soil moved the fall rate 3.8
+    points down; the beds scatter by 1.3). The three effects, run at quick, kept their sign and came
+    nearer the paper's sizes (-5.0 / -2.5 / -3.0 against -2.4 / -2.75 / -2.2; they were -5.7 / -1.3
+    / -6.3). We think the gap is in the slab: the paper's soil turns as a coherent slice over a
+    584 mm body, and at 8 mm grains the 200 x 278 mm slice is about 12 grains deep and 17 wide,
+    held by contact cohesion alone with no bonds.
   subsoiler_crushing: >-
     The crushing rate is the share of the work zone's bonds that broke (seed 001's single-tooth
     run: 82 496 of 86 838 bonds broken, 95.0 %, beside its simulated rate of about 95 %). Bonds
@@ -129,29 +134,31 @@ why_missed:
     found with the contact radius), at 1.05 times the touching distance, the smallest ratio at
     which the bed with no tool in the bin reads only its rattling surface grains as crushed (2-3
     % of its grains; 11.7 % at 1.0, where touching pairs creep apart; see
-    config/scenarios/subsoiler_roller.yaml). The pass ends 73 % of the bed's bonds and every
-    bond of the zone (100 %, +-0 over five slabs of it; every grain loses one too): 5 points
-    above the paper's simulated 95 % and 1.6 above the field's 98.45 %. Read by stress alone the
+    config/scenarios/subsoiler_roller.yaml). At the standard profile (8 mm grains) the pass ends
+    66 % of the bed's bonds and 99.9 % +-0.1 of the zone's (73 % and 100 %, +-0 over five slabs of
+    the zone, at quick's 9.5 mm): 4.9 points above the paper's simulated 95 % and 1.4 above the
+    field's 98.45 %. Read by stress alone the
     printed bond (4000 N/m3 per area, critical 4000 Pa) needs 1 m of stretch and broke 12 bonds
     (0.55 %).
   strip_crushing: >-
     Read as in the subsoiler-roller (the share of the zone's bonds that broke; bonds end with
     their contact at formation_ratio 1.05 since 2026-12-16; with no tool in the bin 0.8 % of the
     zone's grains lose a bond, all at the slumping rear face,
-    config/scenarios/strip_tiller.yaml). The rotor works the whole strip: 79 % of all the bed's
-    bonds end (84, 79, 72 % at 19, 12.5, 9 mm grains) and every bond of the zone, 100 % +-0 over
-    five slabs of it, 6.7 points above the paper's simulated 93.26 % and 7.0 above the field's
-    92.97 %. We think the paper's 7 % of bonds that held were in clods that moved whole; here a
-    clod is a handful of 9-19 mm grains on bonds of 0.6 N/m, which hold nothing together, and a
+    config/scenarios/strip_tiller.yaml). The rotor works the whole strip: 69 % of all the bed's
+    bonds end at the standard profile's 7 mm grains (84, 79, 72, 69 % at 19, 12.5, 9, 7 mm) and
+    every bond of the zone, 100 % +-0 over five slabs of it at every size, 6.7 points above the
+    paper's simulated 93.26 % and 7.0 above the field's 92.97 %. We think the paper's 7 % of bonds
+    that held were in clods that moved whole; here a clod is a handful of 7-19 mm grains on bonds
+    of 0.6 N/m, which hold nothing together, and a
     blade strike parts any bonded pair by more than 5 % of their radii. Read by stress alone the
     printed bond broke 0.6 % of the zone.
   subsoiler_tilt: >-
-    Every bond of the zone ends at both tilts (100 %, see the subsoiler-roller crushing rate):
+    Every bond of the zone ends at both tilts (100 % at the quick profile; 99.9 % at standard in the headline table):
     the rate saturates and there is no effect to compare. The share of all the bed's bonds that
     end, not the paper's metric, moves in the paper's direction: 71.6 % at 27 deg, 73.2 % at 37
     deg (37 701 and 38 589 of 52 687).
   subsoiler_speed: >-
-    Every bond of the zone ends at both speeds (100 %, see the subsoiler-roller crushing rate):
+    Every bond of the zone ends at both speeds (100 % at the quick profile; 99.9 % at standard in the headline table):
     the rate saturates and there is no effect to compare. The share of all the bed's bonds that
     end, not the paper's metric, moves in the paper's direction: 74.3 % at 1.1 m/s, 70.2 % at
     2.1 m/s (39 150 and 36 982 of 52 687): the slower roller bites each parcel of soil more
@@ -168,7 +175,7 @@ why_missed:
     soil flies; the 9 mm level read 132 +-26 mm). It is 30, 34 (34 at half dt), 25 +-2.0, 21.4 +-3.1
     and 21.8 +-2.3 mm at 19, 12.5, 9, 7 (the standard profile) and 6.3 mm grains (docs/accuracy.md),
     against the paper's 17.3 mm; the bed with no tool in the bin reads 23 mm at 12.5 mm grains, so
-    at this profile much of the figure is the roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in size,
+    at the quick profile much of its 34 mm is the roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in size,
     worked for 12 s; we do not tune it.
   disc_ridge: >-
     Our ridge is the heap that the neighbouring units' discs throw from two 130 mm deep furrows onto
@@ -180,13 +187,13 @@ why_missed:
   strip_width: >-
     Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
     that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
-    heave). At this profile's 12.5 mm grains it is 73 mm wider than the field's 300.9 mm and narrows
-    with the grain size (434, 374, 350, 324, 320 mm at 19, 12.5, 9, 7, 6.3 mm, docs/accuracy.md), so
-    most of the miss is resolution: at the standard profile's 7 mm it is 23 mm (7.7 %) and at 6.3 mm
-    19 mm (6 %) wider than the field's strip. Since the bonds end with their contact (2026-12-16) the soil beside the blades
-    tears off at the strip's edge instead of being dragged 0.12-0.3 m with it: the width fell from
+    heave). It narrows with the grain size (434, 374, 350, 324, 320 mm at 19, 12.5, 9, 7, 6.3 mm,
+    docs/accuracy.md): the quick profile's 12.5 mm grains gave 73 mm more than the field's
+    300.9 mm, this run at the standard profile's 7 mm gives 23 mm (7.7 %) more, and the fine
+    6.3 mm 19 mm (6 %). The last two differ by 1.2 %, so most of what is left is not resolution.
+    Since the bonds end with their contact (2026-12-16) the soil beside the blades tears off at the strip's edge instead of being dragged 0.12-0.3 m with it: the width fell from
     430 to 374 mm at 12.5 mm and from 398 to 350 mm at 9 mm, as we had guessed while the printed
-    bond needed 1 m of stretch to break. The arrangements give 374-384 mm, +-8-9 mm.
+    bond needed 1 m of stretch to break. The arrangements (at quick) give 374-384 mm, +-8-9 mm.
   disc_speed: >-
     The paper's effect of speed over its coded range is +13.7 mm of ridge (seed 003, table 3), a
     fifth of the noise of our two runs' difference (+-64 mm): ours, -0.3 mm, is within that noise

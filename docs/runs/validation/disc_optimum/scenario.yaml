@@ -43,9 +43,9 @@ bin:
   periodic_y: true
 particles:
   material: soil
-  count: 29000
-  radius_mean: 0.011
-  radius_std: 0.0011
+  count: 75000
+  radius_mean: 0.008
+  radius_std: 0.0008
   seed: 19
 bed:
   layers:

@@ -42,9 +42,9 @@ bin:
   wall_material: steel
 particles:
   material: soil
-  count: 26000
-  radius_mean: 0.011
-  radius_std: 0.0011
+  count: 67600
+  radius_mean: 0.008
+  radius_std: 0.0008
   seed: 11
 bed:
   layers:

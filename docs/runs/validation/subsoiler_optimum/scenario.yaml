@@ -32,7 +32,7 @@ contact_model:
 time_step:
   max_impact_speed: 8.0
 guard:
-  max_overlap_fraction: 0.5
+  max_overlap_fraction: 0.6
 bin:
   length: 2.0
   width: 0.5
@@ -41,9 +41,9 @@ bin:
   periodic_y: true
 particles:
   material: soil
-  count: 18000
-  radius_mean: 0.0125
-  radius_std: 0.00125
+  count: 67000
+  radius_mean: 0.008
+  radius_std: 0.0008
   seed: 13
 bed:
   layers:
