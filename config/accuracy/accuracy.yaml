@@ -154,8 +154,25 @@ scenarios:
       - {name: quick_half_dt, profile: quick, radius: 0.011, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.008}
       - {name: fine, profile: fine, radius: 0.0055}
-# Not here yet: angle_of_repose. Its coarsest grains that flow through the 18 mm outlet are the
-# `calibration` profile's 1.2 mm (about 25 min a run on 2 cores); the heap's volume is fixed, so a
-# finer level costs about (1.2 mm / r)^4 as much: some 50 min at 1.0 mm and 2 h at 0.8 mm a run,
-# and a calibrated soil is needed first (docs/validation.md).
+  angle_of_repose:
+    metrics: [angle_of_repose_deg]
+    # The heap's own angle chooses nothing yet: no level below the reference is within 5 %.
+    note: >-
+      One heap volume at every size (12 000 grains of 1.2 mm; 7 560 of 1.4 mm, 20 736 of 1.0 mm),
+      the calibrated soil carried by surface_energy_radius. The angle rises as the grains get finer
+      and has not converged: 30.7, 36.3 and 39.7 deg at 1.4, 1.2 and 1.0 mm (2026-12-17), so the
+      standard level, the one the soil was calibrated on and the validation runs, is 8.5 % below
+      the reference and 3.4 deg lower. The fine heap rested at 7.5 s, its three azimuths within
+      1.8 deg of each other (38.8-40.6; 34.2-39.0 at 1.2 mm). At 1.4 mm (6.4 grain diameters
+      across the outlet) the flow stops and starts as arches form and break, and at the 12.5 s cap the heap
+      still crept (heap_rested 0): that point is the least sure of the three. The half-time-step
+      level has not run yet, and without a seed check the angle's own noise is known only from the
+      azimuths' spread. A finer level, 0.8 mm, would take over 2 h a run here.
+    # Finer grains cost about (1.2 mm / r)^4 as much: 1087 s at 1.4 mm, 1852 s at 1.2 mm, 3319 s at
+    # 1.0 mm.
+    levels:
+      - {name: quick, profile: quick, radius: 0.0014}
+      - {name: quick_half_dt, profile: quick, radius: 0.0014, set: {time_step: {rayleigh_fraction: 0.1}}}
+      - {name: standard, profile: standard, radius: 0.0012}
+      - {name: fine, profile: fine, radius: 0.0010}
 within: 0.05     # `standard` should be the cheapest level with every headline metric this close

@@ -2,7 +2,7 @@
 # 18 mm outlet, 133 mm high, outlet 150 mm above the base plate; the soil flows out freely until
 # the heap stops growing; the heap's slope is measured at 3 azimuths (paper: 39 deg measured,
 # 37.75 deg in EDEM with this parameter set). The paper gives no particle size; the outlet passes
-# about five particle diameters at r = 1.5 mm.
+# 7.5 diameters of the 1.2 mm grains below.
 scenario: angle_of_repose
 kind: repose
 description: Funnel discharge onto a plate; heap slope at three azimuths.
@@ -32,9 +32,13 @@ time_step: {max_impact_speed: 2.0}
 guard: {max_overlap_fraction: 0.4}
 
 bin: {length: 0.5, width: 0.5, depth: 0.4, wall_material: steel}   # the base plate and far walls
-funnel: {top_diameter: 0.120, outlet_diameter: 0.018, height: 0.133, outlet_height: 0.150, material: steel, flow_time: 6.0}
+# flow_time caps the run; it ends when the heap rests (at about 8.9 s with the grains below).
+funnel: {top_diameter: 0.120, outlet_diameter: 0.018, height: 0.133, outlet_height: 0.150, material: steel, flow_time: 10.0}
 
-particles: {material: soil, count: 20000, radius_mean: 0.0015, radius_std: 0.00015, seed: 21}
+# The coarsest grains the 18 mm outlet passes freely (7.5 diameters; at 1.8 mm, five, it nearly jams
+# even without cohesion), as many as make a heap about 15 grains high. The profiles keep this heap's
+# volume and change the grain size (docs/accuracy.md).
+particles: {material: soil, count: 12000, radius_mean: 0.0012, radius_std: 0.00012, seed: 21}
 
 run:
   settle_time: 0.5              # filling settles in the closed funnel at most this long
@@ -42,20 +46,18 @@ run:
   output_interval: 0.02
 
 profiles:
+  # 6.4 diameters across the outlet: the flow stops and starts as arches form and break, and at the
+  # 12 s cap the heap still creeps (heap_rested 0; 30.7 deg, 1087 s on 2 cores, 2026-12-17).
   quick:
-    particles: {count: 6000, radius_mean: 0.0018, radius_std: 0.00018}
-    funnel: {flow_time: 3.0}
-  # The coarsest grains the 18 mm outlet passes freely (7.5 diameters; at the quick profile's 5 it
-  # nearly jams even without cohesion), as many as make a heap ~15 grains high: the validation run.
-  # 10 s of flow: with the calibrated rolling friction the last grains leave the funnel after about
-  # 8.4 s and the heap rests at about 8.9 s, when the run ends.
-  calibration:
-    particles: {count: 12000, radius_mean: 0.0012, radius_std: 0.00012}
-    funnel: {flow_time: 10.0}
+    particles: {count: 7560, radius_mean: 0.0014, radius_std: 0.00014}
+    funnel: {flow_time: 12.0}
   standard: {}
+  # The validation run's name for the standard rig, kept until it runs again under `standard`.
+  calibration: {}
+  # 39.7 deg with the heap at rest at 7.5 s, 3319 s (docs/accuracy.md: the angle is not converged).
   fine:
-    particles: {count: 40000, radius_mean: 0.0012, radius_std: 0.00012}
-    funnel: {flow_time: 10.0}
+    particles: {count: 20736, radius_mean: 0.0010, radius_std: 0.00010}
+    funnel: {flow_time: 12.0}
   ci:                           # rostest size (checks the plumbing, not the paper): the paper's
     # surface energy holds grains this coarse in the funnel, so this heap is cohesionless. The
     # outlet is 4.5 of these grains wide: after 1 s of flow 61 % was out and no slope could be fitted

@@ -109,10 +109,14 @@ why_missed:
     at rest (azimuths 39.0 / 35.8 / 34.2; the heap read 39.6 deg at 8.5 s while it was still
     slumping, and rested at 8.9 s). That is 2.7 deg short of the measured 39 deg and 1.4 deg short
     of the paper's own EDEM 37.75 deg, with a spread of 4.8 deg between the azimuths of one heap
-    (the paper took 3 azimuths of 5 repeats). The paper calibrated four parameters together
-    (surface energy, restitution, rolling and static friction, Box-Behnken over 29 runs; `tillage_doe
-    calibrate-repose` builds that design), which at 30 min a run here is a job of its own, not a
-    hand step per number.
+    (the paper took 3 azimuths of 5 repeats). Much of the miss is resolution: the rig's grain-size
+    ladder (docs/accuracy.md), one heap volume with the soil carried by surface_energy_radius,
+    reads 30.7 / 36.3 / 39.7 deg at 1.4 / 1.2 / 1.0 mm, the 1.0 mm heap at rest and 0.7 deg above
+    the measured 39, and it is not converged there. So a calibration at 1.2 mm fits the grain size
+    as much as the soil. The paper calibrated four parameters together (surface energy,
+    restitution, rolling and static friction, Box-Behnken over 29 runs; `tillage_doe
+    calibrate-repose` builds that design); done at grains fine enough that the angle stops moving
+    (55 min a run at 1.0 mm), it is a job of its own, not a hand step per number.
   plough_fall_rate: >-
     The slice breaks up and is pushed aside rather than turned into the furrow as a slab (inversion
     about 23 %). Until 2026-12-17 the scene used the printed 4.19 J/m2 at the quick profile's 11 mm
