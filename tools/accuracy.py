@@ -428,7 +428,8 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
                 ok = [r for r in rows[:-1] if all(trends[k].get(r["level"], math.inf) <= tol for k in deciding)]
                 by_trend = min(ok, key=lambda r: r["wall"]) if ok else None
                 out.append("By the trend fitted through the levels at the default time step and the reference (value = "
-                           "v∞ + c radius^order, weighted by 1/±²) the errors from its value at `" + ref + "` are " +
+                           "v∞ + c radius^order, weighted by 1/±², or equally where a level has no ±) the errors "
+                           "from its value at `" + ref + "` are " +
                            "; ".join(f"`{k}` " + ", ".join(f"{n} {fmt(100 * e, 2)} %" for n, e in trends[k].items())
                                      for k in deciding) +
                            f": the cheapest level within {100 * tol:g} % by the trend is " +

@@ -94,7 +94,8 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   EXPECT_NE(got.find("`draft_force_N_mean` 10 (8.3 % of the mean) against ±10 from each run; `soil_fall_rate_pct` 2 (4 % of the mean)."),
             std::string::npos) << got;
   EXPECT_NE(got.find("By the trend fitted through the levels at the default time step and the reference (value = v∞ + c "
-                     "radius^order, weighted by 1/±²) the errors from its value at `t1` are `draft_force_N_mean` t4 41 %, "
+                     "radius^order, weighted by 1/±², or equally where a level has no ±) the errors from its value "
+                     "at `t1` are `draft_force_N_mean` t4 41 %, "
                      "t2 8.9 %, t14 3 %: the cheapest level within 5 % by the trend is `t14` (200 s)."),
             std::string::npos) << got;
   EXPECT_EQ(got.find("by the trend"), got.rfind("by the trend")) << "the toy and noisy ladders need no trend";
