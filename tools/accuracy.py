@@ -320,10 +320,12 @@ def profile_metrics(scenario, sc):
     return chosen
 
 
-def cheapest_within(rows, metrics, tol, or_noise=False):
-    """The cheapest level whose every metric is within the tolerance (or_noise: or within its noise)."""
+def cheapest_within(rows, metrics, tol, or_noise=False, errors=None):
+    """The cheapest level whose every metric is within the tolerance (or_noise: or within its noise);
+    errors: {metric: {level: error}} to judge by instead of each run's own (the trend's)."""
     def close(r, k):
-        e, n = r["errors"][k], r["noise"][k]
+        e = errors[k].get(r["level"], math.inf) if errors else r["errors"][k]
+        n = r["noise"][k]
         return math.isfinite(e) and (e <= tol or (or_noise and math.isfinite(n) and e <= n))
     ok = [r for r in rows[:-1] if all(close(r, k) for k in metrics)]
     return min(ok, key=lambda r: r["wall"]) if ok else None
@@ -425,8 +427,7 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
             out.append(f"No level below `{ref}` has every {which} within {100 * tol:g} % of it.")
             trends = {k: trend_errors(rows, k, orders[k]) for k in deciding}
             if all(trends.values()):
-                ok = [r for r in rows[:-1] if all(trends[k].get(r["level"], math.inf) <= tol for k in deciding)]
-                by_trend = min(ok, key=lambda r: r["wall"]) if ok else None
+                by_trend = cheapest_within(rows, deciding, tol, errors=trends)
                 out.append("By the trend fitted through the levels at the default time step and the reference (value = "
                            "v∞ + c radius^order, weighted by 1/±², or equally where a level has no ±) the errors "
                            "from its value at `" + ref + "` are " +
