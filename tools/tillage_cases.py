@@ -135,8 +135,10 @@ def build_id():
     return _build
 
 
-def case_key(case_dir, spec):
-    """What the case runs with: the spec, the written scenario, the implement parameters, the build."""
+def case_key(case_dir):
+    """What the case runs with: the written scenario, the implement parameters, the build. Not the
+    spec that wrote them: a profile renamed, or a `set` that repeats a profile's value, runs the same
+    case, and its result stands."""
     files = ["scenario.yaml"]
     implement_dir = os.path.join(case_dir, "implement")
     if os.path.isdir(implement_dir):
@@ -145,7 +147,7 @@ def case_key(case_dir, spec):
     for rel in files:
         with open(os.path.join(case_dir, rel)) as f:
             texts[rel] = f.read()
-    return json.dumps({"spec": spec, "files": texts, "build": build_id()}, sort_keys=True)
+    return json.dumps({"files": texts, "build": build_id()}, sort_keys=True)
 
 
 def copy_case_files(src_dir, dst_dir, names):
@@ -229,12 +231,12 @@ def stamp_matches(case_dir, key):
 
 def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdout):
     """Runs the case unless its metrics.json - in case_dir, or in record_dir (restored from there) -
-    is from the same spec and build. A finished case is copied into record_dir. Returns the metrics."""
+    is from the same scenario, implement and build. A finished case is copied into record_dir. Returns the metrics."""
     case_dir = os.path.abspath(case_dir)
     metrics_path = os.path.join(case_dir, "metrics.json")
     stamp_path = os.path.join(case_dir, "case.json")
     prepare_case(case_dir, spec)
-    key = case_key(case_dir, spec)
+    key = case_key(case_dir)
     if not stamp_matches(case_dir, key):
         for stale in (metrics_path, stamp_path):
             if os.path.exists(stale):

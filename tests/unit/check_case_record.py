@@ -4,9 +4,11 @@ calls (test_reports runs this; exit status 0 = every check held, else the first 
 
   1. a new case runs once and lands in the record (case.json, metrics.json, scenario.yaml);
   2. with its results folder gone (a new checkout), the same case is restored, not run: 1 call;
-  3. a build with other bytes makes the record stale: the case runs again (2 calls) and the
+  3. the same scenario reached through another profile (standard with quick's particles) is the same
+     case: restored, not run;
+  4. a build with other bytes makes the record stale: the case runs again (2 calls) and the
      record takes the new stamp;
-  4. a failed run leaves the record as it was.
+  5. a failed run leaves the record as it was.
 """
 import json
 import os
@@ -61,6 +63,14 @@ def main():
         m = tillage_cases.run_case(case, spec, beds, record_dir=record, log=quiet)
         check(calls() == 1 and m["draft_force_N_mean"] == 100, "a recorded case is restored, not run")
         check(os.path.exists(os.path.join(case, "metrics.json")), "the restored case has its metrics.json")
+
+        shutil.rmtree(os.path.join(work, "results"))
+        plough = tillage_cases.load_yaml(os.path.join(ROOT, "config", "scenarios", "in_situ_plough.yaml"))
+        quick_particles = plough["profiles"]["quick"]["particles"]
+        renamed = {"scenario": "in_situ_plough", "profile": "standard",
+                   "set": {"machine.speed_kmh": 4.0, "particles": quick_particles}}
+        m = tillage_cases.run_case(case, renamed, beds, record_dir=record, log=quiet)
+        check(calls() == 1 and m["draft_force_N_mean"] == 100, "the same scenario under another profile is restored, not run")
 
         with open(lib, "w") as f:
             f.write("build 2")
