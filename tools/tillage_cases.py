@@ -15,7 +15,7 @@ again; any rebuild that changes those runs it again.
 The record (docs/runs/<tool>/, in git) keeps each finished case's case.json, metrics.json and
 scenario.yaml - what the reports read - so a new checkout regenerates the pages without running
 anything, and a case whose recorded stamp matches (same scenario, implement and build) is restored
-from the record instead of run again.
+from the record - its own tool's, or the other tool's - instead of run again.
 """
 import copy
 import hashlib
@@ -167,6 +167,12 @@ def in_record(record, *parts):
     return os.path.join(record, *parts) if record else None
 
 
+def records_root(record):
+    """Where else a case may be restored from: every tool's record in the repository (docs/runs), or
+    nowhere when runs are not recorded (--record '')."""
+    return RECORD if record else None
+
+
 def refuse_unknown_keys(mapping, allowed, where):
     """Both tools' config checks: a misspelt key is an error that names it, its place and the keys
     allowed there, not a setting silently dropped."""
@@ -229,9 +235,21 @@ def stamp_matches(case_dir, key):
         return f.read() == key
 
 
-def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdout):
-    """Runs the case unless its metrics.json - in case_dir, or in record_dir (restored from there) -
-    is from the same scenario, implement and build. A finished case is copied into record_dir. Returns the metrics."""
+def recorded_case(records_root, key):
+    """A folder under records_root (each tool's record) whose stamp is key, or None. The validation's
+    headline runs are the accuracy ladders' standard levels: one run serves both pages."""
+    if not records_root or not os.path.isdir(records_root):
+        return None
+    for d, _, files in sorted(os.walk(records_root)):
+        if "case.json" in files and stamp_matches(d, key):
+            return d
+    return None
+
+
+def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdout, records_root=None):
+    """Runs the case unless its metrics.json - in case_dir, in record_dir, or in any record under
+    records_root (restored from there) - is from the same scenario, implement and build. A finished
+    case is copied into record_dir. Returns the metrics."""
     case_dir = os.path.abspath(case_dir)
     metrics_path = os.path.join(case_dir, "metrics.json")
     stamp_path = os.path.join(case_dir, "case.json")
@@ -241,9 +259,10 @@ def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdo
         for stale in (metrics_path, stamp_path):
             if os.path.exists(stale):
                 os.remove(stale)
-        if record_dir and stamp_matches(record_dir, key):
-            copy_case_files(record_dir, case_dir, ("metrics.json", "case.json"))
-            print(f"  {os.path.basename(case_dir)}: from the record ({record_dir})", file=log, flush=True)
+        source = record_dir if record_dir and stamp_matches(record_dir, key) else recorded_case(records_root, key)
+        if source:
+            copy_case_files(source, case_dir, ("metrics.json", "case.json"))
+            print(f"  {os.path.basename(case_dir)}: from the record ({source})", file=log, flush=True)
     if not stamp_matches(case_dir, key):
         cmd = [os.path.join(BIN, "tillage_run"), os.path.join(case_dir, "scenario.yaml"), "--out", case_dir, "--bed-cache",
                bed_cache, "--threads", str(threads), "--quiet", "--particles"]

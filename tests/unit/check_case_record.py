@@ -6,9 +6,10 @@ calls (test_reports runs this; exit status 0 = every check held, else the first 
   2. with its results folder gone (a new checkout), the same case is restored, not run: 1 call;
   3. the same scenario reached through another profile (standard with quick's particles) is the same
      case: restored, not run;
-  4. a build with other bytes makes the record stale: the case runs again (2 calls) and the
+  4. another tool's case with the same scenario is restored from the first tool's record;
+  5. a build with other bytes makes the record stale: the case runs again (2 calls) and the
      record takes the new stamp;
-  5. a failed run leaves the record as it was.
+  6. a failed run leaves the record as it was.
 """
 import json
 import os
@@ -71,6 +72,12 @@ def main():
                    "set": {"machine.speed_kmh": 4.0, "particles": quick_particles}}
         m = tillage_cases.run_case(case, renamed, beds, record_dir=record, log=quiet)
         check(calls() == 1 and m["draft_force_N_mean"] == 100, "the same scenario under another profile is restored, not run")
+
+        other_case, other_record = (os.path.join(work, d) for d in ("results/other/optimum", "record/other/optimum"))
+        m = tillage_cases.run_case(other_case, spec, beds, record_dir=other_record, log=quiet,
+                                   records_root=os.path.join(work, "record"))
+        check(calls() == 1 and m["draft_force_N_mean"] == 100, "another tool's same case is restored from the first's record")
+        check(os.path.exists(os.path.join(other_record, "metrics.json")), "and lands in its own record")
 
         with open(lib, "w") as f:
             f.write("build 2")
