@@ -286,19 +286,25 @@ def analyse(sc, scenario_dir, scenario=""):
     return rows, ref["level"], orders, None
 
 
+def has_errors(rows, k):
+    """Every row gives metric k an error of its own (or its beds' scatter)."""
+    return all(e is not None and math.isfinite(e) and e > 0 for e in (r["sems"][k] for r in rows))
+
+
 def trend_errors(rows, k, order):
     """{level: relative error from the reference by the fitted trend v = v_inf + c r^order} over the
-    levels at the default time step, the reference included, weighted by 1/sem^2 (equally if a level
-    has no error of its own). None without a positive order or with fewer than three such levels.
+    levels at the default time step, the reference included, weighted by 1/sem^2. None without a
+    positive order, with fewer than three such levels, or where a level has no error of its own.
     Where each run's noise is wider than the tolerance the points cannot say which level is within
-    it; the trend through all of them can."""
+    it; the trend through all of them can. Without errors a point's distance from the trend cannot
+    be told from noise, so the points decide."""
     pts = [r for r in rows[:-1] if not r["half_dt"]] + [rows[-1]]
     pts = [r for r in pts if math.isfinite(r["values"][k])]
     if order is None or not math.isfinite(order) or order <= 0 or len(pts) < 3 or pts[-1] is not rows[-1]:
         return None
-    sems = [r["sems"][k] for r in pts]
-    weighted = all(e is not None and math.isfinite(e) and e > 0 for e in sems)
-    w = [1.0 / e ** 2 if weighted else 1.0 for e in sems]
+    if not has_errors(pts, k):
+        return None
+    w = [1.0 / r["sems"][k] ** 2 for r in pts]
     x = [r["radius"] ** order for r in pts]
     y = [r["values"][k] for r in pts]
     fit = line_fit(x, y, w)
@@ -430,12 +436,15 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
             if all(trends.values()):
                 by_trend = cheapest_within(rows, deciding, tol, errors=trends)
                 out.append("By the trend fitted through the levels at the default time step and the reference (value = "
-                           "v∞ + c radius^order, weighted by 1/±², or equally where a level has no ±) the errors "
+                           "v∞ + c radius^order, weighted by 1/±²) the errors "
                            "from its value at `" + ref + "` are " +
                            "; ".join(f"`{k}` " + ", ".join(f"{n} {fmt(100 * e, 2)} %" for n, e in trends[k].items())
                                      for k in deciding) +
                            f": the cheapest level within {100 * tol:g} % by the trend is " +
                            (f"`{by_trend['level']}` ({fmt(by_trend['wall'], 3)} s)." if by_trend else "none."))
+            elif bare := [k for k in deciding if not has_errors(rows, k)]:
+                out.append("No trend decides: " + ", ".join(f"`{k}`" for k in bare) + " has no error of its own at "
+                           "every level, so a point's distance from a trend cannot be told from noise.")
             elif within_noise := cheapest_within(rows, deciding, tol, or_noise=True):
                 out.append(f"The cheapest level whose every miss is within the noise is `{within_noise['level']}` "
                            f"({fmt(within_noise['wall'], 3)} s).")

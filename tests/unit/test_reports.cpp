@@ -61,7 +61,8 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // Only its fall rate chooses its profile (profile_by), and neither metric alone is within 5 %.
 // The toy's four runs carry one build's stamp (case.json), the noisy ladder's none.
 // A third ladder has no level within 5 % by its points, so the trend through all of them decides
-// (the numbers, from numpy.polyfit rather than our fit, are in the fixture's comment).
+// (the numbers, from numpy.polyfit rather than our fit, are in the fixture's comment). A fourth has
+// the third's values without their errors: there no trend decides.
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -94,11 +95,13 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   EXPECT_NE(got.find("`draft_force_N_mean` 10 (8.3 % of the mean) against ±10 from each run; `soil_fall_rate_pct` 2 (4 % of the mean)."),
             std::string::npos) << got;
   EXPECT_NE(got.find("By the trend fitted through the levels at the default time step and the reference (value = v∞ + c "
-                     "radius^order, weighted by 1/±², or equally where a level has no ±) the errors from its value "
+                     "radius^order, weighted by 1/±²) the errors from its value "
                      "at `t1` are `draft_force_N_mean` t4 41 %, "
                      "t2 8.9 %, t14 3 %: the cheapest level within 5 % by the trend is `t14` (200 s)."),
             std::string::npos) << got;
-  EXPECT_EQ(got.find("by the trend"), got.rfind("by the trend")) << "the toy and noisy ladders need no trend";
+  EXPECT_EQ(got.find("by the trend"), got.rfind("by the trend")) << "the toy and noisy ladders need no trend, the bare one has none";
+  EXPECT_NE(got.find("No level below `b1` has every headline metric within 5 % of it.\nNo trend decides: "
+                     "`draft_force_N_mean` has no error of its own at every level"), std::string::npos) << got;
   EXPECT_NE(slurp(csv).find("noisy,n2_seed6,0.002,100,0.0001,10.0,draft_force_N_mean,130.0,0.3,10.0,0.256"), std::string::npos)
       << slurp(csv);
   EXPECT_NE(slurp(csv).find("toy,r2,0.002,800,0.0002,80.0,draft_force_N_mean,110.0,0.1,2.0,0.04472135"),
