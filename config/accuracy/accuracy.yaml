@@ -156,23 +156,31 @@ scenarios:
       - {name: fine, profile: fine, radius: 0.0055}
   angle_of_repose:
     metrics: [angle_of_repose_deg]
-    # The heap's own angle chooses nothing yet: no level below the reference is within 5 %.
+    # The heap's own angle chooses nothing: no level below the reference is within 5 %.
     note: >-
-      One heap volume at every size (12 000 grains of 1.2 mm; 7 560 of 1.4 mm, 20 736 of 1.0 mm),
-      the calibrated soil carried by surface_energy_radius. The angle rises as the grains get finer
-      and has not converged: 30.7, 36.3 and 39.7 deg at 1.4, 1.2 and 1.0 mm (2026-12-17), so the
-      standard level, the one the soil was calibrated on and the validation runs, is 8.5 % below
-      the reference and 3.4 deg lower. The fine heap rested at 7.5 s, its three azimuths within
-      1.8 deg of each other (38.8-40.6; 34.2-39.0 at 1.2 mm). At 1.4 mm (6.4 grain diameters
-      across the outlet) the flow stops and starts as arches form and break, and at the 12.5 s cap the heap
-      still crept (heap_rested 0): that point is the least sure of the three. The half-time-step
-      level has not run yet, and without a seed check the angle's own noise is known only from the
-      azimuths' spread. A finer level, 0.8 mm, would take over 2 h a run here.
-    # Finer grains cost about (1.2 mm / r)^4 as much: 1087 s at 1.4 mm, 1852 s at 1.2 mm, 3319 s at
-    # 1.0 mm.
+      One heap volume at every size (12 000 grains of 1.2 mm; 7 560 of 1.4 mm, 20 736 of 1.0 mm,
+      28 444 of 0.9 mm), the calibrated soil carried by surface_energy_radius. The angle rises as the
+      grains get finer and does not settle: 30.7, 36.3, 39.7 and 42.2 deg at 1.4, 1.2, 1.0 and 0.9 mm
+      (2026-12-17). The standard level, the one the soil was calibrated on and the validation runs, is
+      14 % below the 0.9 mm reference, and even 1.0 mm is 5.9 % below it: a step of 2.5 deg against
+      azimuth spreads of 1.8 deg within each of those heaps (38.8-40.6 and 41.5-43.2 deg), both at
+      rest by 7.5 s. No level meets the 5 % rule, so `standard` stays the calibrated rig.
+      surface_energy_radius keeps the soil's bulk tensile strength, so each grain's pull-off grows
+      against its weight as the grains get finer; that, as much as the heap's resolution, may keep
+      the angle climbing. The 1.4 mm rig (6.4 grain diameters across the outlet) is at the edge of
+      jamming: its flow stops and starts as arches form and break, and at the 12.5 s cap the quick
+      heap still crept (heap_rested 0). With half the time step it jammed: 97.9 % of the soil out at
+      the cap, 158 grains still in the funnel and about 120 in a column hanging from the outlet
+      (the heap's height read 150 mm against 40), so its 45.2 deg is not a repose angle, and the time step's effect on the angle is still to
+      be measured on the 1.2 mm rig (about 1 h). The angle has no error of its own and no seed check
+      has run, so no trend is fitted.
+    # Finer grains cost about (1.2 mm / r)^3 as much here (more grains and more steps, but the heap
+    # rests sooner): 1087 s at 1.4 mm, 1852 s at 1.2 mm, 3319 s at 1.0 mm, 4390 s at 0.9 mm.
     levels:
       - {name: quick, profile: quick, radius: 0.0014}
       - {name: quick_half_dt, profile: quick, radius: 0.0014, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.0012}
       - {name: fine, profile: fine, radius: 0.0010}
+      - {name: finest, profile: fine, radius: 0.0009,
+         set: {particles: {count: 28444, radius_mean: 0.0009, radius_std: 0.00009}}}
 within: 0.05     # `standard` should be the cheapest level with every headline metric this close

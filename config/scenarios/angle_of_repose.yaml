@@ -14,7 +14,7 @@ materials:
 interactions:
 # Seed 000 printed 4.19 J/m2 for EDEM's grains, whose size it does not give; at the grains this
 # outlet passes it holds the soil in the funnel (docs/validation.md). The surface energy below is
-# ours, from a sweep on this rig at its `calibration` profile (1.2 mm grains) toward the paper's
+# ours, from a sweep on this rig at its standard profile (1.2 mm grains) toward the paper's
 # measured 39 deg, everything else as printed at first: 0 / 0.2 / 0.4 / 0.5 / 0.54 J/m2 gave 20.7 /
 # 25.5 / 33.7 / 35.7 / 35.2 deg at rest, and at 0.6 the outlet arches (0.55 read 40.2 deg on a heap
 # still being fed, 96 % out). Surface energy alone stops near 36 deg; the soil-soil rolling
@@ -52,9 +52,8 @@ profiles:
     particles: {count: 7560, radius_mean: 0.0014, radius_std: 0.00014}
     funnel: {flow_time: 12.0}
   standard: {}
-  # The validation run's name for the standard rig, kept until it runs again under `standard`.
-  calibration: {}
-  # 39.7 deg with the heap at rest at 7.5 s, 3319 s (docs/accuracy.md: the angle is not converged).
+  # 39.7 deg with the heap at rest at 7.5 s, 3319 s; 0.9 mm grains (the accuracy ladder's finest
+  # level) read 42.2 deg: the angle is not converged in grain size (docs/accuracy.md).
   fine:
     particles: {count: 20736, radius_mean: 0.0010, radius_std: 0.00010}
     funnel: {flow_time: 12.0}

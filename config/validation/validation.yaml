@@ -7,7 +7,7 @@
 # levels are compared with each other on the same bed rather than with a paper's number.
 profile: quick
 runs:
-  repose: {scenario: angle_of_repose, profile: calibration}   # the coarsest grains the outlet passes freely
+  repose: {scenario: angle_of_repose, profile: standard}   # the coarsest grains the outlet passes freely
   plough_optimum: {scenario: in_situ_plough, profile: standard}
   plough_width_low: {scenario: in_situ_plough, implement: {plough.width: 0.228}}
   plough_width_high: {scenario: in_situ_plough, implement: {plough.width: 0.312}}
@@ -98,7 +98,7 @@ why_missed:
     Seed 000's 4.19 J/m2 was for EDEM's grains, whose size it does not give; at the grains this
     18 mm outlet passes it holds the soil in the funnel (JKR pull-off 28 times a 1.8 mm grain's
     weight), and at the quick profile's five diameters the outlet nearly jams even without
-    cohesion. So this run is at the `calibration` profile (12 000 grains of 1.2 mm, 7.5
+    cohesion. So this run is at the rig's standard profile (12 000 grains of 1.2 mm, 7.5
     diameters), where we swept the soil-soil surface energy alone, everything else as printed,
     one run each (2026-12-17): 20.7 / 25.5 / 33.7 / 35.7 / 35.2 deg at 0 / 0.2 / 0.4 / 0.5 / 0.54
     J/m2, each heap at rest, and at 0.6 the outlet arches: 0.9 % of the soil leaves the funnel and
@@ -111,12 +111,17 @@ why_missed:
     of the paper's own EDEM 37.75 deg, with a spread of 4.8 deg between the azimuths of one heap
     (the paper took 3 azimuths of 5 repeats). Much of the miss is resolution: the rig's grain-size
     ladder (docs/accuracy.md), one heap volume with the soil carried by surface_energy_radius,
-    reads 30.7 / 36.3 / 39.7 deg at 1.4 / 1.2 / 1.0 mm, the 1.0 mm heap at rest and 0.7 deg above
-    the measured 39, and it is not converged there. So a calibration at 1.2 mm fits the grain size
-    as much as the soil. The paper calibrated four parameters together (surface energy,
-    restitution, rolling and static friction, Box-Behnken over 29 runs; `tillage_doe
-    calibrate-repose` builds that design); done at grains fine enough that the angle stops moving
-    (55 min a run at 1.0 mm), it is a job of its own, not a hand step per number.
+    reads 30.7 / 36.3 / 39.7 / 42.2 deg at 1.4 / 1.2 / 1.0 / 0.9 mm, every heap but the coarsest at
+    rest, and it does not settle: 1.0 mm is still 5.9 % below 0.9 mm, a step of 2.5 deg against
+    azimuth spreads of 1.8 deg. So a calibration at 1.2 mm fits the grain size as much as the soil,
+    and no grain size here is the soil's own; the goal stays judged at the rig the soil was
+    calibrated on, not at the size that happens to read 39. surface_energy_radius keeps the bulk
+    tensile strength, so each grain's pull-off grows against its weight as the grains get finer;
+    a scaling that keeps that ratio instead is the next thing to try. The paper calibrated four
+    parameters together (surface energy, restitution, rolling and static friction, Box-Behnken
+    over 29 runs; `tillage_doe calibrate-repose` builds that design); it needs a grain size at which
+    the angle stops moving first (73 min a run at 0.9 mm), and is a job of its own, not a hand step
+    per number.
   plough_fall_rate: >-
     The slice breaks up and is pushed aside rather than turned into the furrow as a slab (inversion
     about 23 %). Until 2026-12-17 the scene used the printed 4.19 J/m2 at the quick profile's 11 mm
