@@ -46,8 +46,7 @@ def cmd_run(args):
     for scenario, name, spec in cases:
         try:
             tillage_cases.run_case(os.path.join(args.runs, scenario, name), spec, args.bed_cache,
-                                   record_dir=tillage_cases.in_record(args.record, scenario, name),
-                                   records_root=tillage_cases.records_root(args.record))
+                                   record_dir=tillage_cases.in_record(args.record, scenario, name))
         except tillage_cases.CaseError as e:
             print(f"accuracy: {e}", file=sys.stderr)
             failed.append(f"{scenario}/{name}")

@@ -167,12 +167,6 @@ def in_record(record, *parts):
     return os.path.join(record, *parts) if record else None
 
 
-def records_root(record):
-    """Where else a case may be restored from: every tool's record in the repository (docs/runs), or
-    nowhere when runs are not recorded (--record '')."""
-    return RECORD if record else None
-
-
 def refuse_unknown_keys(mapping, allowed, where):
     """Both tools' config checks: a misspelt key is an error that names it, its place and the keys
     allowed there, not a setting silently dropped."""
@@ -235,21 +229,21 @@ def stamp_matches(case_dir, key):
         return f.read() == key
 
 
-def recorded_case(records_root, key):
-    """A folder under records_root (each tool's record) whose stamp is key, or None. The validation's
+def recorded_case(key):
+    """A folder under RECORD (every tool's record) whose stamp is key, or None. The validation's
     headline runs are the accuracy ladders' standard levels: one run serves both pages."""
-    if not records_root or not os.path.isdir(records_root):
+    if not os.path.isdir(RECORD):
         return None
-    for d, _, files in sorted(os.walk(records_root)):
+    for d, _, files in sorted(os.walk(RECORD)):
         if "case.json" in files and stamp_matches(d, key):
             return d
     return None
 
 
-def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdout, records_root=None):
-    """Runs the case unless its metrics.json - in case_dir, in record_dir, or in any record under
-    records_root (restored from there) - is from the same scenario, implement and build. A finished
-    case is copied into record_dir. Returns the metrics."""
+def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdout):
+    """Runs the case unless its metrics.json - in case_dir, in record_dir, or, when runs are recorded,
+    in any tool's record (restored from there) - is from the same scenario, implement and build. A
+    finished case is copied into record_dir. Returns the metrics."""
     case_dir = os.path.abspath(case_dir)
     metrics_path = os.path.join(case_dir, "metrics.json")
     stamp_path = os.path.join(case_dir, "case.json")
@@ -259,7 +253,7 @@ def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdo
         for stale in (metrics_path, stamp_path):
             if os.path.exists(stale):
                 os.remove(stale)
-        source = record_dir if record_dir and stamp_matches(record_dir, key) else recorded_case(records_root, key)
+        source = record_dir and (record_dir if stamp_matches(record_dir, key) else recorded_case(key))
         if source:
             copy_case_files(source, case_dir, ("metrics.json", "case.json"))
             print(f"  {os.path.basename(case_dir)}: from the record ({source})", file=log, flush=True)

@@ -33,8 +33,7 @@ def cmd_run(args):
         spec = dict(spec, profile=spec.get("profile", profile))
         try:
             tillage_cases.run_case(os.path.join(args.runs, run_id), spec, args.bed_cache,
-                                   record_dir=tillage_cases.in_record(args.record, run_id),
-                                   records_root=tillage_cases.records_root(args.record))
+                                   record_dir=tillage_cases.in_record(args.record, run_id))
         except tillage_cases.CaseError as e:
             print(f"validate: {e}", file=sys.stderr)
             failed.append(run_id)

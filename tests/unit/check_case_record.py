@@ -50,6 +50,7 @@ def main():
         with open(lib, "w") as f:
             f.write("build 1")
         tillage_cases.BIN = bin_dir
+        tillage_cases.RECORD = os.path.join(work, "record")
         tillage_cases._build = None
         calls = lambda: int(open(os.path.join(bin_dir, "calls.txt")).read())  # noqa: E731
         spec = {"scenario": "in_situ_plough", "profile": "quick", "set": {"machine.speed_kmh": 4.0}}
@@ -74,8 +75,7 @@ def main():
         check(calls() == 1 and m["draft_force_N_mean"] == 100, "the same scenario under another profile is restored, not run")
 
         other_case, other_record = (os.path.join(work, d) for d in ("results/other/optimum", "record/other/optimum"))
-        m = tillage_cases.run_case(other_case, spec, beds, record_dir=other_record, log=quiet,
-                                   records_root=os.path.join(work, "record"))
+        m = tillage_cases.run_case(other_case, spec, beds, record_dir=other_record, log=quiet)
         check(calls() == 1 and m["draft_force_N_mean"] == 100, "another tool's same case is restored from the first's record")
         check(os.path.exists(os.path.join(other_record, "metrics.json")), "and lands in its own record")
 
