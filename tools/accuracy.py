@@ -11,12 +11,15 @@ relative error |m - m_ref| / |m_ref| against the finest level, the wall time (be
 excluded: beds are cached), the observed convergence order in particle size (least-squares slope
 of log error over log radius, the levels at the default time step), the cheapest level whose
 headline metrics are all within the tolerance - what `standard` should be - and the cheapest level
-for each metric alone. A scenario's `profile_by` (a subset of its metrics) names the metrics that
-choose `standard` when the others are reported but too costly to converge (the page says which).
+for each metric alone. An entry runs the scenario it is named after, or the one its `scenario:`
+names (a second ladder of one scenario: a variant of its physics, in folders of its own). A
+scenario's `profile_by` (a subset of its metrics) names the metrics that choose `standard` when the
+others are reported but too costly to converge (the page says which).
 
 A run's metric carries its own statistical error where the run reports one (`<metric>_sem`, with
 a trailing `_mean` dropped: the batch-means error of a time-averaged load about its trend, the
-scatter between stations of a surface metric). A scenario's `replicas: {level, seeds}` runs that
+scatter between stations of a surface metric; the standard error of a repose heap's azimuths,
+which tillage_cases.load_metrics derives). A scenario's `replicas: {level, seeds}` runs that
 level again on other beds (the seed check); a metric with no error of its own takes the scatter
 between those beds (three or more) at every level. A difference from the reference smaller than twice the combined
 error sqrt(sem^2 + sem_ref^2) is marked as within noise, and where the reference's own 2-sigma
@@ -59,7 +62,7 @@ def cmd_run(args):
 # Every key an accuracy config may hold, so that a misspelt one (`radious:`, `profile-by:`) is an
 # error naming it rather than a level run, or a profile chosen, without it.
 CONFIG_KEYS = {"scenarios", "within"}
-SCENARIO_KEYS = {"metrics", "profile_by", "note", "levels", "replicas"}
+SCENARIO_KEYS = {"scenario", "metrics", "profile_by", "note", "levels", "replicas"}
 LEVEL_KEYS = {"name", "profile", "radius", "set"}
 REPLICA_KEYS = {"level", "seeds"}
 
@@ -80,6 +83,11 @@ def check_config(cfg, path):
         if not isinstance(sc, dict):
             raise ValueError(f"{where}: not a mapping of {', '.join(sorted(SCENARIO_KEYS))}")
         tillage_cases.refuse_unknown_keys(sc, SCENARIO_KEYS, where)
+        if "scenario" in sc:
+            known = sorted(os.path.splitext(f)[0] for f in os.listdir(os.path.join(ROOT, "config", "scenarios"))
+                           if f.endswith(".yaml"))
+            if sc["scenario"] not in known:
+                raise ValueError(f"{where}.scenario: {sc['scenario']!r} is not a scenario (allowed: {', '.join(known)})")
         if not sc.get("metrics") or not sc.get("levels"):
             raise ValueError(f"{where}: needs metrics (a list of metric names) and levels (coarse to fine)")
         names = set()
@@ -100,6 +108,12 @@ def check_config(cfg, path):
     return cfg
 
 
+def scenario_of(ladder, sc):
+    """The scenario a ladder runs: its `scenario:`, so that one scenario can have a second ladder (a
+    variant of its physics, in a folder of its own), or else the scenario it is named after."""
+    return sc.get("scenario", ladder)
+
+
 def ordered_cases(cfg):
     """(scenario, folder name, case spec) in run order: level by level across the scenarios, so the
     cheap levels of every scenario are done before the expensive finest ones (an interrupted run
@@ -110,7 +124,8 @@ def ordered_cases(cfg):
         for scenario, sc in scenarios:
             if k < len(sc["levels"]):
                 lv = sc["levels"][k]
-                out.append((scenario, lv["name"], {"scenario": scenario, "profile": lv["profile"], "set": lv.get("set") or {}}))
+                out.append((scenario, lv["name"], {"scenario": scenario_of(scenario, sc), "profile": lv["profile"],
+                                                   "set": lv.get("set") or {}}))
     for scenario, sc in scenarios:
         out += [(scenario, name, spec) for name, spec in replica_specs(scenario, sc)]
     return out
@@ -131,7 +146,8 @@ def replica_specs(scenario, sc):
         if not isinstance(seed, int) or seed < 0:
             raise tillage_cases.CaseError(f"{scenario}: replicas.seeds must be non-negative integers, got {seed!r}")
         over = tillage_cases.merge(lv.get("set") or {}, {"particles": {"seed": seed}})
-        out.append((f"{lv['name']}_seed{seed}", {"scenario": scenario, "profile": lv["profile"], "set": over}))
+        out.append((f"{lv['name']}_seed{seed}", {"scenario": scenario_of(scenario, sc), "profile": lv["profile"],
+                                                  "set": over}))
     return out
 
 
@@ -338,6 +354,8 @@ def cheapest_within(rows, metrics, tol, or_noise=False, errors=None):
 
 
 def cell(r, k, ref):
+    if not math.isfinite(r["values"][k]):
+        return "none (the run gives no value)"
     v = fmt(r["values"][k], 4)
     if r["sems"][k] is not None:
         v += f" ±{fmt(r['sems'][k], 2)}" + (" (beds)" if r["from_beds"][k] else "")
@@ -390,7 +408,7 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
            "least-squares slope of log(error) over log(mean particle radius) across the levels at the default time "
            "step (the reference excluded); a run-to-run scatter of the metric shows up as a small or negative order. "
            "`±` is the run's own standard error of the metric (batch means of a time-averaged load over five spans of "
-           "its window, about their trend; the scatter between stations of a surface metric; `(beds)`: the metric has no error of "
+           "its window, about their trend; the scatter between stations of a surface metric, or between a heap's azimuths; `(beds)`: the metric has no error of "
            "its own and takes the scatter between the beds of the seed check); `2σ` is twice the combined error of the "
            "difference from the reference, relative to it, and `: noise` marks an error smaller than that.", ""]
     csv = ["scenario,level,radius_m,particles,time_step_s,wall_time_s,metric,value,relative_error,sem,noise_2sigma"]
@@ -398,6 +416,8 @@ def report(cfg, runs_dir, figures_dir=None, doc_dir=None):
         scenario_dir = os.path.join(runs_dir, scenario)
         rows, ref, orders, _ = analyse(sc, scenario_dir, scenario)
         out += [f"## {scenario}", ""]
+        if scenario_of(scenario, sc) != scenario:
+            out += [f"Runs scenario `{scenario_of(scenario, sc)}` (config/scenarios/{scenario_of(scenario, sc)}.yaml).", ""]
         if len(rows) < 2:
             out += [f"Fewer than two levels have run ({len(rows)} of {len(sc['levels'])}); nothing to compare.", ""]
             continue

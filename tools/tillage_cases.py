@@ -20,6 +20,7 @@ from the record - its own tool's, or the other tool's - instead of run again.
 import copy
 import hashlib
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -273,10 +274,19 @@ def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdo
 
 
 def load_metrics(case_dir):
-    """metrics.json's metrics (null, i.e. not a number, read as NaN)."""
+    """metrics.json's metrics (null, i.e. not a number, read as NaN). A metric read at several azimuths
+    (`<metric>_azimuth_<i>`: the repose heap's flanks) with no error of its own takes the standard
+    error of their mean, as a surface metric takes the scatter between its stations."""
     with open(os.path.join(case_dir, "metrics.json")) as f:
-        m = json.load(f)["metrics"]
-    return {k: (float("nan") if v is None else v) for k, v in m.items()}
+        m = {k: (float("nan") if v is None else v) for k, v in json.load(f)["metrics"].items()}
+    for k in [k for k in m if f"{k}_azimuth_1" in m and sem_key(k) not in m]:
+        at = []
+        while f"{k}_azimuth_{len(at) + 1}" in m:
+            at.append(m[f"{k}_azimuth_{len(at) + 1}"])
+        if len(at) >= 2 and all(math.isfinite(v) for v in at):
+            mean = sum(at) / len(at)
+            m[sem_key(k)] = math.sqrt(sum((v - mean) ** 2 for v in at) / (len(at) - 1) / len(at))
+    return m
 
 
 def sem_key(metric):

@@ -62,7 +62,9 @@ TEST(ValidationReport, ReproducesTheHandCheckedTable) {
 // The toy's four runs carry one build's stamp (case.json), the noisy ladder's none.
 // A third ladder has no level within 5 % by its points, so the trend through all of them decides
 // (the numbers, from numpy.polyfit rather than our fit, are in the fixture's comment). A fourth has
-// the third's values without their errors: there no trend decides.
+// the third's values without their errors: there no trend decides. A fifth, a repose heap read at
+// three azimuths, takes the standard error of their mean (the fixture's comment) and names the
+// scenario it runs; its half-time-step run jams and gives no angle, which its row says.
 TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
   const std::string src = TILLAGE_SOURCE_DIR, f = src + "/tests/unit/fixtures/accuracy";
   const std::string doc = "/tmp/tillage_accuracy_report_test.md", csv = "/tmp/tillage_accuracy_report_test.csv";
@@ -100,6 +102,12 @@ TEST(AccuracyReport, ErrorsOrderAndCheapestLevelOfAToyLadder) {
                      "t2 8.9 %, t14 3 %: the cheapest level within 5 % by the trend is `t14` (200 s)."),
             std::string::npos) << got;
   EXPECT_EQ(got.find("by the trend"), got.rfind("by the trend")) << "the toy and noisy ladders need no trend, the bare one has none";
+  EXPECT_NE(got.find("## heap\n\nRuns scenario `angle_of_repose` (config/scenarios/angle_of_repose.yaml)."), std::string::npos)
+      << got;
+  EXPECT_NE(got.find("| h2 | 2.00 | 100 | 0.0001 | 100 | 32 ±1.2 (20 %, 2σ 6.5 %) |"), std::string::npos) << got;
+  EXPECT_NE(got.find("| h2_half_dt | 2.00 | 100 | 5e-05 | 150 | none (the run gives no value) |"), std::string::npos) << got;
+  EXPECT_NE(slurp(csv).find("heap,h2,0.002,100,0.0001,100.0,angle_of_repose_deg,32.0,0.2,1.15470053837925"), std::string::npos)
+      << slurp(csv);
   EXPECT_NE(got.find("No level below `b1` has every headline metric within 5 % of it.\nNo trend decides: "
                      "`draft_force_N_mean` has no error of its own at every level"), std::string::npos) << got;
   EXPECT_NE(slurp(csv).find("noisy,n2_seed6,0.002,100,0.0001,10.0,draft_force_N_mean,130.0,0.3,10.0,0.256"), std::string::npos)
