@@ -8,6 +8,8 @@
 # level first), then each scenario's `replicas` (one level again with other particle seeds).
 # `profile_by` (default: every metric) names the metrics that choose the `standard` profile - the
 # papers' own metrics; the loads are reported beside them with the level each would need.
+# `scenario` (default: the entry's name) is the scenario an entry runs, so that one scenario can have
+# a second ladder: a variant of its physics, with its own folders and its own reference.
 # `note` is printed under the scenario's table: what the numbers show and why, written from the
 # runs it cites.
 scenarios:
@@ -156,31 +158,67 @@ scenarios:
       - {name: fine, profile: fine, radius: 0.0055}
   angle_of_repose:
     metrics: [angle_of_repose_deg]
-    # The heap's own angle chooses nothing: no level below the reference is within 5 %.
+    # The heap's own angle chooses nothing: no level's point is within 5 %, and the trend that puts
+    # the fine level inside leans on a creeping heap and on a time step the rig does not converge in.
     note: >-
       One heap volume at every size (12 000 grains of 1.2 mm; 7 560 of 1.4 mm, 20 736 of 1.0 mm,
-      28 444 of 0.9 mm), the calibrated soil carried by surface_energy_radius. The angle rises as the
-      grains get finer and does not settle: 30.7, 36.3, 39.7 and 42.2 deg at 1.4, 1.2, 1.0 and 0.9 mm
-      (2026-12-17). The standard level, the one the soil was calibrated on and the validation runs, is
-      14 % below the 0.9 mm reference, and even 1.0 mm is 5.9 % below it: a step of 2.5 deg against
-      azimuth spreads of 1.8 deg within each of those heaps (38.8-40.6 and 41.5-43.2 deg), both at
-      rest by 7.5 s. No level meets the 5 % rule, so `standard` stays the calibrated rig.
-      surface_energy_radius keeps the soil's bulk tensile strength, so each grain's pull-off grows
-      against its weight as the grains get finer; that, as much as the heap's resolution, may keep
-      the angle climbing. The 1.4 mm rig (6.4 grain diameters across the outlet) is at the edge of
-      jamming: its flow stops and starts as arches form and break, and at the 12.5 s cap the quick
-      heap still crept (heap_rested 0). With half the time step it jammed: 97.9 % of the soil out at
-      the cap, 158 grains still in the funnel and about 120 in a column hanging from the outlet
-      (the heap's height read 150 mm against 40), so its 45.2 deg is not a repose angle, and the time step's effect on the angle is still to
-      be measured on the 1.2 mm rig (about 1 h). The angle has no error of its own and no seed check
-      has run, so no trend is fitted.
+      28 444 of 0.9 mm), the calibrated soil carried by surface_energy_radius; an angle's ± is the
+      standard error of its three azimuths. The angle rises as the grains get finer and does not
+      settle: 30.7, 36.3, 39.7 and 42.2 deg at 1.4, 1.2, 1.0 and 0.9 mm (2026-12-17). The standard
+      level, the rig the soil was calibrated on and the validation runs, is 14 % below the 0.9 mm
+      reference, and 1.0 mm is 5.9 % below it, a step of 2.5 deg against a 2σ of 1.5. The trend the
+      page fits puts 1.0 mm within 5 %, but it leans on the quick heap, which still crept at its 12.5
+      s cap (heap_rested 0), and on errors from three azimuths each; and the time step is not
+      converged (next). So `standard` stays the calibrated rig. **The time step decides whether the
+      outlet flows at all.** With half the step the 1.2 mm rig arched from the start: its run came to
+      rest at 3.2 s with 3.3 % of the soil out and no heap, so no angle, where the same filling at the
+      default step (20 % of the Rayleigh time) flowed out freely, and so did another filling (seed 22:
+      35.8 deg, at rest at 8.7 s, 0.5 deg from seed 21, inside either heap's azimuth error). The
+      1.4 mm rig (6.4 diameters across the outlet), whose flow at the default step stops and starts,
+      jammed at half the step as well: 97.9 % out at the cap, about 280 grains in and hanging under
+      the outlet, its 45.2 deg not a repose angle. The calibrated soil (0.5 J/m2; at 0.6 the outlet
+      arched at the default step too) therefore flows only at the default step, and the calibration
+      is of the soil and this step together. A cause we have not tested: the
+      constant-torque rolling resistance reverses with a resting grain's spin every step, and the
+      spin it leaves behind, smaller at a smaller step, may be what keeps arches from holding; the
+      elastic-plastic rolling model (epsd) has no such reversal and is the run to try next. Nor is
+      the surface-energy scaling the cause of the climb (the Bond-scaled ladder below).
     # Finer grains cost about (1.2 mm / r)^3 as much here (more grains and more steps, but the heap
     # rests sooner): 1087 s at 1.4 mm, 1852 s at 1.2 mm, 3319 s at 1.0 mm, 4390 s at 0.9 mm.
     levels:
       - {name: quick, profile: quick, radius: 0.0014}
       - {name: quick_half_dt, profile: quick, radius: 0.0014, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: standard, profile: standard, radius: 0.0012}
+      - {name: standard_half_dt, profile: standard, radius: 0.0012, set: {time_step: {rayleigh_fraction: 0.1}}}
       - {name: fine, profile: fine, radius: 0.0010}
       - {name: finest, profile: fine, radius: 0.0009,
          set: {particles: {count: 28444, radius_mean: 0.0009, radius_std: 0.00009}}}
+    # The standard heap again from another filling of the funnel: whether its free flow at the default
+    # time step is the rig's or one filling's.
+    replicas: {level: standard, seeds: [22]}
+  # The repose rig again with the surface energy scaled as r^2 instead of r, so that each grain's
+  # pull-off (JKR: 1.5 pi gamma R*) keeps its ratio to the grain's weight (r^3): the Bond number, not
+  # the bulk tensile strength, is what stays. At 1.2 mm both scalings are the calibrated soil, so its
+  # standard level is the main ladder's run. At 1.0 mm the soil-soil surface energy is
+  # 0.5 x (1.0 / 1.2)^2 = 0.3472 J/m2 (given at 1.0 mm, so not scaled again); every other interaction
+  # value is angle_of_repose.yaml's, copied because a `set` replaces the whole interactions list.
+  angle_of_repose_bond_scaled:
+    scenario: angle_of_repose
+    metrics: [angle_of_repose_deg]
+    note: >-
+      Keeping each grain's pull-off in proportion to its weight does not stop the climb: at 1.0 mm
+      the heap reads 39.6 deg (azimuths 40.5 / 40.4 / 37.8, at rest at 6.4 s; 2026-12-17) against
+      39.7 deg with the surface energy scaled as r (the main ladder's fine level), a difference of
+      0.1 deg inside either heap's azimuth error, with 17 % less surface energy. So the rise of the
+      angle with finer grains is not the Bond number growing as 1/r under surface_energy_radius; it
+      is the heap's resolution (and the time step, above), and the main ladder's scaling stays. The
+      page's "within the noise" for standard comes from the 1.2 mm heap's wide azimuth spread (39.0 /
+      35.8 / 34.2 deg); its two fillings differ by only 0.5 deg, so the 3.3 deg step is real. Only
+      the 1.0 mm level is new: a 0.9 mm one (about 73 min) was not run.
+    levels:
+      - {name: standard, profile: standard, radius: 0.0012}
+      - {name: fine, profile: fine, radius: 0.0010,
+         set: {interactions: [{pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1,
+                               surface_energy: 0.3472, surface_energy_radius: 0.0010},
+                              {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}]}}
 within: 0.05     # `standard` should be the cheapest level with every headline metric this close

@@ -26,6 +26,8 @@ interactions:
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 
 contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
+# The calibration holds at this default step (20 % of the Rayleigh time) only: at half of it the
+# outlet arches from the start and no heap forms (3.3 % out; docs/accuracy.md).
 time_step: {max_impact_speed: 2.0}
 # The column in the closed funnel and the fall onto the plate press grains about a quarter of their
 # radius into each other on this 1 MPa soil. The guard stops only beyond 40 % (max_overlap_pct reported).

@@ -115,9 +115,12 @@ why_missed:
     rest, and it does not settle: 1.0 mm is still 5.9 % below 0.9 mm, a step of 2.5 deg against
     azimuth spreads of 1.8 deg. So a calibration at 1.2 mm fits the grain size as much as the soil,
     and no grain size here is the soil's own; the goal stays judged at the rig the soil was
-    calibrated on, not at the size that happens to read 39. surface_energy_radius keeps the bulk
-    tensile strength, so each grain's pull-off grows against its weight as the grains get finer;
-    a scaling that keeps that ratio instead is the next thing to try. The paper calibrated four
+    calibrated on, not at the size that happens to read 39. The climb is not the surface-energy
+    scaling: scaled to keep each grain's pull-off against its weight, the 1.0 mm heap reads 39.6
+    deg, as with surface_energy_radius. Nor is the time step converged: at half the default step
+    the 1.2 mm outlet arches and no heap forms (3.3 % out), where two fillings at the default step
+    flow out and read 36.3 and 35.8 deg. The calibration is of the soil and the default step
+    together; a finer grain or step needs its own. The paper calibrated four
     parameters together (surface energy, restitution, rolling and static friction, Box-Behnken
     over 29 runs; `tillage_doe calibrate-repose` builds that design); it needs a grain size at which
     the angle stops moving first (73 min a run at 0.9 mm), and is a job of its own, not a hand step
