@@ -151,10 +151,6 @@ def replica_specs(scenario, sc):
     return out
 
 
-def sample_std(v):
-    return math.sqrt(sum((x - sum(v) / len(v)) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
-
-
 def seed_runs(scenario, sc, scenario_dir):
     """The seed check's runs that have finished, base level first: (name, seed, metrics)."""
     rep = sc.get("replicas")
@@ -178,7 +174,7 @@ def scatter_between(runs, metric):
     """Sample standard deviation of the metric between the runs (its finite values) and how many."""
     vals = [m.get(metric, float("nan")) for _, _, m in runs]
     vals = [v for v in vals if math.isfinite(v)]
-    return sample_std(vals), vals
+    return tillage_cases.sample_std(vals), vals
 
 
 def seed_check(scenario, sc, scenario_dir, ref):

@@ -284,9 +284,12 @@ def load_metrics(case_dir):
         while f"{k}_azimuth_{len(at) + 1}" in m:
             at.append(m[f"{k}_azimuth_{len(at) + 1}"])
         if len(at) >= 2 and all(math.isfinite(v) for v in at):
-            mean = sum(at) / len(at)
-            m[sem_key(k)] = math.sqrt(sum((v - mean) ** 2 for v in at) / (len(at) - 1) / len(at))
+            m[sem_key(k)] = sample_std(at) / math.sqrt(len(at))
     return m
+
+
+def sample_std(v):
+    return math.sqrt(sum((x - sum(v) / len(v)) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
 
 
 def sem_key(metric):
