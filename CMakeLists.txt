@@ -107,6 +107,7 @@ add_library(tillage_doe_core
   src/doe/model.cpp
   src/doe/optimize.cpp
   src/doe/doe_io.cpp
+  src/doe/launch.cpp
 )
 target_include_directories(tillage_doe_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(tillage_doe_core PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json)
@@ -221,6 +222,7 @@ if(CATKIN_ENABLE_TESTING)
     test_determinism
     test_scenario
     test_doe
+    test_doe_launch
     test_tools
     test_bed
     test_periodic

@@ -1,5 +1,5 @@
 // tillage_doe: designed experiments over tillage_sim scenarios (replaces Design-Expert), with the
-// subcommands design, fit, optimize, run and calibrate-repose. Options: tillage_doe --help,
+// subcommands design, fit, optimize, run, collect and calibrate-repose. Options: tillage_doe --help,
 // tillage_doe SUBCOMMAND --help (docs/cli.md).
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,6 +18,7 @@
 
 #include "dem/types.h"
 #include "doe/doe_io.h"
+#include "doe/launch.h"
 #include "doe/optimize.h"
 #include "scene/yaml_reader.h"
 #include "tools/cli.h"
@@ -49,6 +50,8 @@ struct DesignOptions {
 };
 struct RunOptions {
   std::string scenario, factors, design, response, profile, out, bed_cache = "results/bed_cache";
+  std::string launcher = "local", job;
+  std::vector<std::string> sbatch_options;
   int jobs = 1;
 };
 struct CalibrateOptions {
@@ -309,38 +312,95 @@ YAML::Node point_scenario(const YAML::Node& base, const std::string& base_path, 
   return sc;
 }
 
-// Runs every design point (natural values, one row per point, columns in factor order) with
-// tillage_run in up to `jobs` processes; resumable: a point whose metrics.json exists is not run
-// again. Writes out/results.csv with the responses; returns the number of failed points.
-size_t run_points(const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs,
-                  const std::vector<std::vector<double>>& points, const std::vector<std::string>& responses,
-                  const fs::path& out, int jobs, const std::string& bed_cache) {
-  fs::create_directories(out);
-  const std::string runner = self_dir() + "/tillage_run";
+// A design's runs on disk: point k (1-based) in out/point_k/ (scenario.yaml, run.log,
+// metrics.json once finished) and out/points.json naming the factors, the responses and the points,
+// so that `collect` assembles the table from the folder alone.
+struct DesignRuns {
+  fs::path out;
+  std::vector<std::string> factors, responses;
+  std::vector<std::vector<double>> points;  // natural values, columns in factor order
+  fs::path dir(size_t i) const { return out / ("point_" + std::to_string(i + 1)); }
+  bool finished(size_t i) const { return fs::exists(dir(i) / "metrics.json"); }
+};
+
+DesignRuns design_runs(const fs::path& out, const std::vector<doe::FactorSpec>& specs,
+                       const std::vector<std::vector<double>>& points, const std::vector<std::string>& responses) {
+  DesignRuns d{fs::absolute(out).lexically_normal(), {}, responses, points};
+  for (const auto& s : specs) d.factors.push_back(s.factor.name);
+  return d;
+}
+
+void write_text_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".partial";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw ConfigError("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+void write_manifest(const DesignRuns& d) {
+  const nlohmann::ordered_json j = {{"factors", d.factors}, {"responses", d.responses}, {"points", d.points}};
+  write_text_atomically(d.out / "points.json", j.dump(1) + "\n");
+}
+
+DesignRuns read_manifest(const fs::path& out) {
+  const fs::path file = out / "points.json";
+  std::ifstream in(file);
+  if (!in) throw ConfigError("collect: " + file.string() + " does not exist (written by tillage_doe run)");
+  try {
+    const auto j = nlohmann::json::parse(in);
+    DesignRuns d{fs::absolute(out).lexically_normal(), j.at("factors").get<std::vector<std::string>>(),
+                 j.at("responses").get<std::vector<std::string>>(), j.at("points").get<std::vector<std::vector<double>>>()};
+    for (const auto& p : d.points)
+      if (p.size() != d.factors.size()) throw ConfigError("a point has " + std::to_string(p.size()) + " values");
+    return d;
+  } catch (const std::exception& e) {
+    throw ConfigError("collect: " + file.string() + " is not a design's points.json: " + e.what());
+  }
+}
+
+// Writes the scenario of every point of `share` that has not finished; returns those points.
+std::vector<size_t> prepare_points(const DesignRuns& d, const std::vector<size_t>& share, const YAML::Node& base,
+                                   const std::string& base_path, const std::vector<doe::FactorSpec>& specs) {
   std::vector<size_t> todo;
-  for (size_t i = 0; i < points.size(); ++i) {
-    const fs::path dir = out / ("point_" + std::to_string(i + 1));
-    if (fs::exists(dir / "metrics.json")) continue;
-    fs::create_directories(dir);
-    std::ofstream(dir / "scenario.yaml") << point_scenario(base, base_path, specs, points[i]) << "\n";
+  for (size_t i : share) {
+    if (d.finished(i)) continue;
+    fs::create_directories(d.dir(i));
+    std::ostringstream text;
+    text << point_scenario(base, base_path, specs, d.points[i]) << "\n";
+    write_text_atomically(d.dir(i) / "scenario.yaml", text.str());
     todo.push_back(i);
   }
-  std::printf("run: %zu points, %zu to run, %d jobs\n", points.size(), todo.size(), jobs);
-  std::fflush(stdout);
+  return todo;
+}
+
+struct PointRunner {
+  std::string tillage_run;
+  std::string bed_cache;
+  std::string prefix;  // of the progress lines: "" or "rank r/n: "
+};
+PointRunner point_runner(const std::string& bed_cache, const std::string& prefix = "") {
+  return PointRunner{self_dir() + "/tillage_run", bed_cache, prefix};
+}
+
+// Runs the points of `todo` with tillage_run, up to `jobs` at once; returns how many failed.
+size_t run_pool(const DesignRuns& d, const std::vector<size_t>& todo, int jobs, const PointRunner& pr) {
   size_t next = 0, running = 0, failed = 0;
   std::map<pid_t, size_t> active;
   while (next < todo.size() || running > 0) {
     while (running < static_cast<size_t>(jobs) && next < todo.size()) {
       const size_t i = todo[next++];
-      const fs::path dir = out / ("point_" + std::to_string(i + 1));
+      const fs::path dir = d.dir(i);
       std::fflush(stdout);
       const pid_t pid = fork();
       if (pid == 0) {
         const std::string log = (dir / "run.log").string();
         std::freopen(log.c_str(), "w", stdout);
         std::freopen(log.c_str(), "a", stderr);
-        execl(runner.c_str(), runner.c_str(), (dir / "scenario.yaml").c_str(), "--out", dir.c_str(), "--threads", "1",
-              "--bed-cache", bed_cache.c_str(), "--quiet", static_cast<char*>(nullptr));
+        execl(pr.tillage_run.c_str(), pr.tillage_run.c_str(), (dir / "scenario.yaml").c_str(), "--out", dir.c_str(),
+              "--threads", "1", "--bed-cache", pr.bed_cache.c_str(), "--quiet", static_cast<char*>(nullptr));
         _exit(127);
       }
       active[pid] = i;
@@ -353,29 +413,115 @@ size_t run_points(const YAML::Node& base, const std::string& base_path, const st
     const size_t i = active[done];
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (!ok) ++failed;
-    std::printf("  point %zu %s\n", i + 1, ok ? "done" : "FAILED (see its run.log)");
+    std::printf("%s  point %zu %s\n", pr.prefix.c_str(), i + 1, ok ? "done" : "FAILED (see its run.log)");
     std::fflush(stdout);
   }
+  return failed;
+}
+
+// out/results.csv from the finished points (in design order); returns the points not finished.
+std::vector<size_t> write_table(const DesignRuns& d) {
   doe::Table results;
   results.columns = {"run"};
-  for (const auto& s : specs) results.columns.push_back(s.factor.name);
-  for (const auto& r : responses) results.columns.push_back(r);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const fs::path m = out / ("point_" + std::to_string(i + 1)) / "metrics.json";
-    if (!fs::exists(m)) continue;
+  for (const auto& f : d.factors) results.columns.push_back(f);
+  for (const auto& r : d.responses) results.columns.push_back(r);
+  std::vector<size_t> missing;
+  for (size_t i = 0; i < d.points.size(); ++i) {
+    const fs::path m = d.dir(i) / "metrics.json";
+    if (!fs::exists(m)) {
+      missing.push_back(i + 1);
+      continue;
+    }
     const auto j = nlohmann::json::parse(std::ifstream(m));
     std::vector<double> row{static_cast<double>(i + 1)};
-    for (double v : points[i]) row.push_back(v);
-    for (const auto& r : responses) {
+    for (double v : d.points[i]) row.push_back(v);
+    for (const auto& r : d.responses) {
       if (!j["metrics"].contains(r) || !j["metrics"][r].is_number())
         throw ConfigError("run: metric '" + r + "' missing or not a number in " + m.string());
       row.push_back(j["metrics"][r].get<double>());
     }
     results.rows.push_back(row);
   }
-  doe::write_csv((out / "results.csv").string(), results);
-  std::printf("run: %zu of %zu points finished -> %s\n", results.rows.size(), points.size(), (out / "results.csv").c_str());
+  doe::write_csv((d.out / "results.csv").string(), results);
+  std::printf("run: %zu of %zu points finished -> %s\n", results.rows.size(), d.points.size(),
+              (d.out / "results.csv").c_str());
+  if (!missing.empty()) std::printf("run: not finished: points %s\n", doe::index_ranges(missing).c_str());
+  return missing;
+}
+
+std::vector<size_t> all_points(size_t n) {
+  std::vector<size_t> all(n);
+  for (size_t i = 0; i < n; ++i) all[i] = i;
+  return all;
+}
+
+// Runs every design point on this machine in up to `jobs` processes; resumable: a point whose
+// metrics.json exists is not run again. Writes out/results.csv; returns the number of failed points.
+size_t run_points(const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs,
+                  const std::vector<std::vector<double>>& points, const std::vector<std::string>& responses,
+                  const fs::path& out, int jobs, const std::string& bed_cache) {
+  fs::create_directories(out);
+  const DesignRuns d = design_runs(out, specs, points, responses);
+  write_manifest(d);
+  const std::vector<size_t> todo = prepare_points(d, all_points(points.size()), base, base_path, specs);
+  std::printf("run: %zu points, %zu to run, %d jobs\n", points.size(), todo.size(), jobs);
+  const size_t failed = run_pool(d, todo, jobs, point_runner(bed_cache));
+  write_table(d);
   return failed;
+}
+
+// One rank of an MPI job: runs its share of the points, leaves a marker when it is done, and rank 0
+// waits for every rank's marker and writes the table. Ranks other than 0 end with status 0 even
+// when a point failed (a non-zero rank would make mpirun stop rank 0 before it writes the table);
+// rank 0's status says whether every point finished.
+int run_mpi_rank(const DesignRuns& d, const doe::Rank& rank, int jobs, const std::string& bed_cache,
+                 const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs) {
+  if (rank.job.empty())
+    throw ConfigError("--launcher mpi: this MPI launcher sets no job id (PMIX_NAMESPACE or SLURM_JOB_ID); give --job NAME");
+  const std::string prefix = "rank " + std::to_string(rank.rank) + "/" + std::to_string(rank.size) + ": ";
+  if (rank.rank == 0) write_manifest(d);
+  const std::vector<size_t> share = doe::share_of(d.points.size(), rank);
+  const std::vector<size_t> todo = prepare_points(d, share, base, base_path, specs);
+  std::printf("%s%zu of %zu points, %zu to run, %d jobs\n", prefix.c_str(), share.size(), d.points.size(), todo.size(),
+              jobs);
+  const size_t failed = run_pool(d, todo, jobs, point_runner(bed_cache, prefix));
+  const fs::path markers = d.out / ".ranks" / rank.job;
+  fs::create_directories(markers);
+  write_text_atomically(markers / ("rank_" + std::to_string(rank.rank) + ".done"), std::to_string(failed) + "\n");
+  if (rank.rank != 0) {
+    std::printf("%sdone (%zu failed); rank 0 writes the table\n", prefix.c_str(), failed);
+    return 0;
+  }
+  for (int r = 1; r < rank.size; ++r)
+    while (!fs::exists(markers / ("rank_" + std::to_string(r) + ".done"))) usleep(200000);
+  fs::remove_all(markers);
+  return write_table(d).empty() ? 0 : 1;
+}
+
+// Prepares the points and writes the job array's script; `collect` assembles the table afterwards.
+int write_slurm_job(const DesignRuns& d, const RunOptions& a, const YAML::Node& base,
+                    const std::vector<doe::FactorSpec>& specs) {
+  write_manifest(d);
+  const std::vector<size_t> todo = prepare_points(d, all_points(d.points.size()), base, a.scenario, specs);
+  std::printf("run: %zu points, %zu to run\n", d.points.size(), todo.size());
+  if (todo.empty()) return write_table(d).empty() ? 0 : 1;
+  doe::SlurmJob job;
+  job.runner = point_runner("").tillage_run;
+  job.out = d.out.string();
+  job.bed_cache = a.bed_cache.empty() ? "" : fs::absolute(a.bed_cache).lexically_normal().string();
+  for (size_t i : todo) job.points.push_back(i + 1);
+  job.extra = a.sbatch_options;
+  const fs::path script = d.out / "tillage_doe.sbatch";
+  write_text_atomically(script, doe::sbatch_script(job));
+  fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  std::printf("run: wrote %s (array %s)\nrun: submit it with `sbatch %s`; when it has ended: tillage_doe collect --out %s\n",
+              script.c_str(), doe::index_ranges(job.points).c_str(), script.c_str(), d.out.c_str());
+  return 0;
+}
+
+int cmd_collect(const std::string& out) {
+  const DesignRuns d = read_manifest(out);
+  return write_table(d).empty() ? 0 : 1;
 }
 
 int cmd_run(const RunOptions& a) {
@@ -397,7 +543,24 @@ int cmd_run(const RunOptions& a) {
     for (int c : cols) points.back().push_back(row[c]);
   }
   const YAML::Node base = load_scenario_yaml(a.scenario, a.profile);
-  return run_points(base, a.scenario, specs, points, responses, a.out, a.jobs, a.bed_cache) == 0 ? 0 : 1;
+  switch (doe::parse_launcher(a.launcher)) {
+    case doe::Launcher::local:
+      return run_points(base, a.scenario, specs, points, responses, a.out, a.jobs, a.bed_cache) == 0 ? 0 : 1;
+    case doe::Launcher::mpi: {
+      std::optional<doe::Rank> rank = doe::rank_from_environment(::getenv);
+      if (!rank)
+        throw ConfigError("--launcher mpi: not started by an MPI launcher (no OMPI_COMM_WORLD_RANK, PMI_RANK or "
+                          "SLURM_PROCID); start it as `mpirun -np N tillage_doe run ...`");
+      if (!a.job.empty()) rank->job = a.job;
+      fs::create_directories(a.out);
+      return run_mpi_rank(design_runs(a.out, specs, points, responses), *rank, a.jobs, a.bed_cache, base, a.scenario,
+                          specs);
+    }
+    case doe::Launcher::slurm:
+      fs::create_directories(a.out);
+      return write_slurm_job(design_runs(a.out, specs, points, responses), a, base, specs);
+  }
+  return 1;
 }
 
 // Seed 000's calibration end to end: Box-Behnken over the factors on the repose scene, quadratic
@@ -546,6 +709,17 @@ int main(int argc, char** argv) {
   r->add_option("--out", run.out, "folder of the points' runs")->required();
   r->add_option("--jobs", run.jobs, "points run at once")->check(CLI::Range(1, 256));
   r->add_option("--bed-cache", run.bed_cache, "folder of prepared beds ('' = none)");
+  r->add_option("--launcher", run.launcher,
+                "local: a pool of --jobs processes here; mpi: started by mpirun, each rank runs every N-th point and "
+                "rank 0 writes the table; slurm: writes DIR/tillage_doe.sbatch (a job array, one point per task) "
+                "for `sbatch`, then `tillage_doe collect`")
+      ->check(CLI::IsMember({"local", "mpi", "slurm"}));
+  r->add_option("--job", run.job, "mpi: the job's name shared by its ranks (default: the launcher's job id)");
+  r->add_option("--sbatch-option", run.sbatch_options, "slurm: a further #SBATCH line, e.g. --time=02:00:00 (repeatable)");
+
+  std::string collect_out;
+  CLI::App* col = cli.subcommand("collect", "Writes DIR/results.csv from the finished points of a run (after a Slurm job array).");
+  col->add_option("--out", collect_out, "the run's folder (holds points.json)")->required();
 
   CalibrateOptions cal;
   CLI::App* c = cli.subcommand("calibrate-repose",
@@ -567,6 +741,7 @@ int main(int argc, char** argv) {
     if (f->parsed()) return cmd_fit(fit);
     if (o->parsed()) return cmd_optimize(optimize);
     if (r->parsed()) return cmd_run(run);
+    if (col->parsed()) return cmd_collect(collect_out);
     return cmd_calibrate_repose(cal);
   });
 }

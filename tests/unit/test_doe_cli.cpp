@@ -1,7 +1,9 @@
 // The fixed command-line interface of tillage_doe, run as a user runs it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -98,6 +100,68 @@ TEST(DoeCli, DesignThenRunIsResumable) {
   EXPECT_EQ(rows, 4);
   ASSERT_EQ(run(cmd, &out), 0) << out;
   EXPECT_NE(out.find("4 points, 0 to run"), std::string::npos) << out;
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+// The same design run three ways - a local pool, two MPI ranks started by mpirun, a Slurm job
+// array (its script run task by task as sbatch would, then `collect`) - gives the same table,
+// byte for byte: each point is the same deterministic single-threaded run wherever it runs.
+TEST(DoeCli, LocalMpiAndSlurmLaunchersGiveTheSameTable) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "tillage_doe_cli_launchers";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string out;
+  ASSERT_EQ(run(kDoe + " design --factors " + kFix + "bed_factors.yaml --type full --out " + (dir / "d.csv").string(), &out),
+            0)
+      << out;
+  const std::string args = " --scenario " + std::string(TILLAGE_SOURCE_DIR) + "/tests/ros/fixtures/tiny_bed.yaml --factors " +
+                           kFix + "bed_factors.yaml --design " + (dir / "d.csv").string() +
+                           " --response packing_fraction,particles --bed-cache ''";
+  ASSERT_EQ(run(kDoe + " run" + args + " --jobs 2 --out " + (dir / "local").string(), &out), 0) << out;
+
+  // OpenMPI refuses root unless told; CI runs as root.
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe ";
+  ASSERT_EQ(run(mpirun + kDoe + " run" + args + " --launcher mpi --out " + (dir / "mpi").string(), &out), 0) << out;
+  EXPECT_NE(out.find("rank 1/2: 2 of 4 points, 2 to run"), std::string::npos) << out;
+  EXPECT_NE(out.find("rank 0/2: 2 of 4 points, 2 to run"), std::string::npos) << out;
+  EXPECT_NE(out.find("4 of 4 points finished"), std::string::npos) << out;
+  EXPECT_TRUE(fs::is_empty(dir / "mpi" / ".ranks")) << "the ranks' markers were left behind";
+
+  ASSERT_EQ(run(kDoe + " run" + args + " --launcher slurm --sbatch-option=--time=00:10:00 --out " + (dir / "slurm").string(),
+                &out),
+            0)
+      << out;
+  const fs::path script = dir / "slurm" / "tillage_doe.sbatch";
+  ASSERT_TRUE(fs::exists(script)) << out;
+  EXPECT_NE(file_text(script).find("#SBATCH --array=1-4\n"), std::string::npos);
+  // Before the array has run, collect names what is missing and fails.
+  EXPECT_EQ(run(kDoe + " collect --out " + (dir / "slurm").string(), &out), 1) << out;
+  EXPECT_NE(out.find("not finished: points 1-4"), std::string::npos) << out;
+  for (int task = 1; task <= 4; ++task)
+    ASSERT_EQ(run("SLURM_ARRAY_TASK_ID=" + std::to_string(task) + " bash " + script.string(), &out), 0) << out;
+  ASSERT_EQ(run(kDoe + " collect --out " + (dir / "slurm").string(), &out), 0) << out;
+
+  const std::string local = file_text(dir / "local" / "results.csv");
+  EXPECT_EQ(std::count(local.begin(), local.end(), '\n'), 5) << local;
+  EXPECT_EQ(file_text(dir / "mpi" / "results.csv"), local);
+  EXPECT_EQ(file_text(dir / "slurm" / "results.csv"), local);
+
+  // Resuming: a second mpirun finds every point finished and runs none.
+  ASSERT_EQ(run(mpirun + kDoe + " run" + args + " --launcher mpi --out " + (dir / "mpi").string(), &out), 0) << out;
+  EXPECT_NE(out.find("rank 1/2: 2 of 4 points, 0 to run"), std::string::npos) << out;
+  // Started outside mpirun, the mpi launcher says how to start it.
+  EXPECT_EQ(run("env -u OMPI_COMM_WORLD_RANK -u PMI_RANK -u SLURM_PROCID " + kDoe + " run" + args +
+                    " --launcher mpi --out " + (dir / "mpi2").string(),
+                &out),
+            3)
+      << out;
+  EXPECT_NE(out.find("mpirun -np N"), std::string::npos) << out;
+  fs::remove_all(dir);
 }
 
 }  // namespace
