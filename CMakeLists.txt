@@ -329,11 +329,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_dead_machine PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_dead_machine soil_dem_node tractor_hitch_node soil_state_node metrics_node)
 
-  # Draft control through the soil (tests/ros/draft_control.test) is not in make test yet: its
-  # scenario's ci profile does not settle (docs/reliability.md). Built and run by hand:
-  #   catkin_make test_draft_control && rostest tillage_sim draft_control.test
-  add_executable(test_draft_control EXCLUDE_FROM_ALL tests/ros/test_draft_control.cpp)
-  target_include_directories(test_draft_control SYSTEM PRIVATE ${catkin_INCLUDE_DIRS} ${GTEST_INCLUDE_DIRS})
+  add_rostest_gtest(test_draft_control tests/ros/draft_control.test tests/ros/test_draft_control.cpp)
+  target_include_directories(test_draft_control SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_draft_control ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   target_compile_definitions(test_draft_control PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TILLAGE_RUN_BIN="$<TARGET_FILE:tillage_run>")

@@ -21,10 +21,11 @@ contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential
 time_step: {max_impact_speed: 3.0}
 guard: {max_overlap_fraction: 0.75}
 
-# A longer bin than the plough scene's, for the controller to settle and then follow the step.
-bin: {length: 2.0, width: 0.7, depth: 0.4, wall_material: steel}
+# A longer bin than the plough scene's: the 584 mm body takes about 0.6 s to enter the soil, the
+# controller then needs about a second to settle, and the step needs room to follow.
+bin: {length: 3.0, width: 0.7, depth: 0.4, wall_material: steel}
 
-particles: {material: soil, count: 96600, radius_mean: 0.008, radius_std: 0.0008, seed: 11}
+particles: {material: soil, count: 144900, radius_mean: 0.008, radius_std: 0.0008, seed: 11}
 
 bed:
   layers:
@@ -43,11 +44,11 @@ machine:
     mode: draft
     working_depth: 0.2
     max_depth: 0.26
-    draft_set_point: 400
-    set_point_steps: [{time: 1.3, draft: 700}]
-    draft_gain: 0.002        # rad/s of rockshaft per N of draft error
+    draft_set_point: 500
+    set_point_steps: [{time: 2.0, draft: 900}]
+    draft_gain: 0.001        # rad/s of rockshaft per N of draft error
     max_rate: 0.5            # rad/s
-    draft_filter_time: 0.05  # s
+    draft_filter_time: 0.1   # s
 
 metrics:
   steady_fraction: 0.3
@@ -56,10 +57,10 @@ metrics:
 run:
   settle_time: 1.5
   rest_kinetic_energy: 1.0e-6
-  tillage_time: 2.0
+  tillage_time: 3.2
   control_period: 0.01
   output_interval: 0.01
 
 profiles:
   ci:                           # rostest size: 40 mm grains (tests/ros/draft_control.test)
-    particles: {count: 5150, radius_mean: 0.02, radius_std: 0.002}
+    particles: {count: 7725, radius_mean: 0.02, radius_std: 0.002}
