@@ -4,7 +4,8 @@
 // from the node set's timeseries.csv (draft_N, depth_m, draft_set_point_N):
 //   - before the set point steps, the draft averaged over the settling window is within the
 //     stated band of the set point;
-//   - after it steps up, the body runs deeper (by at least the stated margin) and the draft follows
+//   - after it steps up, the body runs deeper (by at least the stated margin, from a window after the
+//     step to the end) and the draft follows
 //     the new set point within the same band;
 //   - the same scenario headless (tillage_run, the controller in the core) gives the same time
 //     series: the controller heard the same stamped draft at every tick.
@@ -110,13 +111,16 @@ TEST(DraftControl, TheHitchHoldsTheDraftAndGoesDeeperWhenTheSetPointSteps) {
   const double draft_before = mean_over(t, draft, t_step - window, t_step);
   EXPECT_NEAR(draft_before, before, band * before) << "the draft did not settle within the band before the step";
   const double depth_before = mean_over(t, depth, t_step - window, t_step);
-  const double depth_after = mean_over(t, depth, t_end - window, t_end);
+  // The depth once the controller has answered the step (a window after it) to the end: at a fixed
+  // depth the draft keeps rising as soil heaps ahead of the body, so the depth that holds the new
+  // set point drifts up again towards the end of the bin.
+  const double depth_after = mean_over(t, depth, t_step + window, t_end);
   EXPECT_GT(depth_after, depth_before + deeper) << "the body did not go deeper after the set point stepped up";
   const double draft_after = mean_over(t, draft, t_end - window, t_end);
   EXPECT_NEAR(draft_after, after, band * after) << "the draft did not follow the stepped set point within the band";
   EXPECT_GT(draft_after, draft_before) << "the draft did not rise with the set point";
   std::printf("[ draft control ] set point %g N: draft %.0f N over the %g s before the step, depth %.1f mm; "
-              "set point %g N: draft %.0f N at the end, depth %.1f mm\n",
+              "set point %g N: draft %.0f N at the end, depth %.1f mm after the step\n",
               before, draft_before, window, 1000 * depth_before, after, draft_after, 1000 * depth_after);
 
   // The headless run's series: the same rows (the wall clock is not in it).
