@@ -66,6 +66,11 @@ headline:
   - {id: strip_width, run: strip_optimum, metric: strip_width_mm, unit: mm, paper: {measured: 300.9}, target: measured,
      tolerance: 5.0}
   - {id: disc_ridge, run: disc_optimum, metric: ridge_height_mm, unit: mm, paper: {band: [50, 100]}, band: [50, 100]}
+  # Seed 003's field counts at its optimum (JB/T 7864-1999 on the ridges): the reasons the machine exists.
+  - {id: disc_weeding, run: disc_optimum, metric: weeding_rate_pct, unit: "%", paper: {measured: 95.2}, target: measured,
+     tolerance: 5.0}
+  - {id: disc_injury, run: disc_optimum, metric: seedling_injury_pct, unit: "%", paper: {measured: 3.9}, target: measured,
+     tolerance: 5.0}
 
 # Directions of effects: ours = metric(high) - metric(low); the paper's from its table.
 effects:
@@ -129,33 +134,21 @@ why_missed:
     the angle stops moving first (73 min a run at 0.9 mm), and is a job of its own, not a hand step
     per number.
   plough_fall_rate: >-
-    The slice breaks up and is pushed aside rather than turned into the furrow as a slab (inversion
-    about 23 %). Until 2026-12-17 the scene used the printed 4.19 J/m2 at the quick profile's 11 mm
-    grains, which holds two grains with 0.75 times their weight (28 times at the repose rig's
-    1.8 mm), and read 57.1 % there. It now uses the repose rig's calibrated soil (0.5 J/m2 at
-    1.2 mm, carried by surface_energy_radius to each grain size, and rolling friction 0.1): 59.8 %
-    and inversion 22.6 % at this run's standard profile (8 mm grains), 53.3 % at quick (11 mm) and
-    58.4 % at fine (6 mm, docs/accuracy.md). So a finer soil or a size-consistent surface energy
-    does not close the gap of about 21 points (at quick the stickier soil moved the fall rate 3.8
-    points down; the beds scatter by 1.3). The three effects, run at quick, kept their sign and came
-    nearer the paper's sizes (-5.0 / -2.5 / -3.0 against -2.4 / -2.75 / -2.2; they were -5.7 / -1.3
-    / -6.3). We think the gap is in the slab: the paper's soil turns as a coherent slice over a
-    584 mm body, and at 8 mm grains the 200 x 278 mm slice is about 12 grains deep and 17 wide,
-    held by contact cohesion alone with no bonds.
-  subsoiler_crushing: >-
-    The crushing rate is the share of the work zone's bonds that broke (seed 001's single-tooth
-    run: 82 496 of 86 838 bonds broken, 95.0 %, beside its simulated rate of about 95 %). Bonds
-    end with their contact (bonds.ends_with_contact, EDEM's reading: a bond belongs to a contact
-    found with the contact radius), at 1.05 times the touching distance, the smallest ratio at
-    which the bed with no tool in the bin reads only its rattling surface grains as crushed (2-3
-    % of its grains; 11.7 % at 1.0, where touching pairs creep apart; see
-    config/scenarios/subsoiler_roller.yaml). At the standard profile (8 mm grains) the pass ends
-    66 % of the bed's bonds and 99.9 % +-0.1 of the zone's (73 % and 100 %, +-0 over five slabs of
-    the zone, at quick's 9.5 mm): 4.9 points above the paper's simulated 95 % and 1.4 above the
-    field's 98.45 %. Read by stress alone the
-    printed bond (4000 N/m3 per area, critical 4000 Pa) needs 1 m of stretch and broke 12 bonds
-    (0.55 %).
-  strip_crushing: >-
+    Since 2026-12-18 the body is seed 000's (the share's cutting angle in the transverse section,
+    the untwisting neck, the chest cutting plate and the soil-discharge plate, 584 mm;
+    docs/implements.md) and the rate is read in the paper's box: the bed only (0-200 mm below the
+    original surface), x 0.95-1.45 m of a 2.6 m bin, after the soil has come to rest. The standard
+    run (8 mm grains) reads 91.1 %, 9.9 points above the paper's simulated 81.17 % (the 400 mm deep
+    box of the earlier reading: 92.0 %); the old body read 59.8 %. The slice is not turned: inversion
+    0.07 % (22.6 % with the old body). In this run the grains that started in the box moved on
+    average 0.44 m forward and 92 mm up (topsoil), 0.40 m and 77 mm (the subsoil above the working
+    depth), and even the base below the working depth moved 0.13 m forward (particles.csv of the
+    record, x - x0 by layer): the body pushes the slice ahead along the furrow instead of carrying it
+    up and over its curl, and the soil stays in the box because little of it is thrown aside. We
+    have not yet found what in the new body's surfaces holds the soil (the neck, where the
+    mouldboard's section narrows behind the share, is our first suspect); the fall rate is near
+    the paper's only by not moving soil, so the effects below are read with that caveat.
+  rotor_crushing: >-
     Read as in the subsoiler-roller (the share of the zone's bonds that broke; bonds end with
     their contact at formation_ratio 1.05 since 2026-12-16; with no tool in the bin 0.8 % of the
     zone's grains lose a bond, all at the slumping rear face,
@@ -167,17 +160,6 @@ why_missed:
     of 0.6 N/m, which hold nothing together, and a
     blade strike parts any bonded pair by more than 5 % of their radii. Read by stress alone the
     printed bond broke 0.6 % of the zone.
-  subsoiler_tilt: >-
-    Every bond of the zone ends at both tilts (100 % at the quick profile; 99.9 % at standard in the headline table):
-    the rate saturates and there is no effect to compare. The share of all the bed's bonds that
-    end, not the paper's metric, moves in the paper's direction: 71.6 % at 27 deg, 73.2 % at 37
-    deg (37 701 and 38 589 of 52 687).
-  subsoiler_speed: >-
-    Every bond of the zone ends at both speeds (100 % at the quick profile; 99.9 % at standard in the headline table):
-    the rate saturates and there is no effect to compare. The share of all the bed's bonds that
-    end, not the paper's metric, moves in the paper's direction: 74.3 % at 1.1 m/s, 70.2 % at
-    2.1 m/s (39 150 and 36 982 of 52 687): the slower roller bites each parcel of soil more
-    often.
   strip_arrangement_crushing: >-
     Every arrangement ends every bond of the zone (100 %): the rate saturates, and no
     arrangement is best. The share of all the bed's bonds that end, not the paper's metric, is
@@ -193,12 +175,32 @@ why_missed:
     at the quick profile much of its 34 mm is the roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in size,
     worked for 12 s; we do not tune it.
   disc_ridge: >-
-    Our ridge is the heap that the neighbouring units' discs throw from two 130 mm deep furrows onto
-    a flat bed: that cross-section on a 0.2 m band stands about 0.2-0.26 m high, and so does ours.
-    The paper's 50-100 mm is measured in the field (seed 003 has no DEM) on existing potato ridges
-    at the first inter-row pass, where the soil spreads over the ridge flanks, and with the units'
-    S-tines and mouldboards (20 mm gap) that our one-repeat model carries only as the discs and
-    depth wheel. The bed would need the ridged profile to compare like with like.
+    Since 2026-12-18 the bed carries the paper's ridges (900 mm rows, assumed 150 mm high with a
+    200 mm crest; config/scenarios/disc_cultivator.yaml), the working depth is set from the crests'
+    top, and H1 is eq 12's rise of the crest over the ridge before the pass, from the resting soil
+    of the cross-section over 1.4 m. The standard run (12 mm grains) reads 12.0 +-4.6 mm against the
+    50-100 mm band; with no tool in the bin the crest reads -2.6 mm (quick), so the pass raises it
+    by about 15 mm. The discs at 52 deg and 4.6 km/h cut the flanks and push the soil across
+    towards the crest, but little of it climbs onto the crest (eq 13's throw height (vm cos
+    alpha)^2 / 2g is only 32 mm at this deflection, under three grain diameters). The
+    unit's S-shaped tines and small mouldboards, which the paper uses to lift the loosened soil
+    onto the ridge, are in the model, but at 12 mm grains a 20 mm gap between disc and mouldboard
+    is less than two grains. The three effects below were run at quick (15 mm grains) and are
+    within their noise or of the sign the soil volume gives.
+  disc_weeding: >-
+    Weeds are grains in the top 25 mm of the flanks and furrow (100 per m2 assumed), removed when
+    uprooted (moved more than 30 mm) or buried (20 mm more soil over them). The standard run removes
+    52 of 98 (53.1 %: 48 uprooted, 4 buried) against the field's 95.2 %; with no tool 0 of 98. The
+    discs reach the lower flanks, and the weeds on the upper flanks and beside the crest are neither
+    cut nor covered, because, as the ridge height shows, little soil is thrown onto the ridge: the
+    weeding rate follows the hilling, and both need the throw.
+  disc_injury: >-
+    A seedling is injured when a tool strikes its stem, when it is uprooted (its anchor moved more
+    than 20 mm) or buried over half its height. The standard run injures 2 of 9 (22.2 %: both
+    uprooted, none struck or buried) against the field's 3.9 %; with no tool 0 of 9. With 9
+    seedlings a single one is 11 points, so this count cannot resolve 3.9 % (the quick runs read
+    11-56 %); the paper counted over its whole test strip, and a fair comparison needs a longer bin
+    or more passes.
   strip_width: >-
     Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
     that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
@@ -210,24 +212,27 @@ why_missed:
     430 to 374 mm at 12.5 mm and from 398 to 350 mm at 9 mm, as we had guessed while the printed
     bond needed 1 m of stretch to break. The arrangements (at quick) give 374-384 mm, +-8-9 mm.
   disc_speed: >-
-    The paper's effect of speed over its coded range is +13.7 mm of ridge (seed 003, table 3), a
-    fifth of the noise of our two runs' difference (+-64 mm): ours, -0.3 mm, is within that noise
-    and its sign is not resolved (it was +1.0 mm, also within noise, with the printed soil before
-    2026-12-17). Resolving a 14 mm effect at 2 sigma would need about (64 / 14)^2 = 21 times the
-    samples: a longer pass or more beds.
+    On the ridged bed (quick, 15 mm grains, 2026-12-18) the faster pass reads -0.6 mm of ridge
+    (7.0 to 6.4 mm) with a noise of +-25.8 mm between the two runs, against the paper's +13.7 mm
+    over its coded range (seed 003, table 3): within noise, sign not resolved. At 2 sigma the
+    paper's effect needs about (25.8 / 13.7)^2 = 3.5 times the stations of these runs: a longer
+    pass or more beds, and a ridge that rises by more than a grain (see the headline row).
   disc_angle: >-
     Seed 003 does not say how its adjusting angle gamma sets the discs' deflection alpha (the disc
     plane's angle to the travel in top view) and tilt beta; in our reading of its angle-adjusting
-    part (src/implements/disc_cultivator.cpp) the deflection is gamma. The paper's own analysis
-    points both ways. Its text after the motion equations says a larger deflection ridges more
-    soil, which is what our flat bed does (133 to 227 mm, +93 +-49 mm: the wider cut feeds the
-    heap). Its eq 13 instead lowers the ridge with the deflection through the throw height
-    (vm cos alpha)^2 / 2g: at 4.6 km/h 64.8 mm at 28.1 deg and 31.7 mm at 51.9 deg, -33 mm, the sign
-    of its field effect (-13.7 mm, table 3), measured on existing ridges where the throw, not the
-    furrow's volume, sets the height over the crest. A reading in which gamma lowers the deflection
-    would flip our sign; without the paper's geometry we keep our reading rather than pick the one
-    that matches a sign.
+    part (src/implements/disc_cultivator.cpp) the deflection is gamma. On the ridged bed (quick,
+    2026-12-18) the ridge rises 3.1 mm at 28.1 deg and 12.0 mm at 51.9 deg, +8.9 +-23.3 mm: within
+    noise. The paper's field effect is -13.7 mm (table 3), and its eq 13 lowers the throw height
+    (vm cos alpha)^2 / 2g with the deflection (64.8 mm at 28.1 deg, 31.7 mm at 51.9 deg at 4.6
+    km/h); with rises of a grain or less the runs cannot yet tell either reading apart.
   strip_arrangement_flatness: >-
     At 12.5 mm grains the three arrangements give 33.1-34.2 mm with a scatter of +-2.0-2.2 mm
     between stations (single helix 34.2, double helix 34.2, one-way helix 33.1 mm), against the
     paper's 18.5-26 mm: an order among values this close is not resolved by these runs.
+  plough_width: >-
+    With seed 000's body (2026-12-18) the wider body reads 2.3 points more (86.5 to 88.8 %, quick,
+    11 mm grains) against the paper's -2.4 (table 6); the old body gave -5.0. The new body pushes
+    the slice ahead instead of turning it (see the fall rate), so what the width changes is how
+    much soil is pushed, not how much is thrown aside; one run per level, whose difference has a
+    scatter of about 1.8 points (two beds at quick, 2026-12-17), so this is a sign at about one
+    sigma of the noise, not a resolved effect of the opposite sign.

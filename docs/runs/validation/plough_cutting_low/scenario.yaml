@@ -17,7 +17,7 @@ interactions:
   restitution: 0.282
   friction: 0.629
   rolling_friction: 0.1
-  surface_energy: 0.5
+  surface_energy: 0.25
   surface_energy_radius: 0.0012
 - pair:
   - soil
@@ -36,13 +36,13 @@ time_step:
 guard:
   max_overlap_fraction: 0.75
 bin:
-  length: 1.4
+  length: 2.6
   width: 0.7
   depth: 0.4
   wall_material: steel
 particles:
   material: soil
-  count: 26000
+  count: 48300
   radius_mean: 0.011
   radius_std: 0.0011
   seed: 11
@@ -79,19 +79,30 @@ machine:
 metrics:
   soil_fall_rate:
     x:
-    - 0.1
-    - 0.38
+    - 0.95
+    - 1.45
     y:
     - -0.179
     - 0.099
     depth:
-    - -0.2
+    - 0.0
     - 0.2
+    other_boxes:
+      box400:
+        x:
+        - 0.95
+        - 1.45
+        y:
+        - -0.179
+        - 0.099
+        depth:
+        - -0.2
+        - 0.2
   inversion:
     layer: topsoil
     x:
-    - 0.1
-    - 0.38
+    - 0.95
+    - 1.45
     y:
     - -0.179
     - 0.099
@@ -104,6 +115,10 @@ metrics:
 run:
   settle_time: 1.5
   rest_kinetic_energy: 1.0e-06
-  tillage_time: 1.05
+  tillage_time: 1.65
+  stop_before_wall: 0.2
+  rest_after_pass:
+    min_time: 0.3
+    max_time: 2.0
   control_period: 0.01
   output_interval: 0.01

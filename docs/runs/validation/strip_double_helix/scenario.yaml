@@ -1,6 +1,6 @@
-scenario: strip_tiller
+scenario: strip_rotor
 kind: tillage
-description: Strip tiller pass at the seed 002 optimum.
+description: The strip tiller's rotor alone at the seed 002 optimum.
 materials:
 - name: soil
   density: 2650
@@ -68,6 +68,7 @@ bed:
     disc_radius: 0.007
     formation_ratio: 1.05
     ends_with_contact: true
+    break_ratio: 1.05
 machine:
   tractor: config/machine/tractor.yaml
   implement: urdf/strip_tiller.urdf
@@ -84,6 +85,8 @@ machine:
   drives:
   - joint: rotor_joint
     gear_ratio: 2.25
+  tool_links:
+  - rotor
 metrics:
   crushing_rate:
     x:
@@ -95,6 +98,9 @@ metrics:
     depth:
     - 0.0
     - 0.15
+    count: grains_in_zone
+    clod_sizes:
+    - 0.04
   surface:
     x:
     - 0.2
@@ -107,8 +113,7 @@ metrics:
     - 0.15
     stations: 5
     samples: 61
-    band_threshold: 0.1
-    band_fraction: 0.5
+    wall_depth: 0.075
   steady_fraction: 0.4
   wall_clearance: 0.15
 run:

@@ -1,6 +1,6 @@
-scenario: subsoiler_roller
+scenario: single_tooth_crushing
 kind: tillage
-description: Subsoiler + crushing roller + press roller pass at the seed 001 optimum.
+description: Seed 001's single crushing tooth through a bonded soil bin.
 materials:
 - name: soil
   density: 2650
@@ -34,28 +34,27 @@ time_step:
 guard:
   max_overlap_fraction: 0.6
 bin:
-  length: 2.0
+  length: 1.5
   width: 0.5
-  depth: 0.4
+  depth: 0.3
   wall_material: steel
-  periodic_y: true
 particles:
   material: soil
-  count: 67000
+  count: 52400
   radius_mean: 0.008
   radius_std: 0.0008
-  seed: 13
+  seed: 31
 bed:
   layers:
   - name: topsoil
     material: soil
     depth:
     - 0.0
-    - 0.2
-  - name: plough_pan
+    - 0.14
+  - name: subsoil
     material: soil
     depth:
-    - 0.2
+    - 0.14
     - 1.0
   layers_per_batch: 6
   bonds:
@@ -66,41 +65,44 @@ bed:
     disc_radius: 0.007
     formation_ratio: 1.05
     ends_with_contact: true
+    break_ratio: 1.05
 machine:
   tractor: config/machine/tractor.yaml
-  implement: urdf/subsoiler_roller.urdf
-  speed_kmh: 5.76
-  ramp_time: 0.2
+  implement: urdf/single_tooth.urdf
+  speed_kmh: 4.536
+  ramp_time: 0.1
   start:
   - 0.0
-  - -0.5143
   - 0.0
-  periodic_tools: section
+  - 0.0
   depth_control:
-    mode: float
-    working_depth: 0.22
+    mode: position
+    working_depth: 0.14
   pto_rpm: 540
   drives:
-  - joint: crushing_roller_joint
-    gear_ratio: 1.8367
+  - joint: tooth_rotor_joint
+    gear_ratio: 1.9708
 metrics:
   crushing_rate:
     x:
-    - 0.5
-    - 0.8
+    - 0.25
+    - 0.75
     y:
-    - -0.2
-    - 0.2
+    - -0.03
+    - 0.03
     depth:
     - 0.0
-    - 0.12
-  steady_fraction: 0.4
-  wall_clearance: 0.22
+    - 0.14
+    count: bonds_in_zone
+    clod_sizes:
+    - 0.05
+  steady_fraction: 0.5
+  wall_clearance: 0.2
 run:
   settle_time: 1.5
   rest_kinetic_energy: 1.0e-06
-  tillage_time: 1.3
+  tillage_time: 1.0
   control_period: 0.005
   output_interval: 0.01
   open_rear_wall: true
-  stop_before_wall: 0.22
+  stop_before_wall: 0.1
