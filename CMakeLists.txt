@@ -46,6 +46,7 @@ add_library(tillage_dem
   src/dem/clumps.cpp
   src/dem/neighbor_list.cpp
   src/dem/force_buffers.cpp
+  src/dem/contact_registry.cpp
   src/dem/pair_force.cpp
   src/dem/walls.cpp
   src/dem/bonds.cpp

@@ -25,8 +25,10 @@ uint64_t material_hash(const MaterialTable& t) {
     for (int b = 0; b < t.size(); ++b) {
       if (!t.has_pair(a, b)) continue;
       const PairParameters& p = t.pair_parameters(a, b);
-      const double v[4] = {p.restitution, p.friction, p.rolling_friction, p.surface_energy};
-      h = fnv1a(v, sizeof v, h);
+      for (const auto& [key, value] : p.differing_from_defaults()) {
+        h = fnv1a(key.data(), key.size(), h);
+        h = fnv1a(&value, sizeof value, h);
+      }
     }
   return h;
 }

@@ -32,7 +32,7 @@ size_t BondEngine::form(const Particles& p, const Vec3& zone_lo, const Vec3& zon
   for (double r : p.radius) r_max = std::max(r_max, r);
   // A neighbour list with a skin covering the formation gap finds all candidate pairs.
   const double gap = std::max(1e-12, (params_.formation_ratio - 1.0) * 2.0 * r_max);
-  NeighborList list(gap + 1e-9, 0, periodic_);
+  NeighborList list(gap + 1e-9, {}, periodic_);
   list.build(p, nullptr);
   size_t made = 0;
   for (uint32_t i = 0; i < list.size(); ++i) {

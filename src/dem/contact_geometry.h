@@ -11,6 +11,8 @@ struct ContactGeometry {
   Vec3 n;             // unit normal pointing from body i towards body j
   double overlap;     // > 0 when touching; < 0 is a gap (only seen by cohesive models)
   double r_eff;       // R* = ri rj / (ri + rj); ri for a wall
+  double radius_i;    // ri
+  double radius_j;    // rj; 0 for a wall or tool, a rigid surface taken as flat
   double m_eff;       // m* = mi mj / (mi + mj); mi for a wall
   double lever_i;     // distance from the centre of i to the contact point
   double lever_j;     // same for j; 0 for a wall or tool, which takes no rolling torque

@@ -25,12 +25,16 @@ struct ContactModelSpec {
   std::string rolling = "none";
   void validate() const;  // ConfigError naming the slot and the allowed names
   int history_stride() const;
-  bool cohesive() const { return cohesion != "none"; }
+  // Per history entry, its factor when i and j trade places in the neighbour list (-1: negates).
+  std::vector<double> history_swap_sign() const;
+  bool reaches_beyond_contact() const;  // its cohesion acts across a gap (range() may be > 0)
   std::string describe() const;
 };
 
-std::vector<std::string> allowed_models(const std::string& slot);
+std::vector<std::string> allowed_models(const std::string& slot);  // throws for an unknown slot, naming the slots
 
+// Cohesive reach beyond touching of material pair (a, b) at effective radius r_eff.
+double pair_reach(const ContactModelSpec& spec, const MaterialTable& materials, int a, int b, double r_eff);
 // Largest cohesive reach beyond touching over all material pairs for spheres up to r_max.
 double interaction_range(const ContactModelSpec& spec, const MaterialTable& materials, double r_max);
 

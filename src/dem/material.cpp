@@ -12,17 +12,40 @@ void Material::validate() const {
   require_range(k + "poisson", poisson, 0.0, 0.499);
 }
 
-void PairParameters::validate(const std::string& where) const {
-  require_range(where + ".restitution", restitution, 0.01, 1.0);
-  require_range(where + ".friction", friction, 0.0, 10.0);
-  require_range(where + ".rolling_friction", rolling_friction, 0.0, 1.0);
-  require_range(where + ".surface_energy", surface_energy, 0.0, 1000.0);
+const ParameterSpec& registered_parameter(const std::string& key, const std::string& where) {
+  std::string known;
+  for (const ParameterSpec& s : registered_parameters()) {
+    if (key == s.key) return s;
+    known += (known.empty() ? "" : ", ") + std::string(s.key);
+  }
+  throw ConfigError(where + "." + key + ": no contact sub-model reads '" + key + "'; interaction parameters: " + known);
 }
 
-double damping_ratio_beta(double restitution) {
-  if (restitution >= 1.0) return 0.0;
-  const double l = std::log(restitution);
-  return l / std::sqrt(l * l + kPi * kPi);
+double PairParameters::get(const std::string& key) const {
+  const auto it = values_.find(key);
+  return it != values_.end() ? it->second : registered_parameter(key).default_value;
+}
+
+PairParameters& PairParameters::set(const std::string& key, double value) {
+  registered_parameter(key);
+  values_[key] = value;
+  return *this;
+}
+
+std::vector<std::pair<std::string, double>> PairParameters::differing_from_defaults() const {
+  std::vector<std::pair<std::string, double>> out;
+  for (const ParameterSpec& s : registered_parameters()) {
+    const double v = get(s.key);
+    if (v != s.default_value) out.emplace_back(s.key, v);
+  }
+  return out;
+}
+
+void PairParameters::validate(const std::string& where) const {
+  for (const auto& [key, value] : values_) {
+    const ParameterSpec& s = registered_parameter(key, where);
+    require_range(where + "." + key, value, s.min, s.max);
+  }
 }
 
 int MaterialTable::add(const Material& m) {
@@ -41,7 +64,7 @@ int MaterialTable::add(const Material& m) {
   materials_.push_back(m);
   pairs_ = std::move(pairs);
   pair_set_ = std::move(set);
-  rebuild();
+  ++version_;
   return old_n;
 }
 
@@ -52,7 +75,7 @@ void MaterialTable::set_pair(int a, int b, const PairParameters& p) {
   pairs_[b * size() + a] = p;
   pair_set_[a * size() + b] = true;
   pair_set_[b * size() + a] = true;
-  rebuild();
+  ++version_;
 }
 
 int MaterialTable::index_of(const std::string& name) const {
@@ -71,41 +94,6 @@ const PairParameters& MaterialTable::pair_parameters(int a, int b) const {
     throw ConfigError("interactions: no parameters for material pair " + materials_.at(a).name + "-" +
                       materials_.at(b).name);
   return pairs_[a * size() + b];
-}
-
-double MaterialTable::max_surface_energy() const {
-  double m = 0.0;
-  for (size_t i = 0; i < pairs_.size(); ++i)
-    if (pair_set_[i]) m = std::max(m, pairs_[i].surface_energy);
-  return m;
-}
-
-double MaterialTable::max_rolling_friction() const {
-  double m = 0.0;
-  for (size_t i = 0; i < pairs_.size(); ++i)
-    if (pair_set_[i]) m = std::max(m, pairs_[i].rolling_friction);
-  return m;
-}
-
-void MaterialTable::rebuild() {
-  ++version_;
-  const int n = size();
-  constants_.assign(static_cast<size_t>(n * n), PairConstants{});
-  for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b) {
-      const Material& ma = materials_[a];
-      const Material& mb = materials_[b];
-      PairConstants& c = constants_[a * n + b];
-      c.e_star = 1.0 / ((1.0 - ma.poisson * ma.poisson) / ma.youngs_modulus() +
-                        (1.0 - mb.poisson * mb.poisson) / mb.youngs_modulus());
-      c.g_star = 1.0 / ((2.0 - ma.poisson) / ma.shear_modulus + (2.0 - mb.poisson) / mb.shear_modulus);
-      const PairParameters& p = pairs_[a * n + b];
-      c.damping = 2.0 * std::sqrt(5.0 / 6.0) * std::fabs(damping_ratio_beta(p.restitution));
-      c.friction = p.friction;
-      c.rolling_friction = p.rolling_friction;
-      c.surface_energy = p.surface_energy;
-      c.restitution = p.restitution;
-    }
 }
 
 }  // namespace tillage::dem

@@ -28,8 +28,11 @@ int thread_id() {
 }
 }  // namespace
 
-NeighborList::NeighborList(double skin, int history_stride, PeriodicY periodic)
-    : skin_(skin), periodic_(periodic), stride_(history_stride) {
+NeighborList::NeighborList(double skin, std::vector<double> history_swap_sign, PeriodicY periodic)
+    : skin_(skin),
+      periodic_(periodic),
+      swap_sign_(std::move(history_swap_sign)),
+      stride_(static_cast<int>(swap_sign_.size())) {
   require_positive("neighbor_skin", skin);
   if (periodic_.enabled) require_positive("periodic width", periodic_.width);
 }
@@ -213,9 +216,10 @@ void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of
         const auto it = std::lower_bound(b, e, other);
         if (it == e || *it != other) continue;
         const size_t src = static_cast<size_t>(it - old_neighbors.begin()) * stride_;
-        // History vectors are antisymmetric in i <-> j: flip the sign if the owner changed.
-        const double sign = (oi == owner) ? 1.0 : -1.0;
-        for (int s = 0; s < stride_; ++s) new_history[static_cast<size_t>(k) * stride_ + s] = sign * old_history[src + s];
+        // The owner changed: each entry transforms as its sub-model says.
+        const bool swapped = oi != owner;
+        for (int s = 0; s < stride_; ++s)
+          new_history[static_cast<size_t>(k) * stride_ + s] = (swapped ? swap_sign_[s] : 1.0) * old_history[src + s];
       }
     }
   }

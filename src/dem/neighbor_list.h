@@ -24,7 +24,10 @@ struct PeriodicY {
 
 class NeighborList {
  public:
-  NeighborList(double skin, int history_stride, PeriodicY periodic = {});
+  // history_swap_sign: one entry per contact-history double, its factor when the pair's owner
+  // changes at a rebuild (i and j trade places): -1 for a quantity of i relative to j, 1 for a
+  // scalar (ContactModelSpec::history_swap_sign). Empty: no contact history.
+  NeighborList(double skin, std::vector<double> history_swap_sign, PeriodicY periodic = {});
   const PeriodicY& periodic() const { return periodic_; }
 
   double skin() const { return skin_; }
@@ -64,6 +67,7 @@ class NeighborList {
   double skin_;
   PeriodicY periodic_;
   double range_ = 0.0;
+  std::vector<double> swap_sign_;
   int stride_;
   long builds_ = 0;
   std::vector<uint32_t> offsets_, neighbors_;

@@ -1,9 +1,8 @@
 // Particle-particle force loop over the half neighbour list, compiled per contact model.
 #include <algorithm>
-#include <sstream>
 
 #include "dem/engine_state.h"
-#include "dem/model_dispatch.h"
+#include "dem/contact_registry.h"
 
 namespace tillage::dem {
 
@@ -12,11 +11,13 @@ namespace {
 template <class Model>
 class PairForceEngine final : public ForceEngine {
  public:
-  PairForceEngine(const MaterialTable& materials, NeighborList& list) : materials_(materials), list_(list) {}
+  using Coefficients = typename Model::Coefficients;
+  PairForceEngine(const MaterialTable& materials, NeighborList& list) : materials_(materials), coefficients_(materials), list_(list) {}
   std::string name() const override { return "pair_force"; }
 
   void compute(StepContext& ctx) override {
-    if constexpr (Model::kCohesive) refresh_reach(ctx.particles);
+    table_ = coefficients_.refresh();
+    if constexpr (Model::kReachesBeyondContact) refresh_reach(ctx.particles);
     if (list_.periodic().enabled) run<true>(ctx);
     else run<false>(ctx);
   }
@@ -28,7 +29,7 @@ class PairForceEngine final : public ForceEngine {
     if (reach_build_ == list_.builds() && reach_materials_ == materials_.version()) return;
     const std::vector<uint32_t>& offsets = list_.offsets();
     const uint32_t* nbr = list_.neighbors().data();
-    const PairConstants* table = materials_.constants().data();
+    const Coefficients* table = table_;
     const int nm = materials_.size();
     reach_.resize(list_.neighbors().size());
     const long n = static_cast<long>(list_.size());
@@ -38,7 +39,7 @@ class PairForceEngine final : public ForceEngine {
       for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
         const uint32_t j = nbr[k];
         const double rsum = p.radius[i] + p.radius[j];
-        reach_[k] = rsum + Model::Cohesion::range(table[p.material[i] * nm + p.material[j]], p.radius[i] * p.radius[j] / rsum);
+        reach_[k] = rsum + Model::reach(table[p.material[i] * nm + p.material[j]], p.radius[i] * p.radius[j] / rsum);
       }
     }
     reach_build_ = list_.builds();
@@ -52,7 +53,7 @@ class PairForceEngine final : public ForceEngine {
     const std::vector<uint32_t>& offsets = list_.offsets();
     const uint32_t* nbr = list_.neighbors().data();
     double* hist = list_.history().data();
-    const PairConstants* table = materials_.constants().data();
+    const Coefficients* table = table_;
     const int nm = materials_.size();
     const long n = static_cast<long>(list_.size());
     const double dt = ctx.dt;
@@ -83,9 +84,9 @@ class PairForceEngine final : public ForceEngine {
           if constexpr (Periodic) d.y() -= width * std::nearbyint(d.y() * inv_width);
           const double dist2 = d.squaredNorm();
           const double rsum = ri + rad[j];
-          const PairConstants& pc = table[mat[i] * nm + mat[j]];
+          const Coefficients& pc = table[mat[i] * nm + mat[j]];
           double reach = rsum;
-          if constexpr (Model::kCohesive) reach = reach_[k];
+          if constexpr (Model::kReachesBeyondContact) reach = reach_[k];
           if (dist2 >= reach * reach) {
             if constexpr (Model::kHistory > 0) {
               bool stale = false;  // written only when a contact has just ended
@@ -102,6 +103,8 @@ class PairForceEngine final : public ForceEngine {
           const double fraction = g.overlap / std::min(ri, rad[j]);
           if (fraction > worst.fraction) worst = {fraction, i};
           g.r_eff = ri * rad[j] / rsum;
+          g.radius_i = ri;
+          g.radius_j = rad[j];
           g.m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
           g.lever_i = ri - 0.5 * g.overlap;
           g.lever_j = rad[j] - 0.5 * g.overlap;
@@ -142,6 +145,8 @@ class PairForceEngine final : public ForceEngine {
 
  private:
   const MaterialTable& materials_;
+  CoefficientCache<Model> coefficients_;
+  const Coefficients* table_ = nullptr;  // this step's, from coefficients_
   NeighborList& list_;
   std::vector<OverlapRecord> worst_;  // per thread, since the last guard check
   std::vector<double> reach_;         // cohesive models: per list entry, touching distance + reach
@@ -149,51 +154,6 @@ class PairForceEngine final : public ForceEngine {
 };
 
 }  // namespace
-
-void ContactModelSpec::validate() const {
-  auto check = [](const std::string& slot, const std::string& value) {
-    const auto allowed = allowed_models(slot);
-    for (const auto& a : allowed)
-      if (a == value) return;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw ConfigError("contact_model." + slot + " = '" + value + "' is not a known model; allowed: " + list);
-  };
-  check("normal", normal);
-  check("cohesion", cohesion);
-  check("damping", damping);
-  check("tangential", tangential);
-  check("rolling", rolling);
-}
-
-std::vector<std::string> allowed_models(const std::string& slot) {
-  std::vector<std::string> out;
-  if (slot == "normal") detail::names_of<detail::NormalChoice>(out);
-  else if (slot == "cohesion") detail::names_of<detail::CohesionChoice>(out);
-  else if (slot == "damping") detail::names_of<detail::DampingChoice>(out);
-  else if (slot == "tangential") detail::names_of<detail::TangentialChoice>(out);
-  else if (slot == "rolling") detail::names_of<detail::RollingChoice>(out);
-  else throw ConfigError("unknown contact model slot '" + slot + "'; slots: normal, cohesion, damping, tangential, rolling");
-  return out;
-}
-
-int ContactModelSpec::history_stride() const {
-  return detail::dispatch_model(*this, [](auto model) { return decltype(model)::kHistory; });
-}
-
-std::string ContactModelSpec::describe() const {
-  std::ostringstream s;
-  s << "normal=" << normal << " cohesion=" << cohesion << " damping=" << damping << " tangential=" << tangential
-    << " rolling=" << rolling;
-  return s.str();
-}
-
-double interaction_range(const ContactModelSpec& spec, const MaterialTable& materials, double r_max) {
-  if (!spec.cohesive()) return 0.0;
-  double range = 0.0;
-  for (const auto& pc : materials.constants()) range = std::max(range, JkrCohesion::range(pc, r_max));
-  return range;
-}
 
 std::unique_ptr<ForceEngine> make_pair_force_engine(const ContactModelSpec& spec, const MaterialTable& materials,
                                                     NeighborList& list) {

@@ -74,7 +74,7 @@ void Simulation::initialize() {
   }
   if (!list_) {
     const double skin = cfg_.neighbor_skin > 0.0 ? cfg_.neighbor_skin : 0.3 * r_min;
-    list_ = std::make_unique<NeighborList>(skin, cfg_.model.history_stride(), cfg_.periodic_y);
+    list_ = std::make_unique<NeighborList>(skin, cfg_.model.history_swap_sign(), cfg_.periodic_y);
     pair_engine_ = make_pair_force_engine(cfg_.model, materials_, *list_);
   }
   list_->set_interaction_range(interaction_range(cfg_.model, materials_, r_max));

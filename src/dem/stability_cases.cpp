@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/contact_models.h"
 #include "dem/simulation.h"
 
 namespace tillage::dem {
@@ -33,9 +32,7 @@ StabilityOutcome run_stability_case(const StabilityCase& c) {
   t.add({"soil", rho, c.shear_modulus, nu});
   t.add({"steel", 7850.0, 7.9e10, 0.3});
   PairParameters pp;
-  pp.restitution = c.restitution;
-  pp.friction = 0.5;
-  pp.surface_energy = c.surface_energy;
+  pp.set("restitution", c.restitution).set("friction", 0.5).set("surface_energy", c.surface_energy);
   t.set_pair(0, 0, pp);
   t.set_pair(0, 1, pp);
   SimulationConfig cfg;
@@ -58,13 +55,14 @@ StabilityOutcome run_stability_case(const StabilityCase& c) {
     const double ke0 = sim.kinetic_energy();
     double ke_max = ke0;
     bool touched = false;
+    const double reach = pair_reach(cfg.model, t, 0, 1, r);
     for (long s = 0; s < 200000; ++s) {
       sim.step();
       ke_max = std::max(ke_max, sim.kinetic_energy());
       const double gap = sim.particles().x[0].z() - r;
       if (gap < 0.0) touched = true;
       // Done once the sphere has left the wall (or, cohesive, has stuck and come to rest).
-      if (touched && gap > JkrCohesion::range(t.constants(0, 1), r) + 1e-9) break;
+      if (touched && gap > reach + 1e-9) break;
       if (touched && c.surface_energy > 0.0 && sim.particles().v[0].norm() < 1e-4 * c.impact_speed) break;
     }
     out.status = StabilityOutcome::Status::ran;

@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "dem/contact_models.h"
+
 namespace tillage::dem {
 
 double rayleigh_time(double radius, double density, double shear_modulus, double poisson) {
@@ -39,12 +41,12 @@ TimeStepReport check_time_step(double dt, const Particles& p, const MaterialTabl
     rep.rayleigh = std::min(rep.rayleigh, rayleigh_time(r_min[a], ma.density, ma.shear_modulus, ma.poisson));
     for (int b = 0; b < materials.size(); ++b) {
       if (!materials.has_pair(a, b)) continue;
-      const PairConstants& pc = materials.constants(a, b);
+      const double e_star = materials.coefficients<HertzNormal>(a, b).e_star;
       const bool particle_pair = std::isfinite(r_min[b]);
       // Particle pair: both smallest spheres; wall/tool: the sphere against a rigid body.
       const double r_eff = particle_pair ? r_min[a] * r_min[b] / (r_min[a] + r_min[b]) : r_min[a];
       const double m_eff = particle_pair ? m_min[a] * m_min[b] / (m_min[a] + m_min[b]) : m_min[a];
-      rep.contact_time = std::min(rep.contact_time, hertz_contact_time(m_eff, r_eff, pc.e_star, policy.max_impact_speed));
+      rep.contact_time = std::min(rep.contact_time, hertz_contact_time(m_eff, r_eff, e_star, policy.max_impact_speed));
     }
   }
   if (max_bond_stiffness > 0.0) rep.bond_period = 2.0 * kPi * std::sqrt(0.5 * m_global / max_bond_stiffness);

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "dem/engine_state.h"
-#include "dem/model_dispatch.h"
+#include "dem/contact_registry.h"
 
 namespace tillage::dem {
 
@@ -131,8 +131,9 @@ class ToolForceEngine final : public ForceEngine {
   };
 
  public:
+  using Coefficients = typename Model::Coefficients;
   ToolForceEngine(const MaterialTable& materials, ToolSet& tools, PeriodicY periodic)
-      : materials_(materials), tools_(tools), periodic_(periodic) {}
+      : materials_(materials), coefficients_(materials), tools_(tools), periodic_(periodic) {}
   std::string name() const override { return "tool_force"; }
 
   OverlapRecord take_max_overlap() override {
@@ -202,6 +203,7 @@ class ToolForceEngine final : public ForceEngine {
     for (double r : p.radius) r_max = std::max(r_max, r);
     history_.resize(tools_.size());
     if (tools_.record_contacts) tools_.last_contacts.clear();
+    const Coefficients* table = coefficients_.refresh();
     const int nt = omp_threads();
     for (size_t li = 0; li < tools_.size(); ++li) {
       ToolLink& link = tools_.link(li);
@@ -210,12 +212,11 @@ class ToolForceEngine final : public ForceEngine {
       const Pose pose = link.pose(t);
       const Eigen::Isometry3d inv = pose.transform.inverse();
       const Vec3 origin = pose.transform.translation();
-      const PairConstants* table = materials_.constants().data();
       const int nm = materials_.size();
       const int tool_mat = link.spec().material;
       double reach_extra = 0.0;
-      if constexpr (Model::kCohesive)
-        for (int a = 0; a < nm; ++a) reach_extra = std::max(reach_extra, Model::Cohesion::range(table[a * nm + tool_mat], r_max));
+      if constexpr (Model::kReachesBeyondContact)
+        for (int a = 0; a < nm; ++a) reach_extra = std::max(reach_extra, Model::reach(table[a * nm + tool_mat], r_max));
       // Every image of a sphere may touch the tool. A section keeps only the tool's part inside
       // it: a tool wider than the section (a 2 m roller over a 0.5 m strip) then acts once, and a
       // tooth near one seam acts on the grains across it as well.
@@ -276,7 +277,7 @@ class ToolForceEngine final : public ForceEngine {
         for (const NearSphere& ns : near) {
           const size_t i = ns.index;
           const double ri = p.radius[i];
-          const PairConstants& pc = table[p.material[i] * nm + tool_mat];
+          const Coefficients& pc = table[p.material[i] * nm + tool_mat];
           double reach = -1.0;  // worked out once an image passes the box tests
           Contacts now;
           for (int image = 0; image < n_images; ++image) {
@@ -287,7 +288,7 @@ class ToolForceEngine final : public ForceEngine {
             if ((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any()) continue;
             if (reach < 0.0) {
               reach = ri;
-              if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, ri);
+              if constexpr (Model::kReachesBeyondContact) reach += Model::reach(pc, ri);
             }
             if (section && (xi.y() < section_lo - reach || xi.y() > section_hi + reach)) continue;
             cand.clear();
@@ -369,6 +370,8 @@ class ToolForceEngine final : public ForceEngine {
             g.n = d / dist;
             g.overlap = ri - dist;
             g.r_eff = ri;
+            g.radius_i = ri;
+            g.radius_j = 0.0;
             g.m_eff = p.mass[i];
             g.lever_i = dist;
             g.lever_j = 0.0;
@@ -415,6 +418,7 @@ class ToolForceEngine final : public ForceEngine {
 
  private:
   const MaterialTable& materials_;
+  CoefficientCache<Model> coefficients_;
   ToolSet& tools_;
   PeriodicY periodic_;
   std::vector<std::unordered_map<uint32_t, Contacts>> history_;  // per link, keyed by particle id

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "dem/engine_state.h"
-#include "dem/model_dispatch.h"
+#include "dem/contact_registry.h"
 
 namespace tillage::dem {
 
@@ -33,7 +33,8 @@ namespace {
 template <class Model>
 class WallForceEngine final : public ForceEngine {
  public:
-  WallForceEngine(const MaterialTable& materials, WallSet& walls) : materials_(materials), walls_(walls) {}
+  using Coefficients = typename Model::Coefficients;
+  WallForceEngine(const MaterialTable& materials, WallSet& walls) : materials_(materials), coefficients_(materials), walls_(walls) {}
   std::string name() const override { return "wall_force"; }
 
   void on_resize(size_t n) override {
@@ -76,7 +77,7 @@ class WallForceEngine final : public ForceEngine {
 
   void on_neighbor_rebuild(const Particles& p, double skin) override {
     const int nm = materials_.size();
-    const PairConstants* table = materials_.constants().data();
+    const Coefficients* table = coefficients_.refresh();
     per_wall_.resize(walls_.size());
     for (size_t w = 0; w < walls_.size(); ++w) {
       PerWall& pw = per_wall_[w];
@@ -90,8 +91,8 @@ class WallForceEngine final : public ForceEngine {
       size_t old = 0;
       for (size_t i = 0; i < p.size(); ++i) {
         double reach = p.radius[i] + skin;
-        if constexpr (Model::kCohesive)
-          reach += Model::Cohesion::range(table[p.material[i] * nm + wall.material], p.radius[i]);
+        if constexpr (Model::kReachesBeyondContact)
+          reach += Model::reach(table[p.material[i] * nm + wall.material], p.radius[i]);
         if ((p.x[i] - wall.point).dot(wall.normal) >= reach) continue;
         cand.push_back(static_cast<uint32_t>(i));
         // Carry the history over, from the full array or from the previous candidate list.
@@ -162,7 +163,7 @@ class WallForceEngine final : public ForceEngine {
     Particles& p = ctx.particles;
     if (n_ != p.size() || per_wall_.size() != walls_.size()) on_resize(p.size());
     const int nm = materials_.size();
-    const PairConstants* table = materials_.constants().data();
+    const Coefficients* table = coefficients_.refresh();
     for (size_t wi = 0; wi < walls_.size(); ++wi) {
       PlaneWall& wall = walls_.wall(wi);
       wall.point += wall.velocity * ctx.dt;
@@ -182,9 +183,9 @@ class WallForceEngine final : public ForceEngine {
           const size_t i = all ? static_cast<size_t>(k) : cand[k];
           double* h = hist + static_cast<size_t>(k) * Model::kHistory;
           const double dist = (p.x[i] - wall.point).dot(wall.normal);
-          const PairConstants& pc = table[p.material[i] * nm + wall.material];
+          const Coefficients& pc = table[p.material[i] * nm + wall.material];
           double reach = p.radius[i];
-          if constexpr (Model::kCohesive) reach += Model::Cohesion::range(pc, p.radius[i]);
+          if constexpr (Model::kReachesBeyondContact) reach += Model::reach(pc, p.radius[i]);
           if (dist >= reach) {
             for (int s = 0; s < Model::kHistory; ++s) h[s] = 0.0;
             continue;
@@ -194,6 +195,8 @@ class WallForceEngine final : public ForceEngine {
           g.overlap = p.radius[i] - dist;
           if (g.overlap / p.radius[i] > mine.fraction) mine = {g.overlap / p.radius[i], i};
           g.r_eff = p.radius[i];
+          g.radius_i = p.radius[i];
+          g.radius_j = 0.0;
           g.m_eff = p.mass[i];
           g.lever_i = dist;
           g.lever_j = 0.0;
@@ -235,6 +238,7 @@ class WallForceEngine final : public ForceEngine {
   }
 
   const MaterialTable& materials_;
+  CoefficientCache<Model> coefficients_;
   WallSet& walls_;
   std::vector<PerWall> per_wall_;
   OverlapRecord worst_;

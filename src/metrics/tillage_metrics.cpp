@@ -166,7 +166,7 @@ std::vector<char> resting_on_bed(const dem::Particles& p, double floor_z, double
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   // The engine's own cell grid finds the candidate pairs: its skin covers the slack.
-  dem::NeighborList candidates(std::max(2.0 * r_max * slack, 1e-9 * r_max), 0, periodic);
+  dem::NeighborList candidates(std::max(2.0 * r_max * slack, 1e-9 * r_max), {}, periodic);
   candidates.build(p, nullptr);
   std::vector<uint32_t> parent(n);
   for (size_t i = 0; i < n; ++i) parent[i] = static_cast<uint32_t>(i);

@@ -152,9 +152,11 @@ std::string bed_cache_key(const Scenario& s) {
   k << "v" << dem::kBedFormatVersion << ";law" << dem::kContactLawRevision << ";";
   for (const auto& m : s.materials)
     k << m.material.name << "," << m.material.density << "," << m.material.shear_modulus << "," << m.material.poisson << ";";
-  for (const auto& i : s.interactions)
-    k << i.a << "-" << i.b << "," << i.params.restitution << "," << i.params.friction << "," << i.params.rolling_friction
-      << "," << i.params.surface_energy << ";";
+  for (const auto& i : s.interactions) {
+    k << i.a << "-" << i.b;
+    for (const auto& [key, value] : i.params.differing_from_defaults()) k << "," << key << "=" << value;
+    k << ";";
+  }
   k << s.sim.model.describe() << ";" << s.sim.dt << "," << s.sim.time_step.rayleigh_fraction << ";"
     << s.sim.gravity.transpose() << ";";
   k << s.bin.length << "," << s.bin.width << "," << s.bin.depth << "," << s.bin.wall_material << ";";
@@ -247,8 +249,7 @@ BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string
         if (sim.materials().has_pair(a, b)) {
           saved.emplace_back(a, b, sim.materials().pair_parameters(a, b));
           dem::PairParameters slip = sim.materials().pair_parameters(a, b);
-          slip.friction = 0.0;
-          slip.rolling_friction = 0.0;
+          slip.set("friction", 0.0).set("rolling_friction", 0.0);
           sim.set_pair_parameters(a, b, slip);
         }
     sim.initialize();

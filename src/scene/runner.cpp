@@ -371,7 +371,7 @@ void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, con
       j["surface_energy_scaled"].push_back({{"pair", {is.a, is.b}},
                                             {"given_J_m2", is.surface_energy_given},
                                             {"calibrated_at_radius_m", is.surface_energy_radius},
-                                            {"used_J_m2", is.params.surface_energy}});
+                                            {"used_J_m2", is.params.get("surface_energy")}});
   std::ostringstream csv;
   csv << std::setprecision(10);
   const TimeSeries& ts = runner.timeseries();

@@ -217,11 +217,10 @@ Scenario parse_checked(const std::string& yaml_text, const std::string& profile,
     }();
     is.a = pair[0];
     is.b = pair[1];
-    is.params.restitution = m.number("restitution", 0.01, 1.0);
-    is.params.friction = m.number("friction", 0.0, 10.0);
-    is.params.rolling_friction = m.number("rolling_friction", 0.0, 0.0, 1.0);
-    is.params.surface_energy = m.number("surface_energy", 0.0, 0.0, 1000.0);
-    is.surface_energy_given = is.params.surface_energy;
+    // The keys of every registered contact sub-model; any other is refused by finish().
+    for (const dem::ParameterSpec& p : dem::registered_parameters())
+      is.params.set(p.key, p.required ? m.number(p.key, p.min, p.max) : m.number(p.key, p.default_value, p.min, p.max));
+    is.surface_energy_given = is.params.get("surface_energy");
     is.surface_energy_radius = m.number("surface_energy_radius", 0.0, 0.0, 1.0);
     if (is.surface_energy_radius > 0.0 && !(is.surface_energy_given > 0.0))
       throw ConfigError(m.path() + ".surface_energy_radius: scales a surface_energy > 0, and this pair has none");
@@ -248,7 +247,7 @@ Scenario parse_checked(const std::string& yaml_text, const std::string& profile,
   parse_particles(r.child("particles"), s.particles);
   for (InteractionSpec& is : s.interactions)
     if (is.surface_energy_radius > 0.0)
-      is.params.surface_energy = is.surface_energy_given * s.particles.radius_mean / is.surface_energy_radius;
+      is.params.set("surface_energy", is.surface_energy_given * s.particles.radius_mean / is.surface_energy_radius);
   if (r.has("bed")) {
     YamlReader b = r.child("bed");
     if (b.has("layers")) {

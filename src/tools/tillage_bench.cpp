@@ -40,8 +40,7 @@ tillage::scene::Scenario settled_bed_scene(int particles) {
   dem::Material steel{"steel", 7850.0, 7.9e10, 0.3};
   s.materials = {{soil}, {steel}};
   dem::PairParameters pp;
-  pp.restitution = 0.3;
-  pp.friction = 0.6;
+  pp.set("restitution", 0.3).set("friction", 0.6);
   s.interactions = {{"soil", "soil", pp}, {"soil", "steel", pp}};
   s.sim.dt = 1e-4;
   s.sim.time_step.max_impact_speed = 3.0;

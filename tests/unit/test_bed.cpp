@@ -139,7 +139,7 @@ TEST_F(BedTest, FileRoundTripsBitForBitAndBadFilesAreRefused) {
   expect_refused(dir_ / "v9.tsbed", "format version 9");
   // Same file, scene with another friction: the materials hash differs.
   Scenario changed = s;
-  changed.interactions[0].params.friction = 0.61;
+  changed.interactions[0].params.set("friction", 0.61);
   auto c = build_empty_simulation(changed);
   EXPECT_THROW(dem::load_bed(*c, f1.string()), dem::ConfigError);
 }

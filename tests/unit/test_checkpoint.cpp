@@ -32,7 +32,9 @@ std::unique_ptr<dem::Simulation> busy_scene() {
   dem::MaterialTable t;
   t.add({"soil", 2650, 1e6, 0.3});
   t.add({"steel", 7850, 7.9e10, 0.3});
-  dem::PairParameters soil{0.3, 0.6, 0.1, 0.05}, steel{0.3, 0.5, 0.05, 0.0};
+  dem::PairParameters soil, steel;
+  soil.set("restitution", 0.3).set("friction", 0.6).set("rolling_friction", 0.1).set("surface_energy", 0.05);
+  steel.set("restitution", 0.3).set("friction", 0.5).set("rolling_friction", 0.05).set("surface_energy", 0.0);
   t.set_pair(0, 0, soil);
   t.set_pair(0, 1, steel);
   dem::SimulationConfig c;

@@ -16,16 +16,16 @@ namespace {
 
 using JkrModel = dem::ContactModel<dem::HertzNormal, dem::JkrCohesion, dem::NoDamping, dem::NoTangential, dem::NoRolling>;
 
-dem::PairConstants jkr_constants(double gamma) {
+JkrModel::Coefficients jkr_constants(double gamma) {
   dem::MaterialTable t;
   t.add({"soil", 2650, 1e6, 0.3});
   dem::PairParameters pp;
-  pp.surface_energy = gamma;
+  pp.set("surface_energy", gamma);
   t.set_pair(0, 0, pp);
-  return t.constants(0, 0);
+  return t.coefficients<JkrModel>(0, 0);
 }
 
-double jkr_force(const dem::PairConstants& pc, double overlap, double r_eff) {
+double jkr_force(const JkrModel::Coefficients& pc, double overlap, double r_eff) {
   dem::ContactGeometry g{};
   g.n = Vec3::UnitX();
   g.overlap = overlap;
@@ -52,8 +52,8 @@ struct EdemJkr {
 
 TEST(Jkr, ForceIsEdemsPrintedEquationAtEveryOverlap) {
   for (double gamma : {0.25, 4.19, 50.0}) {
-    const dem::PairConstants pc = jkr_constants(gamma);
-    const EdemJkr edem{gamma, pc.e_star, 0.0025};
+    const JkrModel::Coefficients pc = jkr_constants(gamma);
+    const EdemJkr edem{gamma, pc.normal.e_star, 0.0025};
     const double pull_off = 3.0 * dem::kPi * gamma * edem.r_eff;
     // From just above the reach (tensile, negative overlap) to 20 times it (compressive).
     for (double f : {1.001, 1.05, 1.3, 1.8, 2.5, 4.0, 7.0, 12.0, 20.0}) {
@@ -67,10 +67,10 @@ TEST(Jkr, ForceIsEdemsPrintedEquationAtEveryOverlap) {
 
 TEST(Jkr, ReachIsTheLeastOverlapOfEdemsCurve) {
   for (double gamma : {0.25, 4.19, 50.0}) {
-    const dem::PairConstants pc = jkr_constants(gamma);
-    const EdemJkr edem{gamma, pc.e_star, 0.0025};
+    const JkrModel::Coefficients pc = jkr_constants(gamma);
+    const EdemJkr edem{gamma, pc.normal.e_star, 0.0025};
     const double reach = -edem.overlap(edem.a_at_reach());
-    EXPECT_NEAR(dem::JkrCohesion::range(pc, edem.r_eff) / reach, 1.0, 1e-9) << "gamma " << gamma;
+    EXPECT_NEAR(dem::JkrCohesion::range(pc.cohesion, edem.r_eff) / reach, 1.0, 1e-9) << "gamma " << gamma;
     // The stationary point is the minimum: a scan of the curve finds nothing lower.
     double lowest = 0.0;
     for (int k = 1; k <= 20000; ++k) lowest = std::min(lowest, edem.overlap(4.0 * edem.a_at_reach() * k / 20000.0));
@@ -80,9 +80,9 @@ TEST(Jkr, ReachIsTheLeastOverlapOfEdemsCurve) {
 
 TEST(Jkr, QuasiStaticPullOffIs3PiGammaR) {
   for (double gamma : {0.25, 4.19, 50.0}) {
-    const dem::PairConstants pc = jkr_constants(gamma);
+    const JkrModel::Coefficients pc = jkr_constants(gamma);
     const double r_eff = 0.0025;
-    const double range = dem::JkrCohesion::range(pc, r_eff);
+    const double range = dem::JkrCohesion::range(pc.cohesion, r_eff);
     ASSERT_GT(range, 0.0);
     double most_tensile = 0.0;
     const int n = 200000;
@@ -95,13 +95,13 @@ TEST(Jkr, QuasiStaticPullOffIs3PiGammaR) {
 }
 
 TEST(Jkr, ForceIsZeroBeyondTheSeparationGapAndHertzWithoutEnergy) {
-  const dem::PairConstants pc = jkr_constants(4.19);
-  const double r_eff = 0.0025, range = dem::JkrCohesion::range(pc, r_eff);
+  const JkrModel::Coefficients pc = jkr_constants(4.19);
+  const double r_eff = 0.0025, range = dem::JkrCohesion::range(pc.cohesion, r_eff);
   EXPECT_LT(jkr_force(pc, -0.999 * range, r_eff), 0.0);  // still attached just inside the gap
   // At zero surface energy the model is plain Hertz: 4/3 E* sqrt(R*) d^1.5.
-  const dem::PairConstants hertz = jkr_constants(0.0);
+  const JkrModel::Coefficients hertz = jkr_constants(0.0);
   const double d = 1e-5;
-  EXPECT_NEAR(jkr_force(hertz, d, r_eff), 4.0 / 3.0 * hertz.e_star * std::sqrt(r_eff) * std::pow(d, 1.5), 1e-12);
+  EXPECT_NEAR(jkr_force(hertz, d, r_eff), 4.0 / 3.0 * hertz.normal.e_star * std::sqrt(r_eff) * std::pow(d, 1.5), 1e-12);
 }
 
 struct BondPair {

@@ -22,8 +22,8 @@ struct ImpactResult {
 
 ImpactResult sphere_sphere(double v, double restitution, const std::string& damping) {
   dem::PairParameters pp;
-  pp.restitution = restitution;
-  pp.friction = 0.5;
+  pp.set("restitution", restitution);
+  pp.set("friction", 0.5);
   const double m = kRho * 4.0 / 3.0 * dem::kPi * kR * kR * kR;
   // dt small enough for the 2 % timing accuracy: 1/400 of the contact time.
   const double tc = dem::hertz_contact_time(0.5 * m, 0.5 * kR, e_star_pair(), v);
@@ -42,8 +42,8 @@ ImpactResult sphere_sphere(double v, double restitution, const std::string& damp
 
 ImpactResult sphere_wall(double v, double restitution, const std::string& damping) {
   dem::PairParameters pp;
-  pp.restitution = restitution;
-  pp.friction = 0.5;
+  pp.set("restitution", restitution);
+  pp.set("friction", 0.5);
   const double m = kRho * 4.0 / 3.0 * dem::kPi * kR * kR * kR;
   // Wall of the same material: E* = E / (2 (1 - nu^2)), R* = R, m* = m.
   const double tc = dem::hertz_contact_time(m, kR, e_star_pair(), v);

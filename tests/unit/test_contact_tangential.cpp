@@ -22,8 +22,8 @@ struct Rebound {
 
 Rebound impact(const Vec3& v0, const Vec3& w0, double e, double mu) {
   dem::PairParameters pp;
-  pp.restitution = e;
-  pp.friction = mu;
+  pp.set("restitution", e);
+  pp.set("friction", mu);
   dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), config("hertz_mindlin", "mindlin", 2e-7));
   auto& p = sim.particles();
   p.add_sphere(Vec3(0, 0, kR + 1e-9), kR, kRho, 0);

@@ -81,7 +81,7 @@ TEST(NeighborList, HoldsEveryPairWithinReachOfADenseHeapOnAWidePlate) {
         p.add_sphere(dem::Vec3(i * 2.1 * r + jitter(rng), j * 2.1 * r + jitter(rng), k * 2.1 * r + jitter(rng)), r, 2650, 0);
   for (int k = 0; k < 30; ++k) p.add_sphere(dem::Vec3(plate(rng), plate(rng), r), r, 2650, 0);
   const double skin = 0.3 * r, range = 0.0001;
-  dem::NeighborList list(skin, 0);
+  dem::NeighborList list(skin, {});
   list.set_interaction_range(range);
   list.build(p, nullptr);
   std::vector<uint32_t> expected_offsets{0}, expected;

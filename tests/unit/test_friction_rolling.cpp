@@ -23,8 +23,8 @@ constexpr double kG = 1e7, kNu = 0.3, kRho = 2650.0, kR = 0.005, kGrav = 9.81;
 // Displacement along the slope after `seconds`, gravity tilted by theta (same as tilting the plane).
 double slide(double theta_deg, double mu, double seconds, double* accel) {
   dem::PairParameters pp;
-  pp.restitution = 0.3;
-  pp.friction = mu;
+  pp.set("restitution", 0.3);
+  pp.set("friction", mu);
   const double th = theta_deg * dem::kPi / 180.0;
   dem::Simulation sim(one_material(kG, kNu, kRho, pp, true),
                       config("hertz_mindlin", "mindlin", 2e-6, Vec3(kGrav * std::sin(th), 0, -kGrav * std::cos(th))));
@@ -68,9 +68,9 @@ std::unique_ptr<dem::Simulation> sphere_on_plane(const dem::PairParameters& pp, 
 
 double rolling_stop_distance(const std::string& model, double mu_r, double v0) {
   dem::PairParameters pp;
-  pp.restitution = 0.3;
-  pp.friction = 0.8;
-  pp.rolling_friction = mu_r;
+  pp.set("restitution", 0.3);
+  pp.set("friction", 0.8);
+  pp.set("rolling_friction", mu_r);
   dem::SimulationConfig c = config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -kGrav));
   c.model.rolling = model;
   const auto owner = sphere_on_plane(pp, c);
@@ -100,8 +100,8 @@ TEST(RollingFriction, EpsdStopsAtThePredictedDistance) {
 TEST(RollingFriction, NoRollingResistanceKeepsRolling) {
   const double v0 = 0.3;
   dem::PairParameters pp;
-  pp.restitution = 0.3;
-  pp.friction = 0.8;
+  pp.set("restitution", 0.3);
+  pp.set("friction", 0.8);
   const auto owner = sphere_on_plane(pp, config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -kGrav)));
   dem::Simulation& sim = *owner;
   auto& p = sim.particles();
@@ -117,9 +117,9 @@ TEST(RollingFriction, NoRollingResistanceKeepsRolling) {
 // Returns how far it moved down the slope in `seconds` after settling.
 double slope_creep(const std::string& model, double theta_deg, double mu_r, double dt, double seconds) {
   dem::PairParameters pp;
-  pp.restitution = 0.6;
-  pp.friction = 0.6;
-  pp.rolling_friction = mu_r;
+  pp.set("restitution", 0.6);
+  pp.set("friction", 0.6);
+  pp.set("rolling_friction", mu_r);
   const double th = theta_deg * dem::kPi / 180.0;
   dem::SimulationConfig c = config("hertz_mindlin", "mindlin", dt, Vec3(kGrav * std::sin(th), 0, -kGrav * std::cos(th)));
   c.model.rolling = model;
@@ -158,9 +158,9 @@ TEST(RollingFriction, ConstantTorqueCreepsDownAHeldSlopeInProportionToTheStep) {
 TEST(RollingFriction, ConstantTorqueIsEdemsPerParticleTorqueOnUnequalSpheres) {
   const double ri = 0.004, rj = 0.010, overlap = 2e-5, mu_r = 0.3;
   dem::PairParameters pp;
-  pp.restitution = 0.5;
-  pp.friction = 0.5;
-  pp.rolling_friction = mu_r;
+  pp.set("restitution", 0.5);
+  pp.set("friction", 0.5);
+  pp.set("rolling_friction", mu_r);
   dem::SimulationConfig c = config("none", "none", 1e-9);
   c.model.rolling = "constant_torque";
   dem::Simulation sim(one_material(kG, kNu, kRho, pp, false), c);
@@ -189,9 +189,10 @@ TEST(RollingFriction, ConstantTorqueIsEdemsPerParticleTorqueOnUnequalSpheres) {
 TEST(RollingFriction, EpsdCapIsEdemsConstantTorqueForEqualSpheres) {
   const double r = 0.005, overlap = 2e-5, mu_r = 0.4;
   dem::PairParameters pp;
-  pp.rolling_friction = mu_r;
+  pp.set("rolling_friction", mu_r);
   const dem::MaterialTable t = one_material(kG, kNu, kRho, pp, false);
-  const dem::PairConstants& pc = t.constants(0, 0);
+  using Model = dem::ContactModel<dem::HertzNormal, dem::NoCohesion, dem::NoDamping, dem::NoTangential, dem::EpsdRolling>;
+  const Model::Coefficients pc = t.coefficients<Model>(0, 0);
   dem::ContactGeometry g{};
   g.n = Vec3::UnitX();
   g.overlap = overlap;
@@ -201,7 +202,6 @@ TEST(RollingFriction, EpsdCapIsEdemsConstantTorqueForEqualSpheres) {
   g.v_rel = Vec3::Zero();
   g.omega_i = Vec3(0, 5.0, 0);
   g.omega_j = Vec3(0, -5.0, 0);
-  using Model = dem::ContactModel<dem::HertzNormal, dem::NoCohesion, dem::NoDamping, dem::NoTangential, dem::EpsdRolling>;
   double h[3] = {0, 0, 0};
   dem::ContactResult res;
   for (int s = 0; s < 100000; ++s) {

@@ -22,8 +22,8 @@ dem::SimulationConfig periodic_config(double e) {
 TEST(Periodic, CollisionAcrossTheBoundaryMatchesTheBulk) {
   for (double e : {0.3, 0.8}) {
     dem::PairParameters pp;
-    pp.restitution = e;
-    pp.friction = 0.5;
+    pp.set("restitution", e);
+    pp.set("friction", 0.5);
     auto run = [&](bool across) {
       dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, false), periodic_config(e));
       auto& p = sim.particles();
@@ -111,8 +111,8 @@ dem::ToolSet& wide_tool(dem::Simulation& sim) {
 
 TEST(Periodic, AToolActsOnTheSectionThroughItsPartInsideIt) {
   dem::PairParameters pp;
-  pp.restitution = 0.5;
-  pp.friction = 0.5;
+  pp.set("restitution", 0.5);
+  pp.set("friction", 0.5);
   dem::Simulation sim(one_material(1e7, 0.3, 2650, pp, true), periodic_config(0.5));
   auto& p = sim.particles();
   const double overlap = 1e-4;

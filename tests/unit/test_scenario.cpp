@@ -122,10 +122,10 @@ TEST(Scenario, ASurfaceEnergyCalibratedOnOtherGrainsIsScaledByTheRadius) {
   std::string y = std::string(kMinimal) + "profiles: {coarse: {particles: {radius_mean: 0.011}}}\n";
   y.replace(y.find("friction: 0.6}"), 14, "friction: 0.6, surface_energy: 0.2, surface_energy_radius: 0.0012}");
   const Scenario base = parse_scenario(y);
-  EXPECT_NEAR(base.interactions[0].params.surface_energy, 0.2 * 0.005 / 0.0012, 1e-12);
+  EXPECT_NEAR(base.interactions[0].params.get("surface_energy"), 0.2 * 0.005 / 0.0012, 1e-12);
   EXPECT_DOUBLE_EQ(base.interactions[0].surface_energy_given, 0.2);
-  EXPECT_EQ(base.interactions[1].params.surface_energy, 0.0);
-  EXPECT_NEAR(parse_scenario(y, "coarse").interactions[0].params.surface_energy, 0.2 * 0.011 / 0.0012, 1e-12);
+  EXPECT_EQ(base.interactions[1].params.get("surface_energy"), 0.0);
+  EXPECT_NEAR(parse_scenario(y, "coarse").interactions[0].params.get("surface_energy"), 0.2 * 0.011 / 0.0012, 1e-12);
   std::string none = kMinimal;
   none.replace(none.find("friction: 0.6}"), 14, "friction: 0.6, surface_energy_radius: 0.0012}");
   EXPECT_NE(expect_config_error(none).find("surface_energy_radius"), std::string::npos);

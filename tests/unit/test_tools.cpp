@@ -28,8 +28,8 @@ std::shared_ptr<dem::Trajectory> moving(const Vec3& start, const Vec3& v) {
 // (translating with v_tool, or spinning about the vertical at w_tool).
 double rebound(bool mesh, const Vec3& v_tool, double w_tool, double e) {
   dem::PairParameters pp;
-  pp.restitution = e;
-  pp.friction = 0.3;
+  pp.set("restitution", e);
+  pp.set("friction", 0.3);
   dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), config("hertz_mindlin", "mindlin", 2e-6));
   auto& p = sim.particles();
   p.add_sphere(Vec3(0.02, 0.01, kR + 1e-6), kR, kRho, 0);
@@ -72,8 +72,8 @@ TEST(ToolContact, SlidingAcrossASharedEdgeIsOneContinuousContact) {
   // A sphere resting on a frictionless plate of two triangles while the plate slides beneath it:
   // the contact crosses the diagonal edge. One contact at every step, normal force m g to 1 %.
   dem::PairParameters pp;
-  pp.restitution = 0.3;
-  pp.friction = 0.0;
+  pp.set("restitution", 0.3);
+  pp.set("friction", 0.0);
   dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -9.81)));
   auto& p = sim.particles();
   p.add_sphere(Vec3(0, 0, kR), kR, kRho, 0);
@@ -107,8 +107,8 @@ TEST(ToolContact, SlidingAcrossASharedEdgeIsOneContinuousContact) {
 
 TEST(ToolContact, ReportedTorqueIsTheSumOfMomentsOfTheContactForces) {
   dem::PairParameters pp;
-  pp.restitution = 0.3;
-  pp.friction = 0.5;
+  pp.set("restitution", 0.3);
+  pp.set("friction", 0.5);
   dem::Simulation sim(one_material(kG, kNu, kRho, pp, true), config("hertz_mindlin", "mindlin", 5e-5, Vec3(0, 0, -9.81)));
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) sim.particles().add_sphere(Vec3(-0.03 + 0.011 * i, -0.03 + 0.011 * j, 0.02), kR, kRho, 0);
@@ -147,11 +147,11 @@ double disc_spin(double bearing_friction, double* v_over_wr) {
   s.name = "disc";
   s.materials = {{{"soil", 2650, 1e7, 0.3}}, {{"steel", 7850, 7.9e10, 0.3}}};
   dem::PairParameters pp;
-  pp.restitution = 0.3;
-  pp.friction = 0.6;
-  pp.rolling_friction = 0.4;  // seed 001's soil: a bed that carries the disc instead of flowing away
+  pp.set("restitution", 0.3);
+  pp.set("friction", 0.6);
+  pp.set("rolling_friction", 0.4);  // seed 001's soil: a bed that carries the disc instead of flowing away
   dem::PairParameters ps = pp;
-  ps.friction = 0.8;
+  ps.set("friction", 0.8);
   s.interactions = {{"soil", "soil", pp}, {"soil", "steel", ps}};
   s.sim.dt = 4e-5;
   // As in the seed 001 and 002 scenes: EDEM's constant torque on each grain's own spin at this mu_r

@@ -86,8 +86,8 @@ std::vector<double> values(vtkPolyData* d, const char* name, bool cells = false)
 TEST(VtkOutput, ParticlesToolsAndWallsReadBackAsWritten) {
   const double r = 0.005;
   dem::PairParameters pp;
-  pp.restitution = 0.5;
-  pp.friction = 0.5;
+  pp.set("restitution", 0.5);
+  pp.set("friction", 0.5);
   dem::Simulation sim(one_material(1e7, 0.3, 2650, pp), config("hertz_mindlin", "mindlin", 1e-6));
   dem::Particles& p = sim.particles();
   for (int k = 0; k < 3; ++k) {

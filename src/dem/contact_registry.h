@@ -1,6 +1,8 @@
-// Turns the runtime slot names of a ContactModelSpec into a compile-time ContactModel and calls
-// make(Model{}) with it. Each slot's alternatives are listed once here; the combinations are
-// instantiated by the compiler, not written by hand.
+// The registry of contact sub-models: the alternatives of each slot, by name, listed once here.
+// Everything that depends on which sub-models exist comes from these lists: the names a scene may
+// give per slot, the interaction parameters a scene may give per material pair, the history
+// layout and its swap signs, the cohesive reach, and the compile-time ContactModel a force engine
+// is instantiated for (dispatch_model turns the runtime names of a ContactModelSpec into it).
 #pragma once
 
 #include <variant>
@@ -16,6 +18,25 @@ using DampingChoice = std::variant<NoDamping, HertzMindlinDamping>;
 using TangentialChoice = std::variant<NoTangential, MindlinTangential>;
 using RollingChoice = std::variant<NoRolling, ConstantTorqueRolling, EpsdRolling>;
 
+// Calls f(slot name, Choice{}) for every slot, in evaluation order.
+template <class F>
+void for_each_slot(F&& f) {
+  f("normal", NormalChoice{});
+  f("cohesion", CohesionChoice{});
+  f("damping", DampingChoice{});
+  f("tangential", TangentialChoice{});
+  f("rolling", RollingChoice{});
+}
+
+// Calls f(Alternative{}) for every alternative of one slot's Choice.
+template <class Variant, size_t I = 0, class F>
+void for_each_alternative(F& f) {
+  if constexpr (I < std::variant_size_v<Variant>) {
+    f(std::variant_alternative_t<I, Variant>{});
+    for_each_alternative<Variant, I + 1>(f);
+  }
+}
+
 template <class Variant, size_t I = 0>
 Variant choose(const std::string& name) {
   if constexpr (I < std::variant_size_v<Variant>) {
@@ -24,14 +45,6 @@ Variant choose(const std::string& name) {
     return choose<Variant, I + 1>(name);
   } else {
     throw ConfigError("unknown contact model '" + name + "'");
-  }
-}
-
-template <class Variant, size_t I = 0>
-void names_of(std::vector<std::string>& out) {
-  if constexpr (I < std::variant_size_v<Variant>) {
-    out.push_back(std::variant_alternative_t<I, Variant>::kName);
-    names_of<Variant, I + 1>(out);
   }
 }
 
