@@ -206,217 +206,283 @@ class ToolForceEngine final : public ForceEngine {
     const Coefficients* table = coefficients_.refresh();
     const int nt = omp_threads();
     for (size_t li = 0; li < tools_.size(); ++li) {
-      ToolLink& link = tools_.link(li);
-      const TriangleMesh& mesh = link.spec().mesh;
-      const TriangleQuery& query = tools_.query(li);
-      const Pose pose = link.pose(t);
-      const Eigen::Isometry3d inv = pose.transform.inverse();
-      const Vec3 origin = pose.transform.translation();
-      const int nm = materials_.size();
-      const int tool_mat = link.spec().material;
-      double reach_extra = 0.0;
-      if constexpr (Model::kReachesBeyondContact)
-        for (int a = 0; a < nm; ++a) reach_extra = std::max(reach_extra, Model::reach(table[a * nm + tool_mat], r_max));
-      // Every image of a sphere may touch the tool. A section keeps only the tool's part inside
-      // it: a tool wider than the section (a 2 m roller over a 0.5 m strip) then acts once, and a
-      // tooth near one seam acts on the grains across it as well.
-      const bool section = periodic_.enabled && tools_.periodic_tools == PeriodicTools::section;
-      const double section_lo = periodic_.lo, section_hi = periodic_.lo + periodic_.width;
-      const int n_images = periodic_.enabled ? 3 : 1;
-      const double images[3] = {0.0, periodic_.width, -periodic_.width};
-      // No sphere reaches further than margin, so the box tests below only skip spheres that
-      // would find no triangle within reach; the exact reach is worked out for the few left.
-      const double margin = r_max + reach_extra;
-      const Vec3 lo = mesh.lower() - Vec3::Constant(margin);
-      const Vec3 hi = mesh.upper() + Vec3::Constant(margin);
-      // The mesh's box in the world at this pose, padded by margin (and in y cut to the section
-      // and its margin): a sphere image outside it is out of reach of every triangle. Testing it
-      // needs no transform, so a tight first pass over all spheres keeps only the few near the
-      // link, and the costly per-image work below runs on those alone.
-      Vec3 world_lo = Vec3::Constant(std::numeric_limits<double>::infinity()), world_hi = -world_lo;
-      for (const Vec3& v : mesh.vertices) {
-        const Vec3 w = pose.transform * v;
-        world_lo = world_lo.cwiseMin(w);
-        world_hi = world_hi.cwiseMax(w);
-      }
-      const double pad = margin * (1.0 + 1e-9);
-      world_lo.array() -= pad;
-      world_hi.array() += pad;
-      if (section) {
-        world_lo.y() = std::max(world_lo.y(), section_lo - pad);
-        world_hi.y() = std::min(world_hi.y(), section_hi + pad);
-      }
-      const auto& old = history_[li];
-      std::vector<std::vector<std::pair<uint32_t, Contacts>>> fresh(nt);
-      std::vector<Vec3> force(nt, Vec3::Zero()), torque(nt, Vec3::Zero());
-      std::vector<int> count(nt, 0);
-      std::vector<OverlapRecord> worst(nt);
-      std::vector<std::vector<ToolContactRecord>> records(nt);
+      const LinkFrame f = frame(li, t, r_max, table);
+      std::vector<ThreadSums> sums(nt);
       near_.resize(nt);
-      const long n = static_cast<long>(p.size());
 #pragma omp parallel
       {
         const int th = omp_thread_id();
         // Each thread keeps the spheres of its own static share, in order, so sums and history
         // come out in the same order as one pass over all spheres would give them.
         std::vector<NearSphere>& near = near_[th];
-        near.clear();
-#pragma omp for schedule(static) nowait
-        for (long ii = 0; ii < n; ++ii) {
-          const Vec3& x = p.x[static_cast<size_t>(ii)];
-          if (x.x() < world_lo.x() || x.x() > world_hi.x() || x.z() < world_lo.z() || x.z() > world_hi.z()) continue;
-          uint8_t images_near = 0;
-          for (int image = 0; image < n_images; ++image) {
-            const double y = x.y() + images[image];
-            if (y >= world_lo.y() && y <= world_hi.y()) images_near |= uint8_t(1u << image);
-          }
-          if (images_near) near.push_back({static_cast<uint32_t>(ii), images_near});
-        }
-        std::vector<uint32_t> cand;
-        std::vector<ClosestPoint> hits, acc;
+        broad_phase(p, f, near);
+        Scratch scratch;
         for (const NearSphere& ns : near) {
           const size_t i = ns.index;
-          const double ri = p.radius[i];
-          const Coefficients& pc = table[p.material[i] * nm + tool_mat];
-          double reach = -1.0;  // worked out once an image passes the box tests
-          Contacts now;
-          for (int image = 0; image < n_images; ++image) {
-            if (!(ns.images >> image & 1u)) continue;
-            const double image_y = images[image];
-            const Vec3 xi = p.x[i] + Vec3(0, image_y, 0);
-            const Vec3 xl = inv * xi;
-            if ((xl.array() < lo.array()).any() || (xl.array() > hi.array()).any()) continue;
-            if (reach < 0.0) {
-              reach = ri;
-              if constexpr (Model::kReachesBeyondContact) reach += Model::reach(pc, ri);
-            }
-            if (section && (xi.y() < section_lo - reach || xi.y() > section_hi + reach)) continue;
-            cand.clear();
-            query.query(xl - Vec3::Constant(reach), xl + Vec3::Constant(reach), cand);
-            // Closest point on every nearby triangle, within reach (and within a section: the
-            // tool's part outside it is another section's).
-            hits.clear();
-            for (uint32_t tri : cand) {
-              const ClosestPoint cp = closest_point_on_triangle(mesh, tri, xl);
-              if ((cp.point - xl).squaredNorm() >= reach * reach) continue;
-              if (section) {
-                const double y = (pose.transform * cp.point).y();
-                if (y < section_lo || y >= section_hi) continue;
-              }
-              hits.push_back(cp);
-            }
-            // One contact per feature: faces first; an edge only if neither of its triangles has a
-            // face contact; a vertex only if none of its triangles or edges has.
-            std::sort(hits.begin(), hits.end(), [](const ClosestPoint& a, const ClosestPoint& b) {
-              return a.feature != b.feature ? a.feature < b.feature : a.id < b.id;
-            });
-            acc.clear();
-            auto has_face = [&](uint32_t tri) {
-              for (const auto& a : acc)
-                if (a.feature == Feature::face && a.id == tri) return true;
-              return false;
-            };
-            for (const ClosestPoint& h : hits) {
-              if (now.n >= kMaxContacts) break;
-              bool keep = true;
-              if (h.feature == Feature::edge) {
-                for (uint32_t tri : mesh.edge_triangles[h.id]) keep = keep && !has_face(tri);
-                for (const auto& a : acc) keep = keep && !(a.feature == Feature::edge && a.id == h.id);
-              } else if (h.feature == Feature::vertex) {
-                for (uint32_t tri : mesh.vertex_triangles[h.id]) keep = keep && !has_face(tri);
-                for (const auto& a : acc) {
-                  if (a.feature == Feature::vertex && a.id == h.id) keep = false;
-                  if (a.feature == Feature::edge && (mesh.edges[a.id][0] == h.id || mesh.edges[a.id][1] == h.id)) keep = false;
-                }
-              } else {
-                for (const auto& a : acc) keep = keep && !(a.feature == Feature::face && a.id == h.id);
-              }
-              if (!keep) continue;
-              acc.push_back(h);
-              Contact& c = now.c[now.n++];
-              c.point_link = h.point;
-              c.image_y = image_y;
-              for (int s = 0; s < Model::kHistory; ++s) c.history[s] = 0.0;
-            }
-          }
+          const Coefficients& pc = table[p.material[i] * f.materials + f.tool_material];
+          Contacts now = narrow_phase(p, ns, f, pc, scratch);
           if (now.n == 0) continue;
-          // History follows the nearest contact point of the previous step (same particle).
-          const auto prev = old.find(p.id[i]);
-          if (prev != old.end() && Model::kHistory > 0) {
-            bool used[kMaxContacts] = {false};
-            for (int k = 0; k < now.n; ++k) {
-              int best = -1;
-              double best_d = 0.5 * ri * 0.5 * ri;
-              for (int q = 0; q < prev->second.n; ++q) {
-                const double d2 = (prev->second.c[q].point_link - now.c[k].point_link).squaredNorm();
-                if (!used[q] && d2 < best_d) {
-                  best = q;
-                  best_d = d2;
-                }
-              }
-              if (best >= 0) {
-                used[best] = true;
-                for (int s = 0; s < Model::kHistory; ++s) now.c[k].history[s] = prev->second.c[best].history[s];
-              }
-            }
-          }
-          for (int k = 0; k < now.n; ++k) {
-            const Vec3 xi = p.x[i] + Vec3(0, now.c[k].image_y, 0);
-            const Vec3 cw = pose.transform * now.c[k].point_link;
-            const Vec3 d = cw - xi;
-            const double dist = d.norm();
-            if (!(dist > 0.0)) continue;
-            ContactGeometry g;
-            g.n = d / dist;
-            g.overlap = ri - dist;
-            g.r_eff = ri;
-            g.radius_i = ri;
-            g.radius_j = 0.0;
-            g.m_eff = p.mass[i];
-            g.lever_i = dist;
-            g.lever_j = 0.0;
-            const Vec3 v_tool = pose.linear_velocity + pose.angular_velocity.cross(cw - origin);
-            g.v_rel = p.v[i] + dist * p.omega[i].cross(g.n) - v_tool;
-            g.omega_i = p.omega[i];
-            g.omega_j = pose.angular_velocity;
-            ContactResult r;
-            evaluate_contact<Model>(g, pc, ctx.dt, now.c[k].history, r);
-            const Vec3 f = -r.normal_force * g.n + r.tangential_force;
-            p.force[i] += f;
-            p.torque[i] += dist * g.n.cross(r.tangential_force) + r.rolling_torque_i;
-            force[th] -= f;
-            torque[th] += (cw - origin).cross(-f) + r.rolling_torque_j;
-            ++count[th];
-            const double frac = g.overlap / ri;
-            if (frac > worst[th].fraction) worst[th] = {frac, i};
-            if (tools_.record_contacts) records[th].push_back({static_cast<uint32_t>(li), p.id[i], cw, -f});
-          }
-          fresh[th].emplace_back(p.id[i], now);
+          carry_history(history_[li], p.id[i], p.radius[i], now);
+          apply_forces(p, i, f, pc, ctx.dt, now, sums[th]);
+          sums[th].fresh.emplace_back(p.id[i], now);
         }
       }
-      // Serial, in thread order: deterministic sums and history.
-      std::unordered_map<uint32_t, Contacts> next;
-      LinkLoads loads;
-      for (int th = 0; th < nt; ++th) {
-        for (auto& [id, c] : fresh[th]) next.emplace(id, c);
-        loads.force += force[th];
-        loads.torque += torque[th];
-        loads.contacts += count[th];
-        if (worst[th].fraction > worst_.fraction) worst_ = worst[th];
-        if (tools_.record_contacts)
-          tools_.last_contacts.insert(tools_.last_contacts.end(), records[th].begin(), records[th].end());
-      }
-      history_[li].swap(next);
-      const Vec3 axis_world = pose.transform.linear() * link.spec().axis;
-      loads.shaft_torque = loads.torque.dot(axis_world);
-      loads.shaft_power = -loads.shaft_torque * link.angular_speed();
-      link.set_loads(loads, t);
-      link.advance_joint(ctx.dt, loads.shaft_torque);
+      finish_link(li, f, sums, t, ctx.dt);
     }
     tools_.seconds_in_tools += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
  private:
+  // One link at this step's pose, with the boxes that bound what can reach it.
+  struct LinkFrame {
+    size_t link;
+    const TriangleMesh* mesh;
+    Pose pose;
+    Eigen::Isometry3d inv;
+    Vec3 origin;
+    int materials, tool_material;
+    bool section;  // periodic section: only the tool's part inside it acts
+    double section_lo, section_hi;
+    int n_images;
+    double images[3];
+    Vec3 lo, hi;              // the mesh's box in the link frame, padded by the largest reach
+    Vec3 world_lo, world_hi;  // the same at this pose in the world (in y cut to the section)
+  };
+  struct ThreadSums {  // one thread's share of a link's contacts, in sphere order
+    std::vector<std::pair<uint32_t, Contacts>> fresh;
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    int count = 0;
+    OverlapRecord worst;
+    std::vector<ToolContactRecord> records;
+  };
+  struct Scratch {  // reused across the spheres of one thread
+    std::vector<uint32_t> cand;
+    std::vector<ClosestPoint> hits, acc;
+  };
+
+  LinkFrame frame(size_t li, double t, double r_max, const Coefficients* table) const {
+    const ToolLink& link = tools_.link(li);
+    LinkFrame f;
+    f.link = li;
+    f.mesh = &link.spec().mesh;
+    f.pose = link.pose(t);
+    f.inv = f.pose.transform.inverse();
+    f.origin = f.pose.transform.translation();
+    f.materials = materials_.size();
+    f.tool_material = link.spec().material;
+    double reach_extra = 0.0;
+    if constexpr (Model::kReachesBeyondContact)
+      for (int a = 0; a < f.materials; ++a)
+        reach_extra = std::max(reach_extra, Model::reach(table[a * f.materials + f.tool_material], r_max));
+    // Every image of a sphere may touch the tool. A section keeps only the tool's part inside
+    // it: a tool wider than the section (a 2 m roller over a 0.5 m strip) then acts once, and a
+    // tooth near one seam acts on the grains across it as well.
+    f.section = periodic_.enabled && tools_.periodic_tools == PeriodicTools::section;
+    f.section_lo = periodic_.lo;
+    f.section_hi = periodic_.lo + periodic_.width;
+    f.n_images = periodic_.enabled ? 3 : 1;
+    f.images[0] = 0.0;
+    f.images[1] = periodic_.width;
+    f.images[2] = -periodic_.width;
+    // No sphere reaches further than margin, so the box tests only skip spheres that would find
+    // no triangle within reach; the exact reach is worked out for the few left.
+    const double margin = r_max + reach_extra;
+    f.lo = f.mesh->lower() - Vec3::Constant(margin);
+    f.hi = f.mesh->upper() + Vec3::Constant(margin);
+    // The world box needs no transform to test, so a tight first pass over all spheres keeps only
+    // the few near the link, and the costly per-image work runs on those alone.
+    f.world_lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    f.world_hi = -f.world_lo;
+    for (const Vec3& v : f.mesh->vertices) {
+      const Vec3 w = f.pose.transform * v;
+      f.world_lo = f.world_lo.cwiseMin(w);
+      f.world_hi = f.world_hi.cwiseMax(w);
+    }
+    const double pad = margin * (1.0 + 1e-9);
+    f.world_lo.array() -= pad;
+    f.world_hi.array() += pad;
+    if (f.section) {
+      f.world_lo.y() = std::max(f.world_lo.y(), f.section_lo - pad);
+      f.world_hi.y() = std::min(f.world_hi.y(), f.section_hi + pad);
+    }
+    return f;
+  }
+
+  // Broad phase, inside the parallel region: this thread's static share of the spheres whose
+  // images lie in the link's padded world box.
+  static void broad_phase(const Particles& p, const LinkFrame& f, std::vector<NearSphere>& near) {
+    near.clear();
+    const long n = static_cast<long>(p.size());
+#pragma omp for schedule(static) nowait
+    for (long ii = 0; ii < n; ++ii) {
+      const Vec3& x = p.x[static_cast<size_t>(ii)];
+      if (x.x() < f.world_lo.x() || x.x() > f.world_hi.x() || x.z() < f.world_lo.z() || x.z() > f.world_hi.z()) continue;
+      uint8_t images_near = 0;
+      for (int image = 0; image < f.n_images; ++image) {
+        const double y = x.y() + f.images[image];
+        if (y >= f.world_lo.y() && y <= f.world_hi.y()) images_near |= uint8_t(1u << image);
+      }
+      if (images_near) near.push_back({static_cast<uint32_t>(ii), images_near});
+    }
+  }
+
+  // Narrow phase: the contacts of one sphere's images with the link's triangles, one per feature,
+  // with empty history.
+  Contacts narrow_phase(const Particles& p, const NearSphere& ns, const LinkFrame& f, const Coefficients& pc,
+                        Scratch& s) const {
+    const size_t i = ns.index;
+    const double ri = p.radius[i];
+    const TriangleQuery& query = tools_.query(f.link);
+    double reach = -1.0;  // worked out once an image passes the box tests
+    Contacts now;
+    for (int image = 0; image < f.n_images; ++image) {
+      if (!(ns.images >> image & 1u)) continue;
+      const double image_y = f.images[image];
+      const Vec3 xi = p.x[i] + Vec3(0, image_y, 0);
+      const Vec3 xl = f.inv * xi;
+      if ((xl.array() < f.lo.array()).any() || (xl.array() > f.hi.array()).any()) continue;
+      if (reach < 0.0) {
+        reach = ri;
+        if constexpr (Model::kReachesBeyondContact) reach += Model::reach(pc, ri);
+      }
+      if (f.section && (xi.y() < f.section_lo - reach || xi.y() > f.section_hi + reach)) continue;
+      s.cand.clear();
+      query.query(xl - Vec3::Constant(reach), xl + Vec3::Constant(reach), s.cand);
+      // Closest point on every nearby triangle, within reach (and within a section: the
+      // tool's part outside it is another section's).
+      s.hits.clear();
+      for (uint32_t tri : s.cand) {
+        const ClosestPoint cp = closest_point_on_triangle(*f.mesh, tri, xl);
+        if ((cp.point - xl).squaredNorm() >= reach * reach) continue;
+        if (f.section) {
+          const double y = (f.pose.transform * cp.point).y();
+          if (y < f.section_lo || y >= f.section_hi) continue;
+        }
+        s.hits.push_back(cp);
+      }
+      one_per_feature(*f.mesh, image_y, s, now);
+    }
+    return now;
+  }
+
+  // One contact per feature: faces first; an edge only if neither of its triangles has a face
+  // contact; a vertex only if none of its triangles or edges has.
+  static void one_per_feature(const TriangleMesh& mesh, double image_y, Scratch& s, Contacts& now) {
+    std::sort(s.hits.begin(), s.hits.end(), [](const ClosestPoint& a, const ClosestPoint& b) {
+      return a.feature != b.feature ? a.feature < b.feature : a.id < b.id;
+    });
+    s.acc.clear();
+    auto has_face = [&](uint32_t tri) {
+      for (const auto& a : s.acc)
+        if (a.feature == Feature::face && a.id == tri) return true;
+      return false;
+    };
+    for (const ClosestPoint& h : s.hits) {
+      if (now.n >= kMaxContacts) break;
+      bool keep = true;
+      if (h.feature == Feature::edge) {
+        for (uint32_t tri : mesh.edge_triangles[h.id]) keep = keep && !has_face(tri);
+        for (const auto& a : s.acc) keep = keep && !(a.feature == Feature::edge && a.id == h.id);
+      } else if (h.feature == Feature::vertex) {
+        for (uint32_t tri : mesh.vertex_triangles[h.id]) keep = keep && !has_face(tri);
+        for (const auto& a : s.acc) {
+          if (a.feature == Feature::vertex && a.id == h.id) keep = false;
+          if (a.feature == Feature::edge && (mesh.edges[a.id][0] == h.id || mesh.edges[a.id][1] == h.id)) keep = false;
+        }
+      } else {
+        for (const auto& a : s.acc) keep = keep && !(a.feature == Feature::face && a.id == h.id);
+      }
+      if (!keep) continue;
+      s.acc.push_back(h);
+      Contact& c = now.c[now.n++];
+      c.point_link = h.point;
+      c.image_y = image_y;
+      for (int k = 0; k < Model::kHistory; ++k) c.history[k] = 0.0;
+    }
+  }
+
+  // History follows the nearest contact point of the previous step (same particle).
+  static void carry_history(const std::unordered_map<uint32_t, Contacts>& old, uint32_t id, double ri, Contacts& now) {
+    if constexpr (Model::kHistory > 0) {
+      const auto prev = old.find(id);
+      if (prev == old.end()) return;
+      bool used[kMaxContacts] = {false};
+      for (int k = 0; k < now.n; ++k) {
+        int best = -1;
+        double best_d = 0.5 * ri * 0.5 * ri;
+        for (int q = 0; q < prev->second.n; ++q) {
+          const double d2 = (prev->second.c[q].point_link - now.c[k].point_link).squaredNorm();
+          if (!used[q] && d2 < best_d) {
+            best = q;
+            best_d = d2;
+          }
+        }
+        if (best >= 0) {
+          used[best] = true;
+          for (int s = 0; s < Model::kHistory; ++s) now.c[k].history[s] = prev->second.c[best].history[s];
+        }
+      }
+    }
+  }
+
+  // Force: every contact of sphere i through the contact model, on the sphere and on the link.
+  void apply_forces(Particles& p, size_t i, const LinkFrame& f, const Coefficients& pc, double dt, Contacts& now,
+                    ThreadSums& sums) const {
+    const double ri = p.radius[i];
+    for (int k = 0; k < now.n; ++k) {
+      const Vec3 xi = p.x[i] + Vec3(0, now.c[k].image_y, 0);
+      const Vec3 cw = f.pose.transform * now.c[k].point_link;
+      const Vec3 d = cw - xi;
+      const double dist = d.norm();
+      if (!(dist > 0.0)) continue;
+      ContactGeometry g;
+      g.n = d / dist;
+      g.overlap = ri - dist;
+      g.r_eff = ri;
+      g.radius_i = ri;
+      g.radius_j = 0.0;
+      g.m_eff = p.mass[i];
+      g.lever_i = dist;
+      g.lever_j = 0.0;
+      const Vec3 v_tool = f.pose.linear_velocity + f.pose.angular_velocity.cross(cw - f.origin);
+      g.v_rel = p.v[i] + dist * p.omega[i].cross(g.n) - v_tool;
+      g.omega_i = p.omega[i];
+      g.omega_j = f.pose.angular_velocity;
+      ContactResult r;
+      evaluate_contact<Model>(g, pc, dt, now.c[k].history, r);
+      const Vec3 force = -r.normal_force * g.n + r.tangential_force;
+      p.force[i] += force;
+      p.torque[i] += dist * g.n.cross(r.tangential_force) + r.rolling_torque_i;
+      sums.force -= force;
+      sums.torque += (cw - f.origin).cross(-force) + r.rolling_torque_j;
+      ++sums.count;
+      const double frac = g.overlap / ri;
+      if (frac > sums.worst.fraction) sums.worst = {frac, i};
+      if (tools_.record_contacts) sums.records.push_back({static_cast<uint32_t>(f.link), p.id[i], cw, -force});
+    }
+  }
+
+  // Serial, in thread order: deterministic sums and history; the link's loads drive its joint.
+  void finish_link(size_t li, const LinkFrame& f, std::vector<ThreadSums>& sums, double t, double dt) {
+    ToolLink& link = tools_.link(li);
+    std::unordered_map<uint32_t, Contacts> next;
+    LinkLoads loads;
+    for (ThreadSums& s : sums) {
+      for (auto& [id, c] : s.fresh) next.emplace(id, c);
+      loads.force += s.force;
+      loads.torque += s.torque;
+      loads.contacts += s.count;
+      if (s.worst.fraction > worst_.fraction) worst_ = s.worst;
+      if (tools_.record_contacts) tools_.last_contacts.insert(tools_.last_contacts.end(), s.records.begin(), s.records.end());
+    }
+    history_[li].swap(next);
+    const Vec3 axis_world = f.pose.transform.linear() * link.spec().axis;
+    loads.shaft_torque = loads.torque.dot(axis_world);
+    loads.shaft_power = -loads.shaft_torque * link.angular_speed();
+    link.set_loads(loads, t);
+    link.advance_joint(dt, loads.shaft_torque);
+  }
+
   const MaterialTable& materials_;
   CoefficientCache<Model> coefficients_;
   ToolSet& tools_;
