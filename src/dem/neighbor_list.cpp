@@ -122,12 +122,24 @@ std::vector<uint32_t> NeighborList::spatial_order(const Particles& p) const {
 }
 
 void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of_new) {
-  const size_t n = p.size();
   // The pairs found, and their order (by index), do not depend on the cells; the cost does. A
   // dense heap with a few grains spread across a wide plate grew 4-cells-a-particle cells to four
   // grain diameters, and each grain then tested ~70 others per cell. 64 a particle keeps the
   // cells at the contact reach in such a scene, for 256 bytes a particle.
   const Grid g = make_grid(p, 64.0);
+  bin_particles(p, g);
+  std::vector<uint32_t> new_offsets, new_neighbors;
+  find_pairs(p, g, new_offsets, new_neighbors);
+  std::vector<double> new_history = carry_history(new_offsets, new_neighbors, old_of_new);
+  offsets_.swap(new_offsets);
+  neighbors_.swap(new_neighbors);
+  history_.swap(new_history);
+  x_at_build_ = p.x;
+  ++builds_;
+}
+
+void NeighborList::bin_particles(const Particles& p, const Grid& g) {
+  const size_t n = p.size();
   const size_t cells = static_cast<size_t>(g.nx) * g.ny * g.nz;
   cell_start_.assign(cells + 1, 0);
   cell_index_.resize(n);
@@ -137,11 +149,13 @@ void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of
   }
   for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_items_.resize(n);
-  {
-    std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (size_t i = 0; i < n; ++i) cell_items_[fill[cell_index_[i]]++] = static_cast<uint32_t>(i);
-  }
+  std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (size_t i = 0; i < n; ++i) cell_items_[fill[cell_index_[i]]++] = static_cast<uint32_t>(i);
+}
 
+void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets,
+                              std::vector<uint32_t>& neighbors) const {
+  const size_t n = p.size();
   const int threads = thread_count();
   std::vector<std::vector<uint32_t>> local(threads);
   std::vector<uint32_t> count(n, 0);
@@ -184,50 +198,43 @@ void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of
       std::sort(out.begin() + static_cast<long>(before), out.end());
     }
   }
-
-  std::vector<uint32_t> new_offsets(n + 1, 0);
-  for (size_t i = 0; i < n; ++i) new_offsets[i + 1] = new_offsets[i] + count[i];
-  std::vector<uint32_t> new_neighbors(new_offsets[n]);
-  {
-    size_t pos = 0;
-    for (int t = 0; t < threads; ++t) {
-      std::copy(local[t].begin(), local[t].end(), new_neighbors.begin() + static_cast<long>(pos));
-      pos += local[t].size();
-    }
+  offsets.assign(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + count[i];
+  neighbors.resize(offsets[n]);
+  size_t pos = 0;
+  for (int t = 0; t < threads; ++t) {
+    std::copy(local[t].begin(), local[t].end(), neighbors.begin() + static_cast<long>(pos));
+    pos += local[t].size();
   }
+}
 
-  std::vector<double> new_history(static_cast<size_t>(new_offsets[n]) * stride_, 0.0);
-  if (stride_ > 0 && !neighbors_.empty()) {
-    const std::vector<uint32_t>& old_offsets = offsets_;
-    const std::vector<uint32_t>& old_neighbors = neighbors_;
-    const std::vector<double>& old_history = history_;
-    const size_t old_n = old_offsets.size() - 1;
+std::vector<double> NeighborList::carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
+                                                const std::vector<uint32_t>* old_of_new) const {
+  const size_t n = offsets.size() - 1;
+  std::vector<double> history(static_cast<size_t>(offsets[n]) * stride_, 0.0);
+  if (stride_ == 0 || neighbors_.empty()) return history;
+  const size_t old_n = offsets_.size() - 1;
 #pragma omp parallel for schedule(static)
-    for (long li = 0; li < static_cast<long>(n); ++li) {
-      const uint32_t i = static_cast<uint32_t>(li);
-      const uint32_t oi = old_of_new ? (*old_of_new)[i] : i;
-      for (uint32_t k = new_offsets[i]; k < new_offsets[i + 1]; ++k) {
-        const uint32_t j = new_neighbors[k];
-        const uint32_t oj = old_of_new ? (*old_of_new)[j] : j;
-        const uint32_t owner = std::min(oi, oj), other = std::max(oi, oj);
-        if (owner >= old_n) continue;
-        const auto b = old_neighbors.begin() + old_offsets[owner];
-        const auto e = old_neighbors.begin() + old_offsets[owner + 1];
-        const auto it = std::lower_bound(b, e, other);
-        if (it == e || *it != other) continue;
-        const size_t src = static_cast<size_t>(it - old_neighbors.begin()) * stride_;
-        // The owner changed: each entry transforms as its sub-model says.
-        const bool swapped = oi != owner;
-        for (int s = 0; s < stride_; ++s)
-          new_history[static_cast<size_t>(k) * stride_ + s] = (swapped ? swap_sign_[s] : 1.0) * old_history[src + s];
-      }
+  for (long li = 0; li < static_cast<long>(n); ++li) {
+    const uint32_t i = static_cast<uint32_t>(li);
+    const uint32_t oi = old_of_new ? (*old_of_new)[i] : i;
+    for (uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const uint32_t j = neighbors[k];
+      const uint32_t oj = old_of_new ? (*old_of_new)[j] : j;
+      const uint32_t owner = std::min(oi, oj), other = std::max(oi, oj);
+      if (owner >= old_n) continue;
+      const auto b = neighbors_.begin() + offsets_[owner];
+      const auto e = neighbors_.begin() + offsets_[owner + 1];
+      const auto it = std::lower_bound(b, e, other);
+      if (it == e || *it != other) continue;
+      const size_t src = static_cast<size_t>(it - neighbors_.begin()) * stride_;
+      // The owner changed: each entry transforms as its sub-model says.
+      const bool swapped = oi != owner;
+      for (int s = 0; s < stride_; ++s)
+        history[static_cast<size_t>(k) * stride_ + s] = (swapped ? swap_sign_[s] : 1.0) * history_[src + s];
     }
   }
-  offsets_.swap(new_offsets);
-  neighbors_.swap(new_neighbors);
-  history_.swap(new_history);
-  x_at_build_ = p.x;
-  ++builds_;
+  return history;
 }
 
 void NeighborList::save_state(StateWriter& w) const {

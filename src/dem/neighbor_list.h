@@ -63,6 +63,13 @@ class NeighborList {
   // Cells no smaller than one contact's reach, grown until there are at most cells_per_particle
   // cells a particle (a sparse, spread-out scene must not ask for a grid the size of its box).
   Grid make_grid(const Particles& p, double cells_per_particle) const;
+  // The steps of build(): the particles sorted into the grid's cells (cell_start_, cell_items_,
+  // cell_index_); every pair within reach, as offsets and sorted neighbours; the history of the
+  // pairs that were in the old list, carried to their new places.
+  void bin_particles(const Particles& p, const Grid& g);
+  void find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets, std::vector<uint32_t>& neighbors) const;
+  std::vector<double> carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
+                                    const std::vector<uint32_t>* old_of_new) const;
 
   double skin_;
   PeriodicY periodic_;
