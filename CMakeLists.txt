@@ -215,6 +215,7 @@ if(CATKIN_ENABLE_TESTING)
     test_contact_normal
     test_contact_tangential
     test_cohesion_bonds
+    test_cohesion_sjkr
     test_friction_rolling
     test_clumps
     test_time_step_guard

@@ -8,12 +8,13 @@
 #include <variant>
 
 #include "dem/contact_model_spec.h"
+#include "dem/cohesion_sjkr.h"
 #include "dem/contact_models.h"
 
 namespace tillage::dem::detail {
 
 using NormalChoice = std::variant<HertzNormal>;
-using CohesionChoice = std::variant<NoCohesion, JkrCohesion>;
+using CohesionChoice = std::variant<NoCohesion, JkrCohesion, SjkrCohesion>;
 using DampingChoice = std::variant<NoDamping, HertzMindlinDamping>;
 using TangentialChoice = std::variant<NoTangential, MindlinTangential>;
 using RollingChoice = std::variant<NoRolling, ConstantTorqueRolling, EpsdRolling>;
