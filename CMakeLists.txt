@@ -46,6 +46,7 @@ add_library(tillage_dem
   src/dem/clumps.cpp
   src/dem/neighbor_list.cpp
   src/dem/force_buffers.cpp
+  src/dem/contact_registry.cpp
   src/dem/pair_force.cpp
   src/dem/walls.cpp
   src/dem/bonds.cpp
@@ -215,6 +216,7 @@ if(CATKIN_ENABLE_TESTING)
     test_contact_normal
     test_contact_tangential
     test_cohesion_bonds
+    test_cohesion_sjkr
     test_friction_rolling
     test_clumps
     test_time_step_guard

@@ -24,7 +24,10 @@ struct PeriodicY {
 
 class NeighborList {
  public:
-  NeighborList(double skin, int history_stride, PeriodicY periodic = {});
+  // history_swap_sign: one entry per contact-history double, its factor when the pair's owner
+  // changes at a rebuild (i and j trade places): -1 for a quantity of i relative to j, 1 for a
+  // scalar (ContactModelSpec::history_swap_sign). Empty: no contact history.
+  NeighborList(double skin, std::vector<double> history_swap_sign, PeriodicY periodic = {});
   const PeriodicY& periodic() const { return periodic_; }
 
   double skin() const { return skin_; }
@@ -60,10 +63,18 @@ class NeighborList {
   // Cells no smaller than one contact's reach, grown until there are at most cells_per_particle
   // cells a particle (a sparse, spread-out scene must not ask for a grid the size of its box).
   Grid make_grid(const Particles& p, double cells_per_particle) const;
+  // The steps of build(): the particles sorted into the grid's cells (cell_start_, cell_items_,
+  // cell_index_); every pair within reach, as offsets and sorted neighbours; the history of the
+  // pairs that were in the old list, carried to their new places.
+  void bin_particles(const Particles& p, const Grid& g);
+  void find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets, std::vector<uint32_t>& neighbors) const;
+  std::vector<double> carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
+                                    const std::vector<uint32_t>* old_of_new) const;
 
   double skin_;
   PeriodicY periodic_;
   double range_ = 0.0;
+  std::vector<double> swap_sign_;
   int stride_;
   long builds_ = 0;
   std::vector<uint32_t> offsets_, neighbors_;
