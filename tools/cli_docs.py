@@ -9,6 +9,8 @@ import os
 import subprocess
 import sys
 
+from atomic_write import write_atomically
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # (tool, subcommands), in the order a newcomer meets them.
@@ -79,9 +81,7 @@ def main():
             print(f"cli_docs: {a.doc} does not match the tools' --help; run `make cli-docs` and commit it", file=sys.stderr)
             return 1
         return 0
-    with open(a.doc + ".partial", "w") as f:
-        f.write(text)
-    os.replace(a.doc + ".partial", a.doc)
+    write_atomically(a.doc, text)
     print(f"cli_docs: wrote {a.doc}")
     return 0
 

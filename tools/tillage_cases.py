@@ -33,6 +33,8 @@ import time
 
 import yaml
 
+from atomic_write import replace_atomically, write_atomically  # noqa: F401 (the tools' one writer)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "catkin_ws", "devel", "lib", "tillage_sim")
 RECORD = os.path.join(ROOT, "docs", "runs")
@@ -96,8 +98,7 @@ def generate_implement(tree, overrides, case_dir):
         set_dotted(params, k, v, params_path)
     os.makedirs(os.path.join(case_dir, "implement"), exist_ok=True)
     out_params = os.path.join(case_dir, "implement", name + ".yaml")
-    with open(out_params, "w") as f:
-        yaml.safe_dump(params, f, sort_keys=False)
+    write_atomically(out_params, yaml.safe_dump(params, sort_keys=False))
     gen = subprocess.run([os.path.join(BIN, "tillage_implement_gen"), out_params, "--out", os.path.join(case_dir, "urdf")],
                          capture_output=True, text=True)
     if gen.returncode != 0:
@@ -171,15 +172,12 @@ def copy_case_files(src_dir, dst_dir, names):
     if os.path.exists(os.path.join(dst_dir, "case.json")):
         os.remove(os.path.join(dst_dir, "case.json"))
     for name in sorted(names, key=lambda n: n == "case.json"):
-        tmp = os.path.join(dst_dir, name + ".partial")
         if name == "scenario.yaml":
             with open(os.path.join(src_dir, name)) as f:
-                text = portable(f.read(), src_dir)
-            with open(tmp, "w") as f:
-                f.write(text)
+                write_atomically(os.path.join(dst_dir, name), portable(f.read(), src_dir))
         else:
-            shutil.copyfile(os.path.join(src_dir, name), tmp)
-        os.replace(tmp, os.path.join(dst_dir, name))
+            source = os.path.join(src_dir, name)
+            replace_atomically(os.path.join(dst_dir, name), lambda partial: shutil.copyfile(source, partial))
 
 
 def in_record(record, *parts):
@@ -284,8 +282,7 @@ def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdo
         r = subprocess.run(cmd, capture_output=True, text=True)
         if r.returncode != 0:
             raise CaseError(f"{case_dir}: tillage_run failed ({r.returncode}): {r.stderr.strip()}")
-        with open(stamp_path, "w") as f:
-            f.write(key)
+        write_atomically(stamp_path, key)
         print(f"  {os.path.basename(case_dir)}: {time.time() - start:.0f} s", file=log, flush=True)
     if record_dir and not stamp_matches(record_dir, key):
         copy_case_files(case_dir, record_dir, RECORD_FILES)
@@ -354,15 +351,6 @@ def pyplot():
 def load_yaml(path):
     with open(path) as f:
         return yaml.safe_load(f)
-
-
-def write_atomically(path, text):
-    """Writes under a temporary name and renames: a failed report leaves no complete-looking page."""
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    tmp = path + ".partial"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def run_report_cli(doc, config, runs, record):

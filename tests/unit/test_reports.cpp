@@ -155,6 +155,14 @@ TEST(CaseSelection, OnlyPicksNamedCasesAndRefusesAnUnknownName) {
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
+// The tools' one writer (tools/atomic_write.py): a failed write leaves the old file or none, and no
+// partial file (the checks are in check_atomic_write.py, which exits non-zero at the first that fails).
+TEST(AtomicWrite, AFailedWriteLeavesTheOldFileAndASuccessfulOneTheNew) {
+  const std::string src = TILLAGE_SOURCE_DIR;
+  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_atomic_write.py";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
 TEST(ValidationReport, AMissingConfigFailsWithoutWritingThePage) {
   const std::string src = TILLAGE_SOURCE_DIR;
   const std::string doc = "/tmp/tillage_validation_report_missing.md";
