@@ -57,6 +57,7 @@ add_library(tillage_dem
   src/dem/tool.cpp
   src/dem/triangle_query.cpp
   src/dem/tool_contact.cpp
+  src/dem/atomic_file.cpp
   src/dem/binary_io.cpp
   src/dem/state_archive.cpp
   src/dem/simulation_state.cpp
@@ -236,6 +237,7 @@ if(CATKIN_ENABLE_TESTING)
     test_package_form
     test_run_figures
     test_checkpoint
+    test_atomic_file
     test_fuzz_loaders
   )
   foreach(t ${UNIT_TESTS})

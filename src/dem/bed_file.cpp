@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "dem/atomic_file.h"
 #include "dem/binary_io.h"
 
 namespace tillage::dem {

@@ -107,9 +107,6 @@ class ByteReader {
   size_t pos_ = 0;
 };
 
-// Writes `bytes` to `path` under a temporary name, flushed to disk, then renames it: a reader
-// sees the old file or the whole new one, never part of one. Throws ConfigError naming the file.
-void write_file_atomically(const std::string& path, const std::string& bytes);
 // The whole file; ConfigError naming it if it cannot be read.
 std::string read_file_bytes(const std::string& path, const std::string& what);
 

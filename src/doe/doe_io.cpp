@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "dem/atomic_file.h"
 #include "dem/types.h"
 
 namespace tillage::doe {
@@ -103,10 +104,7 @@ Table read_csv(const std::string& path) {
 }
 
 void write_csv(const std::string& path, const Table& t) {
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw ConfigError("cannot write '" + tmp + "'");
+  dem::write_file_atomically(path, [&t](std::ostream& out) {
     out << std::setprecision(12);
     for (size_t c = 0; c < t.columns.size(); ++c) out << (c ? "," : "") << t.columns[c];
     out << "\n";
@@ -114,8 +112,7 @@ void write_csv(const std::string& path, const Table& t) {
       for (size_t c = 0; c < r.size(); ++c) out << (c ? "," : "") << r[c];
       out << "\n";
     }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ConfigError("cannot rename '" + tmp + "' to '" + path + "'");
+  });
 }
 
 namespace {

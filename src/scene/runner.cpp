@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 
+#include "dem/atomic_file.h"
 #include "dem/bed_file.h"
 #include "dem/state_archive.h"
 #include "metrics/bed_metrics.h"
@@ -317,19 +318,6 @@ std::vector<std::string> ScenarioRunner::active_modules() const {
 }
 
 namespace {
-void write_atomically(const std::filesystem::path& target, const std::string& content) {
-  const std::filesystem::path tmp = target.string() + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
-    if (!out) throw std::runtime_error("write failed: " + tmp.string());
-  }
-  std::filesystem::rename(tmp, target);
-}
-}  // namespace
-
-namespace {
 // Seed 003's markers before and after the pass, with their fates (TillagePass::marker_fates).
 std::string markers_csv(const TillagePass& pass, const dem::Simulation& sim) {
   const dem::Particles& p = sim.particles();
@@ -354,7 +342,7 @@ void write_particles_csv(const std::string& dir, const dem::Particles& p) {
   for (size_t i = 0; i < p.size(); ++i)
     csv << p.id[i] << "," << p.x[i].x() << "," << p.x[i].y() << "," << p.x[i].z() << "," << p.x0[i].x() << "," << p.x0[i].y()
         << "," << p.x0[i].z() << "," << p.radius[i] << "," << int(p.layer[i]) << "\n";
-  write_atomically(std::filesystem::path(dir) / "particles.csv", csv.str());
+  dem::write_file_atomically(std::filesystem::path(dir) / "particles.csv", csv.str());
 }
 
 void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, const std::vector<Metric>& metrics) {
@@ -382,10 +370,11 @@ void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, con
     csv << "\n";
   }
   const std::filesystem::path d(dir);
-  write_atomically(d / "timeseries.csv", csv.str());
-  if (runner.pass() && !runner.pass()->markers().empty()) write_atomically(d / "markers.csv", markers_csv(*runner.pass(), runner.simulation()));
-  write_atomically(d / "figure_data.json", figure_data(runner).dump(1) + "\n");
-  write_atomically(d / "metrics.json", j.dump(2) + "\n");  // last: its presence means a complete run
+  dem::write_file_atomically(d / "timeseries.csv", csv.str());
+  if (runner.pass() && !runner.pass()->markers().empty())
+    dem::write_file_atomically(d / "markers.csv", markers_csv(*runner.pass(), runner.simulation()));
+  dem::write_file_atomically(d / "figure_data.json", figure_data(runner).dump(1) + "\n");
+  dem::write_file_atomically(d / "metrics.json", j.dump(2) + "\n");  // last: its presence means a complete run
 }
 
 }  // namespace tillage::scene

@@ -15,11 +15,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <unordered_map>
 
+#include "dem/atomic_file.h"
 #include "dem/tool_contact.h"
 
 namespace fs = std::filesystem;
@@ -69,14 +69,14 @@ vtkNew<vtkDoubleArray> double_array(const std::string& name, int components, vtk
 }
 
 void write_polydata(vtkPolyData* data, const fs::path& path) {
-  const fs::path partial = path.string() + ".partial";
-  vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetFileName(partial.c_str());
-  w->SetInputData(data);
-  w->SetDataModeToAppended();
-  w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw std::runtime_error("cannot write " + partial.string());
-  fs::rename(partial, path);
+  dem::write_file_atomically_by_name(path, [data](const std::string& partial) {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetFileName(partial.c_str());
+    w->SetInputData(data);
+    w->SetDataModeToAppended();
+    w->SetCompressorTypeToZLib();
+    if (w->Write() != 1) throw std::runtime_error("cannot write " + partial);
+  });
 }
 
 vtkNew<vtkStringArray> names_array(const std::string& name, const std::vector<std::string>& names) {
@@ -246,13 +246,7 @@ void VtkSeries::finish() const {
       x << "    <DataSet timestep=\"" << times_[k] << "\" group=\"\" part=\"" << part << "\" name=\"" << kParts[part]
         << "\" file=\"" << frame_file(kParts[part], k) << "\"/>\n";
   x << "  </Collection>\n</VTKFile>\n";
-  const std::string partial = pvd_ + ".partial";
-  {
-    std::ofstream out(partial, std::ios::trunc);
-    out << x.str();
-    if (!out) throw std::runtime_error("cannot write " + partial);
-  }
-  fs::rename(partial, pvd_);
+  dem::write_file_atomically(pvd_, x.str());
 }
 
 }  // namespace tillage::scene

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dem/atomic_file.h"
 #include "dem/types.h"
 #include "doe/doe_io.h"
 #include "doe/optimize.h"
@@ -322,7 +323,9 @@ size_t run_points(const YAML::Node& base, const std::string& base_path, const st
     const fs::path dir = out / ("point_" + std::to_string(i + 1));
     if (fs::exists(dir / "metrics.json")) continue;
     fs::create_directories(dir);
-    std::ofstream(dir / "scenario.yaml") << point_scenario(base, base_path, specs, points[i]) << "\n";
+    dem::write_file_atomically(dir / "scenario.yaml", [&](std::ostream& f) {
+      f << point_scenario(base, base_path, specs, points[i]) << "\n";
+    });
     todo.push_back(i);
   }
   std::printf("run: %zu points, %zu to run, %d jobs\n", points.size(), todo.size(), jobs);
@@ -440,7 +443,7 @@ int cmd_calibrate_repose(const CalibrateOptions& a) {
   for (const auto& f : factors) names.push_back(f.name);
   const doe::Fit fit = doe::fit_model(coded, y, doe::model_terms(doe::ModelKind::quadratic, k), names);
   print_fit(fit, response);
-  std::ofstream(out / "fit.json") << doe::fit_to_json(fit, response, "quadratic").dump(2) << "\n";
+  dem::write_file_atomically(out / "fit.json", doe::fit_to_json(fit, response, "quadratic").dump(2) + "\n");
   const auto [lo, hi] = doe::predicted_range(fit, k);
   if (target < lo || target > hi) {
     std::ostringstream m;
@@ -471,13 +474,11 @@ int cmd_calibrate_repose(const CalibrateOptions& a) {
   for (int f = 0; f < k; ++f) calibrated["factors"][factors[f].name] = solution[f];
   calibrated["materials"] = sc["materials"];
   calibrated["interactions"] = sc["interactions"];
-  {
-    std::ofstream f(out / "calibrated_soil.yaml.partial");
+  dem::write_file_atomically(out / "calibrated_soil.yaml", [&](std::ostream& f) {
     f << "# Calibrated by tillage_doe calibrate-repose on " << scenario << ": Box-Behnken (" << d.rows()
       << " runs), quadratic fit R2 " << fit.r2 << ", solved for " << target << " deg and re-simulated.\n"
       << calibrated << "\n";
-  }
-  fs::rename(out / "calibrated_soil.yaml.partial", out / "calibrated_soil.yaml");
+  });
   std::printf("\ncalibrate-repose: target %.3f deg, predicted %.3f deg, achieved %.3f deg (re-simulated)\n", target,
               o.responses[0], achieved);
   for (int f = 0; f < k; ++f) std::printf("  %-20s %.6g\n", factors[f].name.c_str(), solution[f]);

@@ -1,12 +1,13 @@
 // Runs the stiff and extreme cases of the stability study and writes them as a Markdown table.
 // Options: tillage_stability --help (docs/cli.md).
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 
+#include "dem/atomic_file.h"
 #include "dem/stability_cases.h"
+#include "dem/types.h"
 #include "tools/cli.h"
 
 int main(int argc, char** argv) {
@@ -36,11 +37,10 @@ int main(int argc, char** argv) {
       if (ch == '|') ch = '/';
     md << row << msg << " |\n";
   }
-  std::ofstream f(out + ".partial");
-  f << md.str();
-  f.close();
-  if (!f || std::rename((out + ".partial").c_str(), out.c_str()) != 0) {
-    std::cerr << "tillage_stability: error: cannot write " << out << "\n";
+  try {
+    tillage::dem::write_file_atomically(out, md.str());
+  } catch (const tillage::dem::ConfigError& e) {
+    std::cerr << "tillage_stability: error: " << e.what() << "\n";
     return tillage::tools::kFailed;
   }
   std::cout << "tillage_stability: wrote " << out << "\n";
