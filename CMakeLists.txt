@@ -128,6 +128,8 @@ add_library(tillage_scene
   src/metrics/strip_walls.cpp
   src/metrics/clods.cpp
   src/metrics/field_rows.cpp
+  src/metrics/online_loads.cpp
+  src/metrics/soil_state.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_yaml nlohmann_json::nlohmann_json)
@@ -193,7 +195,7 @@ target_compile_options(soil_state_node PRIVATE ${TILLAGE_WARNINGS})
 
 add_executable(metrics_node src/nodes/metrics_node.cpp)
 target_include_directories(metrics_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(metrics_node nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
+target_link_libraries(metrics_node tillage_scene ${catkin_LIBRARIES})
 target_compile_options(metrics_node PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- install
@@ -238,6 +240,7 @@ if(CATKIN_ENABLE_TESTING)
     test_run_figures
     test_checkpoint
     test_atomic_file
+    test_online_metrics
     test_fuzz_loaders
   )
   foreach(t ${UNIT_TESTS})

@@ -1,7 +1,9 @@
 // soil_state_node: the soil's state from soil_dem_node's particle cloud (soil/particles): the
 // surface height map as a PointCloud2 of cell tops (viewable in rviz), the bonds broken since
 // the first cloud, per region along the travel direction, and seed 003's markers (soil/markers:
-// the weeds' grains and the seedlings' stems with their fates, where the scene has them).
+// the weeds' grains and the seedlings' stems with their fates, where the scene has them). The
+// height map and the breakage count are metrics' (height_grid, BondBreakageByRegion); the node
+// converts messages.
 //   ~cell (m, height-map cell)  ~region_length (m, breakage regions along x)
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
@@ -9,16 +11,16 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <array>
-#include <cmath>
-#include <map>
+#include <vector>
 
+#include "metrics/soil_state.h"
 #include "metrics/tillage_metrics.h"
 
 namespace {
 
 class SoilStateNode {
  public:
-  SoilStateNode(ros::NodeHandle& nh, double cell, double region) : cell_(cell), region_(region) {
+  SoilStateNode(ros::NodeHandle& nh, double cell, double region) : cell_(cell), region_(region), breakage_(region) {
     height_pub_ = nh.advertise<sensor_msgs::PointCloud2>("soil/height_map", 2);
     breakage_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("soil/bond_breakage", 2);
     markers_pub_ = nh.advertise<sensor_msgs::PointCloud2>("soil/markers", 2);
@@ -29,48 +31,45 @@ class SoilStateNode {
   void on_cloud(const sensor_msgs::PointCloud2& c) {
     std::vector<tillage::dem::Vec3> x;
     std::vector<double> r;
-    std::map<uint32_t, float> bonds;
-    sensor_msgs::PointCloud2ConstIterator<float> ix(c, "x"), iy(c, "y"), iz(c, "z"), ir(c, "radius"), ib(c, "bonds"), id(c, "id");
-    std::map<long, long> broken;  // region -> bond ends lost
+    std::vector<tillage::metrics::GrainBonds> bonds;
+    sensor_msgs::PointCloud2ConstIterator<float> ix(c, "x"), iy(c, "y"), iz(c, "z"), ir(c, "radius"), ib(c, "bonds"),
+        id(c, "id");
     for (; ix != ix.end(); ++ix, ++iy, ++iz, ++ir, ++ib, ++id) {
       x.emplace_back(*ix, *iy, *iz);
       r.push_back(*ir);
-      const uint32_t pid = static_cast<uint32_t>(*id);
-      auto first = initial_bonds_.emplace(pid, *ib).first;
-      if (*ib < first->second) broken[std::lround(std::floor(*ix / region_))] += std::lround(first->second - *ib);
+      bonds.push_back({static_cast<uint32_t>(*id), *ix, *ib});
     }
-    const tillage::metrics::HeightGrid g = tillage::metrics::height_grid(x, r, cell_);
-    sensor_msgs::PointCloud2 h;
-    h.header = c.header;
-    sensor_msgs::PointCloud2Modifier m(h);
-    m.setPointCloud2FieldsByString(1, "xyz");
-    size_t n = 0;
-    for (double v : g.height) n += std::isfinite(v);
-    m.resize(n);
-    sensor_msgs::PointCloud2Iterator<float> ox(h, "x"), oy(h, "y"), oz(h, "z");
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        if (!std::isfinite(g.at(i, j))) continue;
-        *ox = static_cast<float>(g.x0 + (i + 0.5) * g.cell);
-        *oy = static_cast<float>(g.y0 + (j + 0.5) * g.cell);
-        *oz = static_cast<float>(g.at(i, j));
-        ++ox, ++oy, ++oz;
-      }
-    height_pub_.publish(h);
+    publish_height_map(c.header, tillage::metrics::cell_tops(tillage::metrics::height_grid(x, r, cell_)));
     diagnostic_msgs::DiagnosticArray a;
     a.header = c.header;
     diagnostic_msgs::DiagnosticStatus s;
     s.name = "bond_breakage";
     s.message = "bonds broken since the first cloud, per " + std::to_string(region_) + " m of x (key: region start, m)";
-    for (const auto& [k, ends] : broken) {
+    for (const tillage::metrics::RegionBreakage& b : breakage_.update(bonds)) {
       diagnostic_msgs::KeyValue kv;
-      kv.key = std::to_string(k * region_);
-      kv.value = std::to_string(ends / 2);  // each bond has two ends
+      kv.key = std::to_string(b.region_start);
+      kv.value = std::to_string(b.bonds_broken);
       s.values.push_back(kv);
     }
     a.status.push_back(s);
     breakage_pub_.publish(a);
     publish_markers(c);
+  }
+
+  void publish_height_map(const std_msgs::Header& header, const std::vector<tillage::dem::Vec3>& tops) {
+    sensor_msgs::PointCloud2 h;
+    h.header = header;
+    sensor_msgs::PointCloud2Modifier m(h);
+    m.setPointCloud2FieldsByString(1, "xyz");
+    m.resize(tops.size());
+    sensor_msgs::PointCloud2Iterator<float> ox(h, "x"), oy(h, "y"), oz(h, "z");
+    for (const tillage::dem::Vec3& t : tops) {
+      *ox = static_cast<float>(t.x());
+      *oy = static_cast<float>(t.y());
+      *oz = static_cast<float>(t.z());
+      ++ox, ++oy, ++oz;
+    }
+    height_pub_.publish(h);
   }
 
   // The cloud's marked particles (marker > 0) with their fates, as they are now.
@@ -98,7 +97,7 @@ class SoilStateNode {
     markers_pub_.publish(out);
   }
   double cell_, region_;
-  std::map<uint32_t, float> initial_bonds_;
+  tillage::metrics::BondBreakageByRegion breakage_;
   ros::Publisher height_pub_, breakage_pub_, markers_pub_;
   ros::Subscriber sub_;
 };
