@@ -46,12 +46,12 @@ Json surface_profiles(const Scenario& s, const TillagePass& pass, const dem::Sim
   const auto on_bed = metrics::resting_on_bed(p, 0.0, 0.01, sim.config().periodic_y);
   const auto on_prepared_bed = metrics::resting_on_bed(prepared, 0.0, 0.01, sim.config().periodic_y);
   const auto walls = pass.strip_walls(p);
-  const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
+  const double spacing = pr.sample_spacing();
   Json y = Json::array();
   for (int k = 0; k < pr.samples; ++k) y.push_back(pr.y_lo + k * spacing);
   Json stations = Json::array();
   for (int k = 0; k < pr.stations; ++k) {
-    const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
+    const double x = pr.station_x(k);
     const auto before = metrics::surface_profile(prepared, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &on_prepared_bed);
     const auto after = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &on_bed);
     Json strip = nullptr;

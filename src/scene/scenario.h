@@ -128,8 +128,8 @@ struct MetricsSpec {
   double wall_clearance = 0.1;               // m: ... while the implement's front is this far from the front wall
   // Seeds 001/002: the work zone (by the grains' starting positions), and which count is
   // crushing_rate_pct: bonds_in_bin, bonds broken over bonds formed anywhere in the bin (seed 001's
-  // 82 496 of 86 838); grains_in_zone, the zone's grains with a broken bond over its grains (seed 002
-  // eq 34); bonds_in_zone, the share of the zone's bonds (both grains in it) that broke.
+  // count, docs/metrics.md); grains_in_zone, the zone's grains with a broken bond over its grains
+  // (seed 002 eq 34); bonds_in_zone, the share of the zone's bonds (both grains in it) that broke.
   std::optional<RegionSpec> crushing_zone;
   std::string crushing_count = "bonds_in_zone";
   // Sieve sizes (m): for each, clod_mass_under_<mm>mm_pct of the zone's grains (clods: grains joined
@@ -147,6 +147,11 @@ struct MetricsSpec {
     // Gaussian smoothing wall_smoothing (0: the grains' mean radius) around the strip's centre,
     // the middle of flatness_y.
     double wall_depth = 0.0, wall_smoothing = 0.0;
+    // Station k's x (k from 0): evenly spaced from x_lo to x_hi, one station in the middle.
+    double station_x(int k) const {
+      return stations == 1 ? 0.5 * (x_lo + x_hi) : x_lo + (x_hi - x_lo) * k / (stations - 1);
+    }
+    double sample_spacing() const { return (y_hi - y_lo) / (samples - 1); }  // m between profile samples
   };
   std::optional<Profiles> surface;
   std::optional<RegionSpec> ridge;           // where thrown soil builds the ridge (seed 003)

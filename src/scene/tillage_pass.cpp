@@ -102,7 +102,8 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
   if (spec.periodic_tools) tools.periodic_tools = *spec.periodic_tools;
   if (spec.periodic_tools == dem::PeriodicTools::section) {
     try {
-      // Soil rises at most a ridge's height (0.24 m in our scenes) above its surface.
+      // Soil the tools reach rises at most a ridge's height above the surface; 0.25 m allows for
+      // the highest ridge a scene builds.
       dem::check_tools_fold_into_section(tools, sim.config().periodic_y, t0_, surface_ + 0.25);
     } catch (const ConfigError& e) {
       throw ConfigError(std::string("machine.start (machine.periodic_tools: section): ") + e.what());
@@ -125,8 +126,8 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     const std::vector<char> soil = soil_mask(metrics::resting_on_bed(sim.particles(), 0.0, 0.01, sim.config().periodic_y));
     const auto& pr = *s.metrics.surface;
     for (int k = 0; k < pr.stations; ++k) {
-      const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
-      const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
+      const double x = pr.station_x(k);
+      const double spacing = pr.sample_spacing();
       crest_before_.push_back(metrics::surface_profile(sim.particles(), x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &soil));
     }
   }
@@ -405,22 +406,24 @@ std::vector<std::string> TillagePass::modules() const {
   return m;
 }
 
-bool TillagePass::in_load_window(const LoadSample& s) const {
-  const double from = (1.0 - scenario_.metrics.steady_fraction) * scenario_.run.tillage_time;
-  return s.time >= from - 1e-12 && s.front <= scenario_.bin.length - scenario_.metrics.wall_clearance;
+double TillagePass::steady_window_start() const {
+  return (1.0 - scenario_.metrics.steady_fraction) * scenario_.run.tillage_time;
 }
 
+bool TillagePass::in_load_window(const LoadSample& s) const {
+  return s.time >= steady_window_start() - 1e-12 && s.front <= scenario_.bin.length - scenario_.metrics.wall_clearance;
+}
+
+// One reader per metric module, in the order metrics.json lists them.
 std::vector<Metric> TillagePass::metrics() const {
-  std::vector<Metric> m = load_metrics();
-  if (scenario_.run.rest_max_time > 0.0) {
-    m.push_back({"soil_at_rest", rested_at_ >= 0 ? 1.0 : 0.0});
-    m.push_back({"rest_time_s", sim_.time() - pass_end_time()});
-  }
-  const dem::Particles& p = sim_.particles();
+  std::vector<Metric> m;
   const auto append = [&m](std::vector<Metric> more) { m.insert(m.end(), more.begin(), more.end()); };
+  append(load_metrics());
+  append(rest_metrics());
+  const dem::Particles& p = sim_.particles();
   if (scenario_.metrics.crushing_zone) append(crushing_metrics(p));
   // The surface and the ridge are the tops of the soil resting on the bed: grains still in the
-  // air (the rotor throws some 2 m up) would stand for them.
+  // air (a rotor throws some high) would stand for them.
   const std::vector<char> on_bed = scenario_.metrics.surface || scenario_.metrics.ridge
                                        ? metrics::resting_on_bed(p, 0.0, 0.01, sim_.config().periodic_y)
                                        : std::vector<char>{};
@@ -429,59 +432,71 @@ std::vector<Metric> TillagePass::metrics() const {
   if (!crest_before_.empty()) append(hilling_metrics(p, on_bed));
   if (!markers_.empty()) append(marker_metrics());
   if (scenario_.metrics.soil_fall_rate) append(fall_rate_metrics(p));
-  if (scenario_.metrics.inversion) {
-    int tag = 0;
-    for (size_t l = 0; l < scenario_.bed.layers.size(); ++l)
-      if (scenario_.bed.layers[l].name == scenario_.metrics.inversion_layer) tag = static_cast<int>(l + 1);
-    m.push_back({"inversion_pct", metrics::layer_inversion_pct(p, tag, region_box(*scenario_.metrics.inversion, surface_), surface_,
-                                                               scenario_.metrics.inversion_depth)});
-  }
+  if (scenario_.metrics.inversion) append(inversion_metrics(p));
   return m;
 }
 
-std::vector<Metric> TillagePass::load_metrics() const {
+std::vector<Metric> TillagePass::rest_metrics() const {
+  if (!(scenario_.run.rest_max_time > 0.0)) return {};
+  return {{"soil_at_rest", rested_at_ >= 0 ? 1.0 : 0.0}, {"rest_time_s", sim_.time() - pass_end_time()}};
+}
+
+std::vector<Metric> TillagePass::inversion_metrics(const dem::Particles& p) const {
+  int tag = 0;
+  for (size_t l = 0; l < scenario_.bed.layers.size(); ++l)
+    if (scenario_.bed.layers[l].name == scenario_.metrics.inversion_layer) tag = static_cast<int>(l + 1);
+  return {{"inversion_pct", metrics::layer_inversion_pct(p, tag, region_box(*scenario_.metrics.inversion, surface_),
+                                                         surface_, scenario_.metrics.inversion_depth)}};
+}
+
+TillagePass::SteadyLoads TillagePass::steady_loads() const {
   // Loads: averaged over the last steady_fraction of the pass, when the implement is in the soil,
   // until its front comes within wall_clearance of the front wall: the soil it pushes ahead of it
-  // is then held by the wall, and the draft rises by half or more in the last tenth of a metre.
-  const double from = (1.0 - scenario_.metrics.steady_fraction) * scenario_.run.tillage_time;
-  const double until_front = scenario_.bin.length - scenario_.metrics.wall_clearance;
-  std::vector<double> times, draft, vertical, lateral, depth, power, torque, spin;
-  double window_start = 0.0, window_end = 0.0;
+  // is then held by the wall and the draft rises (docs/metrics.md).
+  SteadyLoads l;
   for (const auto& s : samples_) {
     if (!in_load_window(s)) continue;
-    if (draft.empty()) window_start = s.time;
-    window_end = s.time;
-    times.push_back(s.time);
-    torque.push_back(s.shaft_torque);
-    spin.push_back(s.passive_speed);
-    draft.push_back(s.draft);
-    vertical.push_back(s.vertical);
-    lateral.push_back(s.lateral);
-    depth.push_back(s.depth);
-    power.push_back(s.power);
+    l.times.push_back(s.time);
+    l.torque.push_back(s.shaft_torque);
+    l.spin.push_back(s.passive_speed);
+    l.draft.push_back(s.draft);
+    l.vertical.push_back(s.vertical);
+    l.lateral.push_back(s.lateral);
+    l.depth.push_back(s.depth);
+    l.power.push_back(s.power);
   }
-  if (draft.size() < 2 * kLoadBatches)
-    throw ConfigError("tillage pass: " + std::to_string(draft.size()) + " load samples in the steady window (after " +
-                      std::to_string(from) + " s of the pass, metrics.steady_fraction = " + std::to_string(scenario_.metrics.steady_fraction) +
-                      ", front of the implement short of x = " + std::to_string(until_front) + " m, metrics.wall_clearance = " +
-                      std::to_string(scenario_.metrics.wall_clearance) + " m); at least " + std::to_string(2 * kLoadBatches) +
-                      " are needed; the pass ran " + std::to_string(pass_end_time() - t0_) + " s of run.tillage_time = " +
-                      std::to_string(scenario_.run.tillage_time) + " s: raise steady_fraction, lower wall_clearance, or set the " +
-                      "tillage_time to the pass the bin allows");
+  if (l.draft.size() < 2 * kLoadBatches)
+    throw ConfigError(
+        "tillage pass: " + std::to_string(l.draft.size()) + " load samples in the steady window (after " +
+        std::to_string(steady_window_start()) + " s of the pass, metrics.steady_fraction = " +
+        std::to_string(scenario_.metrics.steady_fraction) + ", front of the implement short of x = " +
+        std::to_string(scenario_.bin.length - scenario_.metrics.wall_clearance) +
+        " m, metrics.wall_clearance = " + std::to_string(scenario_.metrics.wall_clearance) + " m); at least " +
+        std::to_string(2 * kLoadBatches) + " are needed; the pass ran " + std::to_string(pass_end_time() - t0_) +
+        " s of run.tillage_time = " + std::to_string(scenario_.run.tillage_time) +
+        " s: raise steady_fraction, lower wall_clearance, or set the " + "tillage_time to the pass the bin allows");
+  return l;
+}
+
+std::vector<Metric> TillagePass::load_metrics() const {
+  const SteadyLoads l = steady_loads();
+  const double window = l.times.back() - l.times.front();
   // The loads' errors are taken about their trend: the draft may still rise through the window as
   // soil piles up ahead of the tool; that rise, reported as draft_force_N_rise, would otherwise
   // read as noise.
-  const auto sem = [&](const std::vector<double>& v) { return metrics::batch_means_sem_about_trend(times, v, kLoadBatches); };
-  std::vector<Metric> m{{"draft_force_N_mean", metrics::mean(draft)},
-                        {"draft_force_N_sem", sem(draft)},
-                        {"draft_force_N_rise", metrics::trend_slope(times, draft) * (window_end - window_start)},
-                        {"vertical_force_N_mean", metrics::mean(vertical)},
-                        {"vertical_force_N_sem", sem(vertical)},
-                        {"lateral_force_N_mean", metrics::mean(lateral)},
-                        {"load_window_s", window_end - window_start},
-                        {"tillage_depth_mm_mean", 1000.0 * metrics::mean(depth)},
-                        {"tillage_depth_stability_pct", metrics::stability_pct(depth)},
-                        {"power_kW_mean", 1e-3 * metrics::mean(power)},
+  const auto sem = [&](const std::vector<double>& v) {
+    return metrics::batch_means_sem_about_trend(l.times, v, kLoadBatches);
+  };
+  std::vector<Metric> m{{"draft_force_N_mean", metrics::mean(l.draft)},
+                        {"draft_force_N_sem", sem(l.draft)},
+                        {"draft_force_N_rise", metrics::trend_slope(l.times, l.draft) * window},
+                        {"vertical_force_N_mean", metrics::mean(l.vertical)},
+                        {"vertical_force_N_sem", sem(l.vertical)},
+                        {"lateral_force_N_mean", metrics::mean(l.lateral)},
+                        {"load_window_s", window},
+                        {"tillage_depth_mm_mean", 1000.0 * metrics::mean(l.depth)},
+                        {"tillage_depth_stability_pct", metrics::stability_pct(l.depth)},
+                        {"power_kW_mean", 1e-3 * metrics::mean(l.power)},
                         {"max_overlap_pct", 100.0 * sim_.max_overlap_seen()},
                         {"tool_time_s", sim_.tools()->seconds_in_tools},
                         {"stopped_at_front_wall", stopped_at_ >= 0 ? 1.0 : 0.0}};
@@ -492,12 +507,12 @@ std::vector<Metric> TillagePass::load_metrics() const {
     passive = passive || tools.link(i).spec().joint == dem::JointKind::passive;
   }
   if (driven) {
-    m.push_back({"shaft_torque_Nm_mean", -metrics::mean(torque)});  // the drive's torque
-    m.push_back({"shaft_torque_Nm_sem", sem(torque)});
+    m.push_back({"shaft_torque_Nm_mean", -metrics::mean(l.torque)});  // the drive's torque
+    m.push_back({"shaft_torque_Nm_sem", sem(l.torque)});
   }
   if (passive) {
-    m.push_back({"passive_spin_rad_s_mean", metrics::mean(spin)});
-    m.push_back({"passive_spin_rad_s_sem", sem(spin)});
+    m.push_back({"passive_spin_rad_s_mean", metrics::mean(l.spin)});
+    m.push_back({"passive_spin_rad_s_sem", sem(l.spin)});
   }
   return m;
 }
@@ -526,10 +541,10 @@ std::vector<Metric> TillagePass::crushing_metrics(const dem::Particles& p) const
   for (const dem::Bond& b : sim_.bonds()->bonds()) intact_pairs.push_back({b.i, b.j});
   if (broken_pairs.empty() && intact_pairs.empty()) throw ConfigError("metrics.crushing_rate: the bed holds no bond");
   const metrics::Box zone = region_box(*scenario_.metrics.crushing_zone, surface_);
-  // The papers count differently: seed 001 the bonds broken of all formed in its bin (82 496 of
-  // 86 838), seed 002 (eq 34) the work zone's grains with a broken bond; the full machines here read
-  // the share of the work zone's bonds that broke. Each scene reports its count as crushing_rate_pct
-  // and the others beside it; the error of each is the scatter of five slabs along the travel.
+  // The papers count differently (docs/metrics.md): seed 001 the bonds broken of all formed in its
+  // bin, seed 002 (eq 34) the work zone's grains with a broken bond; the full machines here read the
+  // share of the work zone's bonds that broke. Each scene reports its count as crushing_rate_pct and
+  // the others beside it; the error of each is the scatter of five slabs along the travel.
   double bed_lo = 1e300, bed_hi = -1e300;  // the bonded grains' starting x
   for (const std::vector<metrics::IndexPair>* pairs : std::initializer_list<const std::vector<metrics::IndexPair>*>{&broken_pairs, &intact_pairs})
     for (const auto& b : *pairs) bed_lo = std::min(bed_lo, p.x0[b.first].x()), bed_hi = std::max(bed_hi, p.x0[b.first].x() + 1e-9);
@@ -571,7 +586,7 @@ std::vector<std::optional<metrics::StripWalls>> TillagePass::strip_walls(const d
   const double r_mean = p.mean_radius();
   const double station_gap = pr.stations == 1 ? pr.x_hi - pr.x_lo : (pr.x_hi - pr.x_lo) / (pr.stations - 1);
   for (int k = 0; k < pr.stations; ++k) {
-    const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
+    const double x = pr.station_x(k);
     // The grains that started in this station's slab at the wall depth, slabs edge to edge.
     const metrics::WallSlice slice{x, std::max(0.5 * station_gap, 2.0 * r_mean), surface_ - pr.wall_depth, 2.0 * r_mean,
                                    pr.y_lo, pr.y_hi, 0.5 * (pr.flat_y_lo + pr.flat_y_hi),
@@ -587,10 +602,10 @@ std::vector<std::optional<metrics::StripWalls>> TillagePass::strip_walls(const d
 
 std::vector<Metric> TillagePass::surface_metrics(const dem::Particles& p, const std::vector<char>& on_bed) const {
   const auto& pr = *scenario_.metrics.surface;
-  const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
+  const double spacing = pr.sample_spacing();
   std::vector<double> flat;
   for (int k = 0; k < pr.stations; ++k) {
-    const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
+    const double x = pr.station_x(k);
     std::vector<double> h = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &on_bed);
     const std::vector<double> core = metrics::samples_within(h, pr.y_lo, spacing, pr.flat_y_lo, pr.flat_y_hi);
     if (core.size() >= 2) flat.push_back(metrics::sample_std(core));
@@ -719,11 +734,11 @@ std::vector<Metric> TillagePass::marker_metrics() const {
 std::vector<Metric> TillagePass::hilling_metrics(const dem::Particles& p, const std::vector<char>& on_bed) const {
   const auto& pr = *scenario_.metrics.surface;
   const metrics::RidgeProfile& rp = *scenario_.bed.ridges;
-  const double spacing = (pr.y_hi - pr.y_lo) / (pr.samples - 1);
+  const double spacing = pr.sample_spacing();
   const std::vector<char> soil = soil_mask(on_bed);
   std::vector<double> rise;
   for (int k = 0; k < pr.stations; ++k) {
-    const double x = pr.stations == 1 ? 0.5 * (pr.x_lo + pr.x_hi) : pr.x_lo + (pr.x_hi - pr.x_lo) * k / (pr.stations - 1);
+    const double x = pr.station_x(k);
     const std::vector<double> after = metrics::surface_profile(p, x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &soil);
     rise.push_back(metrics::crest_rise(crest_before_[k], after, pr.y_lo, spacing, rp.crest_y, 0.5 * rp.crest_width));
   }

@@ -106,7 +106,15 @@ class TillagePass {
   void carry_state(Archive& a);
   LoadSample sample() const;
   void stop_machine();
+  // The load samples of the steady window, one series per load; ConfigError if too few.
+  struct SteadyLoads {
+    std::vector<double> times, draft, vertical, lateral, depth, power, torque, spin;
+  };
+  double steady_window_start() const;  // s of the run
+  SteadyLoads steady_loads() const;
   std::vector<Metric> load_metrics() const;
+  std::vector<Metric> rest_metrics() const;
+  std::vector<Metric> inversion_metrics(const dem::Particles& p) const;
   std::vector<Metric> crushing_metrics(const dem::Particles& p) const;
   // The bonds the pass broke (particle indices now), and which particles lost one.
   std::vector<metrics::IndexPair> bonds_broken_in_pass(const dem::Particles& p) const;
