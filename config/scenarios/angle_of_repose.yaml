@@ -15,28 +15,25 @@ interactions:
 # Seed 000 printed 4.19 J/m2 for EDEM's grains, whose size it does not give; at the grains this
 # outlet passes half of it already holds the soil in the funnel (docs/validation.md). The surface energy below is
 # ours, from a sweep on this rig at its standard profile (1.2 mm grains) toward the paper's
-# measured 39 deg, everything else as printed at first: 0 / 0.1 / 0.2 / 0.25 / 0.27 J/m2 gave 20.7 /
-# 25.5 / 33.7 / 35.7 / 35.2 deg at rest, and at 0.3 the outlet arches (0.275 read 40.2 deg on a heap
-# still being fed, 96 % out). Surface energy alone stops near 36 deg; the soil-soil rolling
-# friction was then raised from the printed 0.051 to 0.1, the top of seed 000's calibration range
-# (0.05-0.1): 36.3 deg at 0.25 J/m2 with the heap at rest (it read 39.6 at 8.5 s while still
-# slumping; docs/validation.md). surface_energy_radius carries the surface energy to other grain sizes.
-# surface_energy is EDEM's JKR gamma (since 2026-12-18; it was the work of adhesion 2 gamma before, so
-# every value was halved once: new = old / 2, the same physics).
+# measured 39 deg, everything else as printed at first. Surface energy alone does not reach it
+# before the outlet arches, so the soil-soil rolling friction was raised from the printed 0.051 to
+# 0.1, the top of seed 000's calibration range (0.05-0.1); the sweep's angles are in
+# docs/scenarios.md ("What runs found") and docs/validation.md. surface_energy_radius carries the
+# surface energy to other grain sizes. surface_energy is EDEM's JKR gamma.
   - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.25,
      surface_energy_radius: 0.0012}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 
 contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
 # The calibration holds at this default step (20 % of the Rayleigh time) only: at half of it the
-# outlet arches from the start and no heap forms (3.3 % out; docs/accuracy.md).
+# outlet arches from the start and no heap forms (docs/accuracy.md).
 time_step: {max_impact_speed: 2.0}
-# The column in the closed funnel and the fall onto the plate press grains about a quarter of their
-# radius into each other on this 1 MPa soil. The guard stops only beyond 40 % (max_overlap_pct reported).
+# The column in the closed funnel and the fall onto the plate press grains into each other on this
+# 1 MPa soil. The guard, there for a run that blows up, stops only beyond 40 % (max_overlap_pct reported).
 guard: {max_overlap_fraction: 0.4}
 
 bin: {length: 0.5, width: 0.5, depth: 0.4, wall_material: steel}   # the base plate and far walls
-# flow_time caps the run; it ends when the heap rests (at about 8.9 s with the grains below).
+# flow_time caps the run; it ends when the heap rests.
 funnel: {top_diameter: 0.120, outlet_diameter: 0.018, height: 0.133, outlet_height: 0.150, material: steel, flow_time: 10.0}
 
 # The coarsest grains the 18 mm outlet passes freely (7.5 diameters; at 1.8 mm, five, it nearly jams
@@ -50,21 +47,20 @@ run:
   output_interval: 0.02
 
 profiles:
-  # 6.4 diameters across the outlet: the flow stops and starts as arches form and break, and at the
-  # 12 s cap the heap still creeps (heap_rested 0; 30.7 deg, 1087 s on 2 cores, 2026-12-17).
+  # 6.4 diameters across the outlet: the flow stops and starts as arches form and break, so the
+  # heap may still creep at the 12 s cap (heap_rested says; docs/scenarios.md, "What runs found").
   quick:
     particles: {count: 7560, radius_mean: 0.0014, radius_std: 0.00014}
     funnel: {flow_time: 12.0}
   standard: {}
-  # 39.7 deg with the heap at rest at 7.5 s, 3319 s; 0.9 mm grains (the accuracy ladder's finest
-  # level) read 42.2 deg: the angle is not converged in grain size (docs/accuracy.md).
+  # The angle is not converged in grain size (docs/accuracy.md).
   fine:
     particles: {count: 20736, radius_mean: 0.0010, radius_std: 0.00010}
     funnel: {flow_time: 12.0}
   ci:                           # rostest size (checks the plumbing, not the paper): the paper's
     # surface energy holds grains this coarse in the funnel, so this heap is cohesionless. The
-    # outlet is 4.5 of these grains wide: after 1 s of flow 61 % was out and no slope could be fitted
-    # (since the funnel wall is banded); after 2 s all of it is.
+    # outlet is 4.5 of these grains wide: the flow takes 2 s to empty the funnel (a heap still being
+    # fed gives no slope to fit, since the funnel wall is banded).
     particles: {count: 1200, radius_mean: 0.002, radius_std: 0.0002}
     funnel: {flow_time: 2.0}
     run: {settle_time: 0.3}

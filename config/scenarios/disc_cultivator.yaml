@@ -13,8 +13,7 @@ description: Disc cultivator pass over potato ridges with seedlings and weeds at
 
 materials:
   # 5 MPa, not seed 000's 1 MPa: at 1 MPa the discs pressed grains past the guard's 60 % of their
-  # radius (62 % at the standard 12 mm grains, 67 % at the quick 15 mm ones); at 5 MPa the quick
-  # pass's largest overlap was 43 % (2026-12-18).
+  # radius (docs/scenarios.md, "What runs found").
   - {name: soil, density: 2650, shear_modulus: 5.0e6, poisson: 0.3}
   - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
   # Seedling stems: green stems about as dense as water; the shear modulus is low enough that the
@@ -49,8 +48,7 @@ bed:
   # The working depth is measured from the crests' top (depth_from: crest), as the field sets it
   # with a rule on the ridge: seed 003's 60-150 mm range spans the ridge's height, and a depth from
   # the furrow bottom put the discs 130 mm under it, where the unit pushed the whole crest ahead
-  # (quick, 2026-12-18: the crest fell 103 mm, every seedling carried forward). The metrics' depths
-  # are from the furrow bottom.
+  # (docs/scenarios.md, "What runs found"). The metrics' depths are from the furrow bottom.
   ridges: {spacing: 0.9, height: 0.15, crest_width: 0.2, furrow_width: 0.2, crest_y: 0.0, depth_from: crest}
 
 # Seed 003: seedlings 150-200 mm tall, 7 per m2 (rows 900 mm apart: one every 159 mm along the row).

@@ -16,10 +16,9 @@ materials:
 interactions:
 # Seed 000's loam as calibrated on its repose rig here (config/scenarios/angle_of_repose.yaml): the
 # printed 4.19 J/m2 holds the soil in the rig's funnel at grains its outlet passes; the rig gives
-# 0.25 J/m2 at 1.2 mm grains, carried to this scene's grains by surface_energy_radius (2.3 J/m2 at
-# 11 mm), and rolling friction 0.1 (36.3 deg against the measured 39, docs/validation.md).
-# surface_energy is EDEM's JKR gamma (since 2026-12-18; it was the work of adhesion 2 gamma before, so
-# every value was halved once: new = old / 2, the same physics).
+# 0.25 J/m2 at 1.2 mm grains, carried to this scene's grains by surface_energy_radius, and rolling
+# friction 0.1 (docs/validation.md). surface_energy is EDEM's JKR gamma (docs/scenarios.md, "What
+# runs found", for the change from the work of adhesion).
   - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.25,
      surface_energy_radius: 0.0012}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
@@ -27,12 +26,10 @@ interactions:
 contact_model: {normal: hertz, cohesion: jkr, damping: hertz_mindlin, tangential: mindlin, rolling: constant_torque}
 time_step: {max_impact_speed: 3.0}
 # The paper's 1 MPa shear modulus (EDEM's usual soft-soil speed-up) lets the slice, thrown at the
-# share at 1.6 m/s, press grains into each other by up to about 60 % of their radius for a few steps
-# with the calibrated soil (58.8 % at the optimum; 60.1, 60.8 and 60.3 % for the widest body, the
-# steepest cutting angle and the optimum at half the time step, 65.8 and 67.2 % on two other beds,
-# 2026-12-17: it is the soft material, not the integration). The guard stops only beyond 75 %,
-# which changes nothing below it (runs that passed under 60 % gave the same metrics under 75 %);
-# metrics.json reports the deepest overlap of the pass (max_overlap_pct).
+# share at 1.6 m/s, press grains deep into each other for a few steps - the soft material, not the
+# integration: half the time step presses as deep (docs/scenarios.md, "What runs found"). The guard,
+# there for a run that blows up, stops only beyond 75 %, which changes nothing below it; metrics.json
+# reports the deepest overlap of the pass (max_overlap_pct).
 guard: {max_overlap_fraction: 0.75}
 
 # Soil bin: 2.6 m long so the pass is steady over the furrow box (seed 000's grid bin group): the
@@ -61,8 +58,8 @@ machine:
 metrics:
   # The furrow box of eq 4 (EDEM grid bin group): the bed of the furrow, from its surface to the
   # working depth, over the furrow's width; soil turned aside or up onto the surface leaves it. It is
-  # read once the soil has come to rest after the pass (run.rest_after_pass). box400 is the box this
-  # scene used until 2026-12-18 (200 mm below to 200 mm above the surface), kept for comparison.
+  # read once the soil has come to rest after the pass (run.rest_after_pass). box400 (200 mm below to
+  # 200 mm above the surface) is the scene's earlier box, kept for comparison.
   soil_fall_rate: {x: [0.95, 1.45], y: [-0.179, 0.099], depth: [0.0, 0.2],
                    other_boxes: {box400: {x: [0.95, 1.45], y: [-0.179, 0.099], depth: [-0.2, 0.2]}}}
   inversion: {layer: topsoil, x: [0.95, 1.45], y: [-0.179, 0.099], depth: [0.0, 0.1], inverted_below: 0.1}

@@ -18,15 +18,14 @@ interactions:
   - {pair: [soil, steel], restitution: 0.6, friction: 0.6, rolling_friction: 0.05}
 # Rolling: the elastic-plastic spring (epsd), not EDEM's constant torque. With this soil's mu_r of
 # 0.4 the constant torque, which flips sign every step in a grain at rest, lets grains creep by a
-# distance proportional to the time step (test_friction_rolling: a 10 deg slope it should hold);
-# measured here, halving dt raised the quick strip tiller's draft from 521 +-59 to 833 +-106 N with
-# it and moved it only from 597 +-143 to 634 +-30 N with epsd. rolling_friction is EDEM's mu_r in
+# distance proportional to the time step (test_friction_rolling: a 10 deg slope it should hold), and
+# the draft then follows the time step (docs/scenarios.md, "What runs found"). rolling_friction is EDEM's mu_r in
 # both: epsd's cap is EDEM's constant torque mu_r F_n R for equal spheres and at a wall (its rolling
 # radius is EDEM's lever, not R* = R/2), so the printed values go in unchanged (docs/contact_models.md).
 contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangential: mindlin, rolling: epsd}
 time_step: {max_impact_speed: 7.0}   # blade tips: 240 r/min x 0.25 m = 6.3 m/s
-# The rotor throws grains into the soil face at 6 m/s tip speed and presses some to 41 % of the
-# radius for a step or two; the guard stops beyond 50 %.
+# The rotor throws grains into the soil face at 6 m/s tip speed and presses some deep for a step or
+# two (docs/scenarios.md, "What runs found"); the guard, there for a run that blows up, stops beyond 50 %.
 guard: {max_overlap_fraction: 0.5}
 
 bin: {length: 1.8, width: 0.6, depth: 0.4, wall_material: steel}
@@ -39,12 +38,9 @@ bed:
   compaction: {target_bulk_density: 1540, plate_speed: 0.01}
   # Seed 001's bond as printed, read as EDEM does: it ends with its contact, found at 1.05 times
   # the touching distance (the ratio chosen for the subsoiler-roller; see
-  # config/scenarios/subsoiler_roller.yaml). Read by stress alone it broke 0.6 % of the zone.
-  # Control with no tool in the bin (quick, machine standing, rear wall opening, 2026-12-16): this
-  # denser bed slumps only at its rear face - surface grains starting at x < 0.1 m moved 70 mm
-  # (median), at 0.1-0.2 m 22 % moved more than 2 mm, beyond 0.2 m none - and the crushing zone
-  # (x 0.2-0.5 m) reads 0.8 % of its grains with a bond ended (2965 of the bed's 63 260 bonds end,
-  # all at the face), x 0.5-0.8 m 0.0 %.
+  # config/scenarios/subsoiler_roller.yaml): read by stress alone the printed bond barely breaks. A
+  # control with no tool in the bin checks that this denser bed loses bonds only at its rear face,
+  # outside the crushing zone (docs/scenarios.md, "What runs found").
   bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
           formation_ratio: 1.05, ends_with_contact: true, break_ratio: 1.05}   # break_ratio: docs/calibration.md
 
@@ -74,7 +70,7 @@ metrics:
   wall_clearance: 0.15
 
 # The pass ends where the loads' window does, one working depth short of the front wall: nearer,
-# the rotor pressed the soil it threw ahead into the wall (a 6.3 mm grain to 64 % of its radius).
+# the rotor presses the soil it throws ahead into the wall, past the guard.
 run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.8, control_period: 0.005, output_interval: 0.01, open_rear_wall: true,
       stop_before_wall: 0.15}
 
@@ -86,7 +82,7 @@ profiles:
     particles: {count: 135000, radius_mean: 0.0063, radius_std: 0.00063}
   ci:                           # rostest size, no compaction (checks the plumbing, not the paper)
     bin: {length: 1.0}
-    # 16 mm grains: at 20 mm the blades pressed a grain thrown behind the bin to 53 % of its radius
+    # 16 mm grains: at 20 mm the blades press a grain thrown behind the bin past the guard
     particles: {count: 5000, radius_mean: 0.016, radius_std: 0.0016}
     bed: {compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
     run: {tillage_time: 1.0}   # the rotor, 0.5 m behind the subsoilers' place, enters the bin at 0.5 s

@@ -3,14 +3,10 @@
 # the bed is prepared: 4000 / 5500 N/m3 stiffness per area, 4000 / 9000 Pa critical stresses).
 # A 2.0 x 0.5 m bin, periodic across, holds a 0.5 m section of the 2 m machine (the left shank
 # near its centre line; machine.periodic_tools: section, so only the tool's part inside the section
-# acts). The crushing roller's axis runs 0.8 m behind the tines: in the 1 m bin used until
-# 2026-12-15 the pass ended with its teeth at x = 0.2 m at most, and the crushing zone (x 0.2-0.5 m)
-# had seen only the tines; in 2 m with a 1.3 s pass the roller has worked it. There, on the 1 m
-# bin's section, the teeth pressed grains to 48-57 % of their radius at the seam, with or without
-# bonds, at G = 1e7 or 2e7 Pa: tooth 30 crossed the seam at y = +0.25 m and the old contact, which
-# tried a sphere's periodic image only outside the roller's box (it holds the whole section), let it
-# act on one side of the seam only. With the section moved so no holder crosses a seam, the quick
-# pass peaks at 41.7 % with the old contact and 42.6 % with the section contact (2026-12-15).
+# acts). The crushing roller's axis runs 0.8 m behind the tines: the bin is 2 m so that in a 1.3 s
+# pass the roller, not only the tines, has worked the crushing zone (x 0.2-0.5 m). The section is
+# placed so that no tooth holder crosses its seam (see machine.start; docs/scenarios.md, "What runs
+# found", for what a seam-crossing tooth did).
 # Not in the paper, assumed: particle density 2650 kg/m3 and shear modulus 1e7 Pa.
 scenario: subsoiler_roller
 kind: tillage
@@ -24,19 +20,16 @@ interactions:
   - {pair: [soil, steel], restitution: 0.6, friction: 0.6, rolling_friction: 0.05}
 # Rolling: the elastic-plastic spring (epsd), not EDEM's constant torque. With this soil's mu_r of
 # 0.4 the constant torque, which flips sign every step in a grain at rest, lets grains creep by a
-# distance proportional to the time step (test_friction_rolling: a 10 deg slope it should hold);
-# measured here, halving dt raised the quick strip tiller's draft from 521 +-59 to 833 +-106 N with
-# it and moved it only from 597 +-143 to 634 +-30 N with epsd. rolling_friction is EDEM's mu_r in
+# distance proportional to the time step (test_friction_rolling: a 10 deg slope it should hold), and
+# the draft then follows the time step (docs/scenarios.md, "What runs found"). rolling_friction is EDEM's mu_r in
 # both: epsd's cap is EDEM's constant torque mu_r F_n R for equal spheres and at a wall (its rolling
 # radius is EDEM's lever, not R* = R/2), so the printed values go in unchanged (docs/contact_models.md).
 contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangential: mindlin, rolling: epsd}
 time_step: {max_impact_speed: 8.0}   # tooth tips: 294 r/min x 0.25 m = 7.7 m/s
-# The teeth strike grains at up to 7.7 m/s: a 12.5 mm grain of this soft soil backed by the bed is
-# pressed to 42.6 % of its radius (quick pass, 2026-12-15) and springs back; the guard, which is there
-# for a run that blows up, is let up to 50 % (the fine level's 6.6 mm grains peak at 49.9 %). At
-# 9.5 mm (the standard profile until 2026-12-17) one grain in the soil slumped out behind the open
-# rear wall, away from the tools and the metric zones, reached 52.9 %, and at the standard profile's
-# 8 mm the deepest is 53.1 % (2026-12-17): that profile lets the guard up to 60 %.
+# The teeth strike grains at up to 7.7 m/s: a grain of this soft soil backed by the bed is pressed
+# deep for a step and springs back. The guard, which is there for a run that blows up, is let up to
+# 50 %, and the standard profile, whose grains go deeper, up to 60 % (docs/scenarios.md, "What runs
+# found").
 guard: {max_overlap_fraction: 0.5}
 
 bin: {length: 2.0, width: 0.5, depth: 0.4, wall_material: steel, periodic_y: true}
@@ -47,16 +40,12 @@ bed:
     - {name: plough_pan, material: soil, depth: [0.2, 1.0]}
   layers_per_batch: 6
   # Read in SI units the printed bond (4000 N/m3 per area, 4000 Pa) needs 1 m of stretch to break
-  # by stress (12 bonds broke in a quick pass, 0.55 % of the zone). In EDEM a bond belongs to a
-  # contact found with the particles' contact radius and ends with it (ends_with_contact); the paper
-  # gives no contact radius, so it is chosen by a control with no tool in the bin (quick, machine
-  # standing, 1.3 s, 2026-12-16), not by the crushing rate: the share of the zone's grains that lost a
-  # bond (grains_with_broken_bond_pct) with the
-  # rear wall kept shut is 11.7 % at formation_ratio 1.0 (touching pairs creep apart as the bed
-  # settles), 2.3 % at 1.05, 1.4 % at 1.1, 2.3 % at 1.2 - from 1.05 up only the surface grains that
-  # rattle with no tool (about 1 % of them move 2 mm). 1.05 is the smallest ratio on that floor.
-  # The pass crushes 100 % of the zone at 1.0, 1.05 and 1.1 alike, so the choice does not set the
-  # result; read by bonds (crushing_rate_pct since 2026-12-16) it ends every bond of the zone.
+  # by stress, so by stress alone it barely breaks. In EDEM a bond belongs to a contact found with
+  # the particles' contact radius and ends with it (ends_with_contact); the paper gives no contact
+  # radius, so it is chosen by a control with no tool in the bin, not by the crushing rate: the
+  # smallest formation_ratio at which the untouched bed (rear wall shut) loses bonds only where its
+  # surface grains rattle - below it touching pairs creep apart as the bed settles. The pass's
+  # crushing does not depend on the choice (docs/scenarios.md, "What runs found").
   bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
           formation_ratio: 1.05, ends_with_contact: true}
 
@@ -74,10 +63,9 @@ machine:
   drives: [{joint: crushing_roller_joint, gear_ratio: 1.8367}]   # 540 / 294 r/min
 
 metrics:
-  # Clear of the soil face that slumps when the rear wall opens: with no tool, the surface grains
-  # starting at x 0.2-0.3 m moved 7 mm (median) and 80 % of them more than 2 mm, at 0.3-0.4 m 10 %,
-  # beyond 0.4 m 1 %; in x 0.2-0.5 m that slump alone "crushed" 27-32 % of the zone (open wall,
-  # ratio 1.05-1.3), in x 0.5-0.8 m 3.0 %. The roller has worked 0.5-0.8 m by the pass's end.
+  # Clear of the soil face that slumps when the rear wall opens: in x 0.2-0.5 m that slump alone,
+  # with no tool, reads as crushing (docs/scenarios.md, "What runs found"). The roller has worked
+  # 0.5-0.8 m by the pass's end.
   crushing_rate: {x: [0.5, 0.8], y: [-0.2, 0.2], depth: [0.0, 0.12]}
   steady_fraction: 0.4
   # Loads are averaged until the front is one working depth short of the front wall: the soil a
@@ -85,8 +73,7 @@ metrics:
   wall_clearance: 0.22
 
 # The pass ends where the load window does: a working depth short of the front wall. Nearer, the
-# 220 mm deep tine at 1.6 m/s presses the soil ahead of it into the wall, and at 12.5 mm grains one
-# grain was squeezed to 96 % of its radius there (stability guard).
+# 220 mm deep tine at 1.6 m/s presses the soil ahead of it into the wall, past the stability guard.
 run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.3, control_period: 0.005, output_interval: 0.01, open_rear_wall: true,
       stop_before_wall: 0.22}
 

@@ -34,11 +34,10 @@ struct ToolContactRecord {  // one contact of the last step, for tests and metri
 class ToolSet {
  public:
   // broad_phase: "bullet_bvh" or "grid".
-  // Default: Bullet's BVH. On the tool-pass bench (a 12-triangle blade, 50 000 spheres) the two
-  // broad phases traded places between runs (tool time 0.58 vs 0.51 s, then 0.34 vs 0.44 s for
-  // BVH vs grid); on the plough pass (1285 triangles, 26 000 spheres, bench/plough_broad_phase.sh,
-  // medians of 3) they tie: 2.04 s vs 2.02 s of tool time in 40 s (4.8 % of the step). Bullet is
-  // kept: no gain from our grid, and the BVH needs no cell size tuned to the particles.
+  // Default: Bullet's BVH. On the benches (make bench: the tool pass and
+  // bench/plough_broad_phase.sh) the two broad phases tie within their run-to-run scatter
+  // (docs/development.md, "Measurements behind code defaults"), and the BVH needs no cell size tuned
+  // to the particles.
   explicit ToolSet(std::string broad_phase = "bullet_bvh") : broad_phase_(std::move(broad_phase)) {}
   size_t add(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier);
   size_t size() const { return links_.size(); }

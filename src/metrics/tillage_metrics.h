@@ -28,9 +28,8 @@ double layer_inversion_pct(const dem::Particles& p, int layer, const Box& origin
 double crushing_rate_pct(const dem::Particles& p, const std::vector<char>& broken, const Box& zone);
 
 // The same zone read by its bonds: of the bonds whose two particles both started (x0) in `zone`,
-// the percentage that broke. Seed 001's single-tooth run prints 82 496 of 86 838 bonds broken and
-// a simulated rate of about 95 %: its rate is this share, since with 95 % of the bonds broken
-// hardly a particle would keep all of its own. Pairs are particle indices.
+// the percentage that broke: seed 001's crushing rate is this share, not the share of grains that
+// lost a bond, which saturates once most bonds break (docs/metrics.md). Pairs are particle indices.
 using IndexPair = std::pair<size_t, size_t>;
 double bond_breakage_pct(const dem::Particles& p, const std::vector<IndexPair>& intact, const std::vector<IndexPair>& broken,
                          const Box& zone);

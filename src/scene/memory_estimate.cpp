@@ -16,15 +16,15 @@ namespace tillage::scene {
 namespace {
 
 constexpr double kMiB = 1024.0 * 1024.0;
-// A settled bed's packing fraction, and the neighbours a sphere touches in it: frictional beds
-// settle at about 0.6 with 4.5 to 5 contacts a sphere (a bonded test bed: 4.9 within 5 % of
-// touching, 5.8 within the skin; docs/reliability.md).
+// A settled bed's packing fraction, and the neighbours a sphere touches in it: the upper end of
+// what frictional beds settle at (docs/development.md, "Measurements behind code defaults").
 constexpr double kPacking = 0.6;
 constexpr double kTouching = 5.0;
-// Share of the spheres in contact with the tools in one step (the plough at its optimum: about
-// 1 %; a rotor in a narrow bin: a few %), kept high.
+// Share of the spheres in contact with the tools in one step, above what the scenes' passes touch
+// (docs/development.md): an estimate that errs high refuses a run, one that errs low lets it die.
 constexpr double kToolContactShare = 0.05;
-// The program and its libraries (VTK's among them): tillage_run --help holds 17 MiB resident.
+// The program and its libraries (VTK's among them), rounded up from tillage_run --help's resident
+// size (docs/development.md).
 constexpr double kBaseBytes = 20.0 * kMiB;
 
 // Half-list entries a sphere has with the others within `reach` of its surface: its touching

@@ -51,8 +51,8 @@ tillage::scene::Scenario settled_bed_scene(int particles) {
   s.particles.radius_min = s.particles.radius_max = 0.005;
   s.run.settle_time = 2.0;
   s.run.rest_kinetic_energy = 1e-6;
-  // Spheres this soft (G = 1 MPa) landing from a 0.27 m batch, or deep in a 1.4 m bed, overlap by
-  // up to ~20 %; that is the model, not an instability, so the guard's overlap bound is raised.
+  // Spheres this soft (G = 1 MPa) landing from a 0.27 m batch, or deep in a 1.4 m bed, overlap
+  // deeply by the model, not by an instability, so the guard's overlap bound is raised.
   s.sim.guard.max_overlap_fraction = 0.4;
   return s;
 }
