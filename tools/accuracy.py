@@ -390,7 +390,7 @@ def plot(scenario, sc, rows, figures_dir):
     ax.legend(fontsize=7)
     fig.tight_layout()
     path = os.path.join(figures_dir, f"accuracy_{scenario}.png")
-    fig.savefig(path, dpi=120)
+    tillage_cases.save_figure_atomically(fig, path, dpi=120)
     plt.close(fig)
     return path
 

@@ -22,6 +22,12 @@ def replace_atomically(path, write):
         raise
 
 
+def save_figure_atomically(fig, path, **savefig_args):
+    """A matplotlib figure as the new content of `path`, in the format its name ends with."""
+    fmt = os.path.splitext(path)[1].lstrip(".") or None
+    replace_atomically(path, lambda partial: fig.savefig(partial, format=fmt, **savefig_args))
+
+
 def write_atomically(path, text):
     """`text` as the new content of `path`."""
     def write(partial):

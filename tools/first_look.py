@@ -23,6 +23,8 @@ import numpy as np  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
 
+from atomic_write import save_figure_atomically  # noqa: E402
+
 # Tag 0: a grain whose centre was above the prepared surface (no layer); 1, 2, ...: bed.layers.
 LAYER_COLOURS = {0: "#9a9a9a", 1: "#6b4226", 2: "#b5835a", 3: "#e0c9a6", 4: "#7a8c5a"}
 
@@ -102,7 +104,7 @@ def draw(run_dir, time, out):
     fig.tight_layout(rect=(0, 0.07, 1, 1))
     if handles:
         fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=9, frameon=False)
-    fig.savefig(out, dpi=100)
+    save_figure_atomically(fig, out, dpi=100)
     print(f"first_look: {out} (frame at t = {t:.3f} s)")
 
 

@@ -27,6 +27,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from atomic_write import save_figure_atomically  # noqa: E402
+
 PICTURES = ("loads.png", "surface.png", "bonds.png", "heap.png", "history.png")
 FORCES = (("draft_N", "draft", "draft_force_N_mean"), ("vertical_N", "vertical", "vertical_force_N_mean"),
           ("lateral_N", "lateral", "lateral_force_N_mean"))
@@ -43,7 +45,7 @@ def title(fig, data, what):
 
 
 def save(fig, run_dir, name):
-    fig.savefig(os.path.join(run_dir, name), dpi=110)
+    save_figure_atomically(fig, os.path.join(run_dir, name), dpi=110)
     plt.close(fig)
 
 

@@ -33,7 +33,7 @@ import time
 
 import yaml
 
-from atomic_write import replace_atomically, write_atomically  # noqa: F401 (the tools' one writer)
+from atomic_write import replace_atomically, save_figure_atomically, write_atomically  # noqa: F401 (the tools' one writer)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "catkin_ws", "devel", "lib", "tillage_sim")

@@ -329,7 +329,7 @@ def headline_figure(cfg, runs_dir, figures_dir):
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     path = os.path.join(figures_dir, "validation_headline.png")
-    fig.savefig(path, dpi=120)
+    tillage_cases.save_figure_atomically(fig, path, dpi=120)
     plt.close(fig)
     return path
 
