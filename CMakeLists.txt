@@ -58,6 +58,7 @@ add_library(tillage_dem
   src/dem/tool.cpp
   src/dem/triangle_query.cpp
   src/dem/tool_contact.cpp
+  src/dem/atomic_file.cpp
   src/dem/binary_io.cpp
   src/dem/state_archive.cpp
   src/dem/simulation_state.cpp
@@ -129,6 +130,8 @@ add_library(tillage_scene
   src/metrics/strip_walls.cpp
   src/metrics/clods.cpp
   src/metrics/field_rows.cpp
+  src/metrics/online_loads.cpp
+  src/metrics/soil_state.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_yaml nlohmann_json::nlohmann_json)
@@ -194,7 +197,7 @@ target_compile_options(soil_state_node PRIVATE ${TILLAGE_WARNINGS})
 
 add_executable(metrics_node src/nodes/metrics_node.cpp)
 target_include_directories(metrics_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(metrics_node nlohmann_json::nlohmann_json ${catkin_LIBRARIES})
+target_link_libraries(metrics_node tillage_scene ${catkin_LIBRARIES})
 target_compile_options(metrics_node PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- install
@@ -240,6 +243,8 @@ if(CATKIN_ENABLE_TESTING)
     test_package_form
     test_run_figures
     test_checkpoint
+    test_atomic_file
+    test_online_metrics
     test_fuzz_loaders
   )
   foreach(t ${UNIT_TESTS})

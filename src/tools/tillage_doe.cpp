@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dem/atomic_file.h"
 #include "dem/types.h"
 #include "doe/doe_io.h"
 #include "doe/launch.h"
@@ -330,19 +331,9 @@ DesignRuns design_runs(const fs::path& out, const std::vector<doe::FactorSpec>& 
   return d;
 }
 
-void write_text_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw ConfigError("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
 void write_manifest(const DesignRuns& d) {
   const nlohmann::ordered_json j = {{"factors", d.factors}, {"responses", d.responses}, {"points", d.points}};
-  write_text_atomically(d.out / "points.json", j.dump(1) + "\n");
+  dem::write_file_atomically(d.out / "points.json", j.dump(1) + "\n");
 }
 
 DesignRuns read_manifest(const fs::path& out) {
@@ -370,7 +361,7 @@ std::vector<size_t> prepare_points(const DesignRuns& d, const std::vector<size_t
     fs::create_directories(d.dir(i));
     std::ostringstream text;
     text << point_scenario(base, base_path, specs, d.points[i]) << "\n";
-    write_text_atomically(d.dir(i) / "scenario.yaml", text.str());
+    dem::write_file_atomically(d.dir(i) / "scenario.yaml", text.str());
     todo.push_back(i);
   }
   return todo;
@@ -487,7 +478,7 @@ int run_mpi_rank(const DesignRuns& d, const doe::Rank& rank, int jobs, const std
   const size_t failed = run_pool(d, todo, jobs, point_runner(bed_cache, prefix));
   const fs::path markers = d.out / ".ranks" / rank.job;
   fs::create_directories(markers);
-  write_text_atomically(markers / ("rank_" + std::to_string(rank.rank) + ".done"), std::to_string(failed) + "\n");
+  dem::write_file_atomically(markers / ("rank_" + std::to_string(rank.rank) + ".done"), std::to_string(failed) + "\n");
   if (rank.rank != 0) {
     std::printf("%sdone (%zu failed); rank 0 writes the table\n", prefix.c_str(), failed);
     return 0;
@@ -512,7 +503,7 @@ int write_slurm_job(const DesignRuns& d, const RunOptions& a, const YAML::Node& 
   for (size_t i : todo) job.points.push_back(i + 1);
   job.extra = a.sbatch_options;
   const fs::path script = d.out / "tillage_doe.sbatch";
-  write_text_atomically(script, doe::sbatch_script(job));
+  dem::write_file_atomically(script, doe::sbatch_script(job));
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
   std::printf("run: wrote %s (array %s)\nrun: submit it with `sbatch %s`; when it has ended: tillage_doe collect --out %s\n",
               script.c_str(), doe::index_ranges(job.points).c_str(), script.c_str(), d.out.c_str());
@@ -603,7 +594,7 @@ int cmd_calibrate_repose(const CalibrateOptions& a) {
   for (const auto& f : factors) names.push_back(f.name);
   const doe::Fit fit = doe::fit_model(coded, y, doe::model_terms(doe::ModelKind::quadratic, k), names);
   print_fit(fit, response);
-  std::ofstream(out / "fit.json") << doe::fit_to_json(fit, response, "quadratic").dump(2) << "\n";
+  dem::write_file_atomically(out / "fit.json", doe::fit_to_json(fit, response, "quadratic").dump(2) + "\n");
   const auto [lo, hi] = doe::predicted_range(fit, k);
   if (target < lo || target > hi) {
     std::ostringstream m;
@@ -634,13 +625,11 @@ int cmd_calibrate_repose(const CalibrateOptions& a) {
   for (int f = 0; f < k; ++f) calibrated["factors"][factors[f].name] = solution[f];
   calibrated["materials"] = sc["materials"];
   calibrated["interactions"] = sc["interactions"];
-  {
-    std::ofstream f(out / "calibrated_soil.yaml.partial");
+  dem::write_file_atomically(out / "calibrated_soil.yaml", [&](std::ostream& f) {
     f << "# Calibrated by tillage_doe calibrate-repose on " << scenario << ": Box-Behnken (" << d.rows()
       << " runs), quadratic fit R2 " << fit.r2 << ", solved for " << target << " deg and re-simulated.\n"
       << calibrated << "\n";
-  }
-  fs::rename(out / "calibrated_soil.yaml.partial", out / "calibrated_soil.yaml");
+  });
   std::printf("\ncalibrate-repose: target %.3f deg, predicted %.3f deg, achieved %.3f deg (re-simulated)\n", target,
               o.responses[0], achieved);
   for (int f = 0; f < k; ++f) std::printf("  %-20s %.6g\n", factors[f].name.c_str(), solution[f]);
