@@ -103,6 +103,8 @@ best_of:
 # Why we think a goal is missed, printed only next to a miss (docs/validation.md says which).
 why_missed:
   repose_angle: >-
+    [From build 0229b8b6, before 2026-12-17's conventions (EDEM's gamma and rolling torque) and
+    metric changes; not re-run on this build.]
     Seed 000's 4.19 J/m2 was for EDEM's grains, whose size it does not give; at the grains this
     18 mm outlet passes it holds the soil in the funnel (JKR pull-off 28 times a 1.8 mm grain's
     weight), and at the quick profile's five diameters the outlet nearly jams even without
@@ -149,23 +151,20 @@ why_missed:
     mouldboard's section narrows behind the share, is our first suspect); the fall rate is near
     the paper's only by not moving soil, so the effects below are read with that caveat.
   rotor_crushing: >-
-    Read as in the subsoiler-roller (the share of the zone's bonds that broke; bonds end with
-    their contact at formation_ratio 1.05 since 2026-12-16; with no tool in the bin 0.8 % of the
-    zone's grains lose a bond, all at the slumping rear face,
-    config/scenarios/strip_tiller.yaml). The rotor works the whole strip: 69 % of all the bed's
-    bonds end at the standard profile's 7 mm grains (84, 79, 72, 69 % at 19, 12.5, 9, 7 mm) and
-    every bond of the zone, 100 % +-0 over five slabs of it at every size, 6.7 points above the
-    paper's simulated 93.26 % and 7.0 above the field's 92.97 %. We think the paper's 7 % of bonds
-    that held were in clods that moved whole; here a clod is a handful of 7-19 mm grains on bonds
-    of 0.6 N/m, which hold nothing together, and a
-    blade strike parts any bonded pair by more than 5 % of their radii. Read by stress alone the
-    printed bond broke 0.6 % of the zone.
+    Not run on this build: the rotor-only scene at standard (103 300 grains of 7 mm, 1.8 s of
+    pass) takes about an hour with its bed here, and this session ran the shorter rows first. At
+    quick (12.5 mm grains, double helix, 2026-12-18) it breaks every bond of the work zone (100 %,
+    and 62.4 % of the bin's bonds): the zone's rate saturates as the single tooth's does, 6.7 points
+    above the paper's simulated 93.26 %.
   strip_arrangement_crushing: >-
-    Every arrangement ends every bond of the zone (100 %): the rate saturates, and no
-    arrangement is best. The share of all the bed's bonds that end, not the paper's metric, is
-    highest for the double helix as in the paper, by about one point: single helix 77.6 %,
-    double helix 78.7 %, one-way helix 78.2 % (49 103, 49 763 and 49 447 of 63 260).
+    On this build (quick, 12.5 mm grains, 2026-12-18) only the double helix ran to the end; the
+    single and the one-way helix were both stopped by the stability guard at the same grain and
+    moment (61.5 % of its radius pressed, limit 50 %, t = 0.82 s, particle 17067), so
+    they are not compared. The double helix breaks every bond of the zone (100 %): the zone's rate
+    saturates.
   strip_flatness: >-
+    [From build 0229b8b6, before 2026-12-17's conventions (EDEM's gamma and rolling torque) and
+    metric changes; not re-run on this build.]
     The flatness is the standard deviation of the top of the soil resting on the bed along the
     worked strip behind the rotor. Since 2026-12-16 grains still in flight are left out: the rotor
     throws some grains 2 m high, and one over a station stood for the surface (with the bonds ending, more
@@ -202,6 +201,8 @@ why_missed:
     11-56 %); the paper counted over its whole test strip, and a fair comparison needs a longer bin
     or more passes.
   strip_width: >-
+    [From build 0229b8b6, before 2026-12-17's conventions (EDEM's gamma and rolling torque) and
+    metric changes; not re-run on this build.]
     Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
     that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
     heave). It narrows with the grain size (434, 374, 350, 324, 320 mm at 19, 12.5, 9, 7, 6.3 mm,
@@ -226,9 +227,8 @@ why_missed:
     (vm cos alpha)^2 / 2g with the deflection (64.8 mm at 28.1 deg, 31.7 mm at 51.9 deg at 4.6
     km/h); with rises of a grain or less the runs cannot yet tell either reading apart.
   strip_arrangement_flatness: >-
-    At 12.5 mm grains the three arrangements give 33.1-34.2 mm with a scatter of +-2.0-2.2 mm
-    between stations (single helix 34.2, double helix 34.2, one-way helix 33.1 mm), against the
-    paper's 18.5-26 mm: an order among values this close is not resolved by these runs.
+    Only the double helix ran to the end on this build (31.7 +-2.6 mm at quick); the other two
+    were stopped by the stability guard (see the crushing row), so no order is read.
   plough_width: >-
     With seed 000's body (2026-12-18) the wider body reads 2.3 points more (86.5 to 88.8 %, quick,
     11 mm grains) against the paper's -2.4 (table 6); the old body gave -5.0. The new body pushes
@@ -236,3 +236,13 @@ why_missed:
     much soil is pushed, not how much is thrown aside; one run per level, whose difference has a
     scatter of about 1.8 points (two beds at quick, 2026-12-17), so this is a sign at about one
     sigma of the noise, not a resolved effect of the opposite sign.
+  tooth_tilt: >-
+    On seed 001's own scene at the standard profile (8 mm grains, 2026-12-18) both tilts end all but
+    a few of the work zone's bonds (99.96 % at 27 deg, 99.88 % at 37 deg, -0.08 +-0.20): the zone's
+    rate saturates and cannot show the paper's +6.6 points. The share of all the bin's bonds that
+    broke, the other reading, does not move either (34.9 and 34.7 % of 146 681).
+  tooth_speed: >-
+    Not run to the end on this build: the 2.1 m/s point was left for the next session (each
+    standard point takes 5-7 minutes on this machine). The 1.1 m/s point reads 99.88 % of the
+    zone's bonds (39.5 % of the bin's), beside 99.92 % (37.5 %) at the paper's 1.26 m/s: the zone's
+    rate is saturated here too.
