@@ -60,7 +60,9 @@ TEST(Sjkr, ForceIsHertzLessEnergyDensityTimesLiggghtsArea) {
       const double expected = hertz(r_eff, overlap) - k * area;
       EXPECT_NEAR(model_force(k, ri, rj, overlap), expected, 1e-9 * std::fabs(expected)) << ri << " " << rj << " " << overlap;
       // For a shallow overlap the circle is sjkr2's 2 pi R* overlap (LIGGGHTS' gran cohesion sjkr2).
-      if (overlap <= 1e-5) EXPECT_NEAR(area / (2.0 * dem::kPi * r_eff * overlap), 1.0, 2e-3);
+      if (overlap <= 1e-5) {
+        EXPECT_NEAR(area / (2.0 * dem::kPi * r_eff * overlap), 1.0, 2e-3);
+      }
     }
   }
 }
