@@ -134,7 +134,7 @@ add_library(tillage_scene
   src/metrics/soil_state.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_yaml nlohmann_json::nlohmann_json)
+target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_yaml tillage_doe_core nlohmann_json::nlohmann_json)
 target_compile_options(tillage_scene PRIVATE ${TILLAGE_WARNINGS})
 # The pictures of a run are drawn by tools/plot_run.py with the python3 that has matplotlib.
 target_compile_definitions(tillage_scene PRIVATE TILLAGE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_run.py"

@@ -8,6 +8,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "doe/launch.h"
 #include "metrics/tillage_metrics.h"
 #include "scene/runner.h"
 
@@ -147,11 +148,7 @@ nlohmann::ordered_json figure_data(const ScenarioRunner& runner) {
 int render_run_figures(const std::string& dir, std::string* log) {
   const char* override_script = std::getenv("TILLAGE_PLOT_SCRIPT");
   const std::string script = override_script && *override_script ? override_script : TILLAGE_PLOT_SCRIPT;
-  // The folder is passed in single quotes: a quote inside it is closed, escaped and reopened.
-  std::string quoted = "'";
-  for (char c : dir) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  quoted += "'";
-  const std::string cmd = std::string(TILLAGE_PYTHON) + " '" + script + "' " + quoted + " 2>&1";
+  const std::string cmd = std::string(TILLAGE_PYTHON) + " '" + script + "' " + doe::shell_quote(dir) + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
   if (!p) return -1;
   char buf[4096];

@@ -372,8 +372,9 @@ struct PointRunner {
   std::string bed_cache;
   std::string prefix;  // of the progress lines: "" or "rank r/n: "
 };
+std::string tillage_run_path() { return self_dir() + "/tillage_run"; }
 PointRunner point_runner(const std::string& bed_cache, const std::string& prefix = "") {
-  return PointRunner{self_dir() + "/tillage_run", bed_cache, prefix};
+  return PointRunner{tillage_run_path(), bed_cache, prefix};
 }
 
 // Runs the points of `todo` with tillage_run, up to `jobs` at once; returns how many failed.
@@ -497,7 +498,7 @@ int write_slurm_job(const DesignRuns& d, const RunOptions& a, const YAML::Node& 
   std::printf("run: %zu points, %zu to run\n", d.points.size(), todo.size());
   if (todo.empty()) return write_table(d).empty() ? 0 : 1;
   doe::SlurmJob job;
-  job.runner = point_runner("").tillage_run;
+  job.runner = tillage_run_path();
   job.out = d.out.string();
   job.bed_cache = a.bed_cache.empty() ? "" : fs::absolute(a.bed_cache).lexically_normal().string();
   for (size_t i : todo) job.points.push_back(i + 1);
