@@ -15,7 +15,7 @@ namespace {
 const fs::path kView = TILLAGE_SOURCE_DIR;  // the package as catkin builds it
 
 // What stays out of the package: the workspace, the run outputs, the developer's entry points.
-const std::set<std::string> kRootOnly{"catkin_ws", "results", "Makefile", "compile_commands.json"};
+const std::set<std::string> kRootOnly{"catkin_ws", "catkin_ws_sanitize", "results", "Makefile", "compile_commands.json"};
 
 TEST(PackageForm, TheBuildSeesThePackageThroughTheView) {
   EXPECT_EQ(kView.filename(), "tillage_sim");
