@@ -20,6 +20,11 @@ void TriangleMesh::finalize(double tol) {
   std::map<std::array<long long, 3>, uint32_t> index;
   const double inv = 1.0 / std::max(tol, 1e-15);
   for (size_t v = 0; v < vertices.size(); ++v) {
+    // The welding grid keys are integers: a coordinate beyond kMaxCoordinate (or NaN) has no key.
+    for (int k = 0; k < 3; ++k)
+      if (!(std::fabs(vertices[v][k]) <= kMaxCoordinate))
+        throw ConfigError("mesh vertex " + std::to_string(v) + ": coordinate " + std::to_string(vertices[v][k]) +
+                          " m is not finite or beyond +-" + std::to_string(kMaxCoordinate) + " m");
     const std::array<long long, 3> key{std::llround(vertices[v].x() * inv), std::llround(vertices[v].y() * inv),
                                        std::llround(vertices[v].z() * inv)};
     uint32_t found = UINT32_MAX;

@@ -12,6 +12,8 @@
 namespace tillage::dem {
 
 struct TriangleMesh {
+  // A tool lives within a field's reach of the origin; farther vertices are refused (m).
+  static constexpr double kMaxCoordinate = 1e6;
   std::vector<Vec3> vertices;
   std::vector<std::array<uint32_t, 3>> triangles;
   // Derived by finalize(): unit normals, and for every triangle the ids of its three edges.
@@ -23,7 +25,7 @@ struct TriangleMesh {
 
   size_t size() const { return triangles.size(); }
   // Welds vertices closer than weld_tolerance (m), drops degenerate triangles and builds the
-  // adjacency. Throws ConfigError for an empty mesh.
+  // adjacency. Throws ConfigError for an empty mesh or a vertex not finite or beyond kMaxCoordinate.
   void finalize(double weld_tolerance = 1e-9);
   Vec3 lower() const;
   Vec3 upper() const;

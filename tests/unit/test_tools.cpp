@@ -250,6 +250,23 @@ TEST(Mesh, StlRoundTripsAndWeldsSharedFeatures) {
   EXPECT_THROW(dem::load_stl((dir / "cyl.stl").string()), dem::ConfigError);
 }
 
+TEST(Mesh, VerticesThatTheWeldingGridCannotHoldAreRefused) {
+  // A float STL can hold 3e38 or NaN; welding keys them as integers, which must not overflow.
+  for (double bad : {1e19, -3e38, std::nan("")}) {
+    dem::TriangleMesh m = dem::make_rectangle(1.0, 0.5, 1, 1);
+    m.vertices[2].y() = bad;
+    try {
+      m.finalize();
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const dem::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("mesh vertex 2"), std::string::npos) << e.what();
+    }
+  }
+  dem::TriangleMesh edge = dem::make_rectangle(1.0, 0.5, 1, 1);
+  edge.vertices[2].y() = dem::TriangleMesh::kMaxCoordinate;  // the limit itself is kept
+  EXPECT_NO_THROW(edge.finalize());
+}
+
 TEST(Mesh, MassPropertiesOfClosedMeshesMatchClosedForms) {
   double v;
   Vec3 c;
