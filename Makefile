@@ -65,7 +65,8 @@ test: build
 # any report ends its test. Ends with `sanitize: N passed, N failed`.
 SAN_WS := catkin_ws_sanitize
 sanitize: deps
-	@mkdir -p $(SAN_WS)/src && ln -sfn ../../$(WS)/src/tillage_sim $(SAN_WS)/src/tillage_sim
+	@# The same folder of links as $(WS)'s package view (test_package_form checks its form).
+	@rm -rf $(SAN_WS)/src/tillage_sim && mkdir -p $(SAN_WS)/src/tillage_sim && cp -P $(WS)/src/tillage_sim/* $(SAN_WS)/src/tillage_sim/
 	@$(ROSPATH) catkin_make -C $(SAN_WS) -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Sanitize -j$(JOBS) \
 	  unit_tests 2>&1 | tee $(SAN_WS)/build.log | { grep -E "error|Linking CXX executable" || true; }; \
 	  test $${PIPESTATUS[0]} -eq 0 || { echo "sanitize: building FAILED (see $(SAN_WS)/build.log)"; echo "sanitize: 0 passed, 1 failed"; exit 1; }
