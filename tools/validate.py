@@ -14,7 +14,6 @@ import math
 import os
 import sys
 
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tillage_cases  # noqa: E402
@@ -28,20 +27,9 @@ def cmd_run(args):
     cfg = check_config(load_yaml(args.config), args.config)
     profile = cfg.get("profile", "quick")
     runs = tillage_cases.select_only(list(cfg["runs"].items()), args.only, lambda r: {r[0]}, f"a run of {args.config}")
-    failed = []
-    for run_id, spec in runs:
-        spec = dict(spec, profile=spec.get("profile", profile))
-        for case_id, case_spec in cases_of(run_id, spec):
-            try:
-                tillage_cases.run_case(os.path.join(args.runs, case_id), case_spec, args.bed_cache,
-                                       record_dir=tillage_cases.in_record(args.record, case_id))
-            except tillage_cases.CaseError as e:
-                print(f"validate: {e}", file=sys.stderr)
-                failed.append(case_id)
-    if failed:
-        print(f"validate: {len(failed)} run(s) failed: {', '.join(failed)}", file=sys.stderr)
-        return 1
-    return 0
+    cases = [((case_id,), case_spec) for run_id, spec in runs
+             for case_id, case_spec in cases_of(run_id, dict(spec, profile=spec.get("profile", profile)))]
+    return tillage_cases.run_cases("validate", cases, args.runs, args.bed_cache, args.record, "run(s)")
 
 
 def cases_of(run_id, spec):
@@ -352,11 +340,7 @@ def main(argv):
     report_args.add_argument("--doc", default=os.path.join(ROOT, "docs", "validation.md"))
     report_args.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
     args = ap.parse_args(argv)
-    try:
-        return cmd_run(args) if args.cmd == "run" else cmd_report(args)
-    except (tillage_cases.CaseError, KeyError, ValueError, OSError, yaml.YAMLError) as e:
-        print(f"validate: {type(e).__name__}: {e}", file=sys.stderr)
-        return 2
+    return tillage_cases.run_report_main("validate", args, cmd_run, cmd_report)
 
 
 if __name__ == "__main__":

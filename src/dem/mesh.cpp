@@ -18,13 +18,15 @@ void TriangleMesh::finalize(double tol) {
   std::vector<uint32_t> remap(vertices.size());
   std::vector<Vec3> welded;
   std::map<std::array<long long, 3>, uint32_t> index;
-  const double inv = 1.0 / std::max(tol, 1e-15);
+  const double inv = 1.0 / std::max(tol, 1e-12);  // with kMaxCoordinate, keys stay below 1e18
   for (size_t v = 0; v < vertices.size(); ++v) {
     // The welding grid keys are integers: a coordinate beyond kMaxCoordinate (or NaN) has no key.
     for (int k = 0; k < 3; ++k)
-      if (!(std::fabs(vertices[v][k]) <= kMaxCoordinate))
-        throw ConfigError("mesh vertex " + std::to_string(v) + ": coordinate " + std::to_string(vertices[v][k]) +
-                          " m is not finite or beyond +-" + std::to_string(kMaxCoordinate) + " m");
+      if (!(std::fabs(vertices[v][k]) <= kMaxCoordinate)) {
+        std::ostringstream m;
+        m << "mesh vertex " << v << ": coordinate " << vertices[v][k] << " m is not finite or beyond +-" << kMaxCoordinate << " m";
+        throw ConfigError(m.str());
+      }
     const std::array<long long, 3> key{std::llround(vertices[v].x() * inv), std::llround(vertices[v].y() * inv),
                                        std::llround(vertices[v].z() * inv)};
     uint32_t found = UINT32_MAX;
@@ -125,6 +127,14 @@ void TriangleMesh::append(const TriangleMesh& o) {
 }
 
 namespace {
+void finalize_named(TriangleMesh& m, double tol, const std::string& path) {
+  try {
+    m.finalize(tol);
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
+
 TriangleMesh read_ascii(const std::string& text, const std::string& path) {
   TriangleMesh m;
   std::istringstream in(text);
@@ -165,13 +175,13 @@ TriangleMesh load_stl(const std::string& path) {
         const uint32_t b = 3 * t;
         m.triangles.push_back({b, b + 1, b + 2});
       }
-      m.finalize(1e-7);  // float coordinates: weld at 0.1 um
+      finalize_named(m, 1e-7, path);  // float coordinates: weld at 0.1 um
       return m;
     }
   }
   if (data.compare(0, 5, "solid") != 0) throw ConfigError(path + ": neither binary STL (size mismatch) nor ASCII STL");
   m = read_ascii(data, path);
-  m.finalize(1e-9);
+  finalize_named(m, 1e-9, path);
   return m;
 }
 
