@@ -32,15 +32,20 @@ catkin_add_env_hooks(20.rosbash SHELLS bash DIRECTORY ${PROJECT_SOURCE_DIR}/tool
 
 catkin_package(
   INCLUDE_DIRS src
-  LIBRARIES tillage_yaml tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
+  LIBRARIES tillage_dem_base tillage_config tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
   CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs diagnostic_msgs tf2 tf2_ros tf2_eigen
   DEPENDS EIGEN3
 )
 
 # ---------------------------------------------------------------- ROS-free core libraries
 # The core knows nothing of roscpp: it links Eigen, Bullet, urdfdom, yaml-cpp and OpenMP only.
+# What every layer may use without the DEM's physics: the error classes and range check, atomic
+# file writes.
+add_library(tillage_dem_base src/dem/types.cpp src/dem/atomic_file.cpp)
+target_include_directories(tillage_dem_base PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
+target_compile_options(tillage_dem_base PRIVATE ${TILLAGE_WARNINGS})
+
 add_library(tillage_dem
-  src/dem/types.cpp
   src/dem/material.cpp
   src/dem/particles.cpp
   src/dem/clumps.cpp
@@ -58,21 +63,21 @@ add_library(tillage_dem
   src/dem/tool.cpp
   src/dem/triangle_query.cpp
   src/dem/tool_contact.cpp
-  src/dem/atomic_file.cpp
   src/dem/binary_io.cpp
   src/dem/state_archive.cpp
   src/dem/simulation_state.cpp
   src/dem/bed_file.cpp
 )
 target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(tillage_dem PUBLIC OpenMP::OpenMP_CXX PkgConfig::BULLET)
+target_link_libraries(tillage_dem PUBLIC tillage_dem_base OpenMP::OpenMP_CXX PkgConfig::BULLET)
 target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})
 
-# Strict YAML access shared by every loader (scenarios, implements, tractor).
-add_library(tillage_yaml src/scene/yaml_reader.cpp)
-target_include_directories(tillage_yaml PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(tillage_yaml PUBLIC tillage_dem yaml-cpp)
-target_compile_options(tillage_yaml PRIVATE ${TILLAGE_WARNINGS})
+# The configuration layer under every loader (scenarios, implements, tractor, designs): strict YAML
+# access and the one override rule (profiles, --set, design factors).
+add_library(tillage_config src/config/yaml_reader.cpp src/config/overrides.cpp)
+target_include_directories(tillage_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tillage_config PUBLIC tillage_dem_base yaml-cpp)
+target_compile_options(tillage_config PRIVATE ${TILLAGE_WARNINGS})
 
 add_library(tillage_machine
   src/machine/urdf_collision.cpp
@@ -85,7 +90,7 @@ add_library(tillage_machine
   src/machine/lockstep_draft.cpp
 )
 target_include_directories(tillage_machine PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_machine PUBLIC tillage_dem tillage_yaml PkgConfig::URDFDOM)
+target_link_libraries(tillage_machine PUBLIC tillage_dem tillage_config PkgConfig::URDFDOM)
 target_compile_options(tillage_machine PRIVATE ${TILLAGE_WARNINGS})
 
 # Implement and tractor descriptions (URDF + STL) generated from design parameters.
@@ -101,7 +106,7 @@ add_library(tillage_implements
   src/implements/tractor_description.cpp
 )
 target_include_directories(tillage_implements PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_implements PUBLIC tillage_machine tillage_yaml)
+target_link_libraries(tillage_implements PUBLIC tillage_machine tillage_config)
 target_compile_options(tillage_implements PRIVATE ${TILLAGE_WARNINGS})
 
 add_library(tillage_doe_core
@@ -112,7 +117,7 @@ add_library(tillage_doe_core
   src/doe/launch.cpp
 )
 target_include_directories(tillage_doe_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(tillage_doe_core PUBLIC tillage_dem yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(tillage_doe_core PUBLIC tillage_config nlohmann_json::nlohmann_json)
 target_compile_options(tillage_doe_core PRIVATE ${TILLAGE_WARNINGS})
 
 add_library(tillage_scene
@@ -134,7 +139,7 @@ add_library(tillage_scene
   src/metrics/soil_state.cpp
 )
 target_include_directories(tillage_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_yaml tillage_doe_core nlohmann_json::nlohmann_json)
+target_link_libraries(tillage_scene PUBLIC tillage_dem tillage_machine tillage_config tillage_doe_core nlohmann_json::nlohmann_json)
 target_compile_options(tillage_scene PRIVATE ${TILLAGE_WARNINGS})
 # The pictures of a run are drawn by tools/plot_run.py with the python3 that has matplotlib.
 target_compile_definitions(tillage_scene PRIVATE TILLAGE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_run.py"
@@ -150,7 +155,7 @@ target_compile_options(tillage_vtk PRIVATE ${TILLAGE_WARNINGS})
 # Their shared command-line conventions (CLI11): --help, the one error style, the exit codes.
 add_library(tillage_cli src/tools/cli.cpp)
 target_include_directories(tillage_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tillage_cli PUBLIC tillage_dem CLI11::CLI11)
+target_link_libraries(tillage_cli PUBLIC tillage_dem_base CLI11::CLI11)
 target_compile_options(tillage_cli PRIVATE ${TILLAGE_WARNINGS})
 
 add_executable(tillage_run src/tools/tillage_run.cpp)
@@ -201,14 +206,14 @@ target_link_libraries(metrics_node tillage_scene ${catkin_LIBRARIES})
 target_compile_options(metrics_node PRIVATE ${TILLAGE_WARNINGS})
 
 # ---------------------------------------------------------------- install
-install(TARGETS tillage_cli tillage_vtk tillage_ros_conversions tillage_yaml tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
+install(TARGETS tillage_cli tillage_vtk tillage_ros_conversions tillage_dem_base tillage_config tillage_dem tillage_machine tillage_implements tillage_doe_core tillage_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS tillage_run tillage_bench tillage_stability tillage_doe tillage_implement_gen soil_dem_node tractor_hitch_node
   soil_state_node metrics_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY src/dem src/machine src/implements src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+install(DIRECTORY src/dem src/config src/machine src/implements src/doe src/scene src/metrics DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -226,6 +231,7 @@ if(CATKIN_ENABLE_TESTING)
     test_settled_bed
     test_determinism
     test_scenario
+    test_config
     test_doe
     test_doe_launch
     test_tools

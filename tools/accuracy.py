@@ -29,7 +29,6 @@ import math
 import os
 import sys
 
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tillage_cases  # noqa: E402
@@ -45,18 +44,8 @@ def cmd_run(args):
     cases = ordered_cases(cfg)
     cases = tillage_cases.select_only(cases, args.only, lambda c: {c[0], f"{c[0]}/{c[1]}"},
                                       f"a scenario or scenario/level of {args.config}")
-    failed = []
-    for scenario, name, spec in cases:
-        try:
-            tillage_cases.run_case(os.path.join(args.runs, scenario, name), spec, args.bed_cache,
-                                   record_dir=tillage_cases.in_record(args.record, scenario, name))
-        except tillage_cases.CaseError as e:
-            print(f"accuracy: {e}", file=sys.stderr)
-            failed.append(f"{scenario}/{name}")
-    if failed:
-        print(f"accuracy: {len(failed)} level(s) failed: {', '.join(failed)}", file=sys.stderr)
-        return 1
-    return 0
+    return tillage_cases.run_cases("accuracy", [((scenario, name), spec) for scenario, name, spec in cases], args.runs,
+                                   args.bed_cache, args.record, "level(s)")
 
 
 # Every key an accuracy config may hold, so that a misspelt one (`radious:`, `profile-by:`) is an
@@ -145,7 +134,7 @@ def replica_specs(scenario, sc):
     for seed in rep.get("seeds") or []:
         if not isinstance(seed, int) or seed < 0:
             raise tillage_cases.CaseError(f"{scenario}: replicas.seeds must be non-negative integers, got {seed!r}")
-        over = tillage_cases.merge(lv.get("set") or {}, {"particles": {"seed": seed}})
+        over = dict(lv.get("set") or {}, **{"particles.seed": seed})  # set after the level's own keys
         out.append((f"{lv['name']}_seed{seed}", {"scenario": scenario_of(scenario, sc), "profile": lv["profile"],
                                                   "set": over}))
     return out
@@ -157,7 +146,7 @@ def seed_runs(scenario, sc, scenario_dir):
     if not rep:
         return []
     base = rep["level"]
-    runs = [(base, None)] + [(n, spec["set"]["particles"]["seed"]) for n, spec in replica_specs(scenario, sc)]
+    runs = [(base, None)] + [(n, spec["set"]["particles.seed"]) for n, spec in replica_specs(scenario, sc)]
     out = []
     for n, seed in runs:
         d = os.path.join(scenario_dir, n)
@@ -504,11 +493,7 @@ def main(argv):
     report_args.add_argument("--csv", default=os.path.join(ROOT, "docs", "accuracy.csv"))
     report_args.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
     args = ap.parse_args(argv)
-    try:
-        return cmd_run(args) if args.cmd == "run" else cmd_report(args)
-    except (tillage_cases.CaseError, KeyError, ValueError, OSError, yaml.YAMLError) as e:
-        print(f"accuracy: {type(e).__name__}: {e}", file=sys.stderr)
-        return 2
+    return tillage_cases.run_report_main("accuracy", args, cmd_run, cmd_report)
 
 
 if __name__ == "__main__":

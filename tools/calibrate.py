@@ -18,12 +18,10 @@ by `rule`:
 same dotted path into the scenario); `report` checks that each holds the value the study chooses
 (rounded as `round` says) and says which do not.
 """
-import copy
 import math
 import os
 import sys
 
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tillage_cases  # noqa: E402
@@ -57,34 +55,6 @@ def check_config(cfg, path):
     return cfg
 
 
-def set_path(tree, path, value, where):
-    """tree with the dotted path set to value; integer parts index lists."""
-    node = tree
-    parts = path.split(".")
-    for i, p in enumerate(parts):
-        last = i == len(parts) - 1
-        if isinstance(node, list):
-            try:
-                k = int(p)
-                node[k]
-            except (ValueError, IndexError):
-                raise ValueError(f"{where}: '{path}': '{p}' is not an index of a list of {len(node)}")
-            if last:
-                node[k] = value
-            else:
-                node = node[k]
-        elif isinstance(node, dict):
-            if last:
-                node[p] = value
-            else:
-                if p not in node:
-                    raise ValueError(f"{where}: '{path}': no '{p}'")
-                node = node[p]
-        else:
-            raise ValueError(f"{where}: '{path}': '{p}' is not inside a map or list")
-    return tree
-
-
 def get_path(tree, path):
     node = tree
     for p in path.split("."):
@@ -100,12 +70,11 @@ def point_specs(name, st):
     """(point name, value, case spec) for every swept value of a study."""
     out = []
     for v in st["sweep"]["values"]:
-        sets = copy.deepcopy(st.get("set") or {})
-        head = st["sweep"]["key"].split(".")[0]
-        if head in sets:
-            set_path(sets, st["sweep"]["key"], v, f"studies.{name}.sweep.key")
-        else:
-            sets[st["sweep"]["key"]] = v  # a dotted scenario key, set as validate.py's runs set theirs
+        # The swept key is set after the study's own keys (the loader's one rule: a key inside a
+        # list the study sets, interactions.0.surface_energy, lands in that list).
+        sets = dict(st.get("set") or {})
+        sets.pop(st["sweep"]["key"], None)
+        sets[st["sweep"]["key"]] = v
         out.append((point_name(v), v, {"scenario": st["scenario"], "profile": st.get("profile", "standard"), "set": sets}))
     return out
 
@@ -114,18 +83,8 @@ def cmd_run(args):
     cfg = check_config(tillage_cases.load_yaml(args.config), args.config)
     cases = [(name, point, spec) for name, st in cfg["studies"].items() for point, _, spec in point_specs(name, st)]
     cases = tillage_cases.select_only(cases, args.only, lambda c: {c[0], f"{c[0]}/{c[1]}"}, f"a study or study/point of {args.config}")
-    failed = []
-    for name, point, spec in cases:
-        try:
-            tillage_cases.run_case(os.path.join(args.runs, name, point), spec, args.bed_cache,
-                                   record_dir=tillage_cases.in_record(args.record, name, point))
-        except tillage_cases.CaseError as e:
-            print(f"calibrate: {e}", file=sys.stderr)
-            failed.append(f"{name}/{point}")
-    if failed:
-        print(f"calibrate: {len(failed)} point(s) failed: {', '.join(failed)}", file=sys.stderr)
-        return 1
-    return 0
+    return tillage_cases.run_cases("calibrate", [((name, point), spec) for name, point, spec in cases], args.runs,
+                                   args.bed_cache, args.record, "point(s)")
 
 
 def finite(v):
@@ -233,11 +192,7 @@ def main(argv):
                                                    os.path.join(tillage_cases.RECORD, "calibration"))
     report_args.add_argument("--doc", default=os.path.join(ROOT, "docs", "calibration.md"))
     args = ap.parse_args(argv)
-    try:
-        return cmd_run(args) if args.cmd == "run" else cmd_report(args)
-    except (tillage_cases.CaseError, KeyError, ValueError, OSError, yaml.YAMLError) as e:
-        print(f"calibrate: {type(e).__name__}: {e}", file=sys.stderr)
-        return 2
+    return tillage_cases.run_report_main("calibrate", args, cmd_run, cmd_report)
 
 
 if __name__ == "__main__":

@@ -4,7 +4,9 @@ accuracy.py.
 A case is a scenario of config/scenarios, one of its profiles, and overrides: `set` (dotted
 scenario keys, applied over the profile) and `implement` (dotted keys of the implement's
 parameter file in config/implements; the URDF and meshes are regenerated into the case folder
-with tillage_implement_gen, which refuses values outside the papers' ranges). Each case folder
+with tillage_implement_gen, which refuses values outside the papers' ranges). Both are resolved by
+the C++ loaders (`--print-resolved`), so a case reads exactly what the loader would: one override
+rule (src/config/overrides.h), not a second one here. Each case folder
 holds scenario.yaml (self-contained: absolute file names), particles.csv (the final state, for
 looking at a result afterwards), case.json (the scenario and implement
 parameters it ran with, and the build that ran it) and, once run, tillage_run's metrics.json. A
@@ -21,7 +23,6 @@ from the record - its own tool's, or the other tool's - instead of run again. Th
 path of the machine that made it: a file in the repository is named from the repository's root
 (config/machine/tractor.yaml), one the case generated from its folder (urdf/in_situ_plough.urdf).
 """
-import copy
 import hashlib
 import json
 import math
@@ -36,7 +37,8 @@ import yaml
 from atomic_write import replace_atomically, save_figure_atomically, write_atomically  # noqa: F401 (the tools' one writer)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BIN = os.path.join(ROOT, "catkin_ws", "devel", "lib", "tillage_sim")
+# The checkout's build, also when this file is reached through the package view (catkin_ws/src/tillage_sim).
+BIN = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), "catkin_ws", "devel", "lib", "tillage_sim")
 RECORD = os.path.join(ROOT, "docs", "runs")
 RECORD_FILES = ("case.json", "metrics.json", "scenario.yaml")
 
@@ -45,57 +47,38 @@ class CaseError(Exception):
     pass
 
 
-def merge(base, over):
-    """The scenario loader's profile merge: maps merge key by key, anything else replaces."""
-    if not isinstance(base, dict) or not isinstance(over, dict):
-        return copy.deepcopy(over)
-    out = copy.deepcopy(base)
-    for k, v in over.items():
-        out[k] = merge(out[k], v) if isinstance(out.get(k), dict) else copy.deepcopy(v)
-    return out
+def yaml_value(value):
+    """value as the YAML text of a --set KEY=VALUE (flow style: one line, types kept)."""
+    text = yaml.safe_dump(value, default_flow_style=True, sort_keys=False, width=1 << 30).strip()
+    return text[:-len("\n...")].strip() if text.endswith("\n...") else text
 
 
-def set_dotted(tree, key, value, where):
-    parts = key.split(".")
-    node = tree
-    for p in parts[:-1]:
-        if not isinstance(node, dict):
-            raise CaseError(f"{where}: cannot set '{key}': '{p}' is not a map")
-        node = node.setdefault(p, {})
-    if not isinstance(node, dict):
-        raise CaseError(f"{where}: cannot set '{key}'")
-    # A map merges into the map it lands on, as a profile does: {time_step: {rayleigh_fraction: 0.1}}
-    # changes that one key and keeps the scenario's max_impact_speed.
-    node[parts[-1]] = merge(node[parts[-1]], value) if isinstance(node.get(parts[-1]), dict) else copy.deepcopy(value)
+def resolved(program, path, sets, *options):
+    """The YAML tree `program` (tillage_run or tillage_implement_gen) reads from path with the dotted
+    overrides `sets` ({key: value}, in order) set over it: the one override rule, applied by the C++
+    loader (--print-resolved), which refuses what a run would refuse."""
+    cmd = [os.path.join(BIN, program), path, "--print-resolved", *options]
+    for k, v in (sets or {}).items():
+        cmd += ["--set", f"{k}={yaml_value(v)}"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise CaseError(f"{os.path.relpath(path, ROOT)}: refused ({program} exit {r.returncode}): {r.stderr.strip()}")
+    return yaml.safe_load(r.stdout)
 
 
-def scenario_tree(scenario, profile):
+def scenario_tree(scenario, profile, sets=None):
+    """The scenario a case runs: its profile merged and `sets` set over it, as tillage_run reads it,
+    with the machine's file names absolute."""
     path = os.path.join(ROOT, "config", "scenarios", scenario + ".yaml")
     if not os.path.exists(path):
         raise CaseError(f"no scenario '{scenario}' ({path})")
-    with open(path) as f:
-        tree = yaml.safe_load(f)
-    profiles = tree.pop("profiles", {}) or {}
-    if profile not in ("", "default"):
-        if profile not in profiles:
-            raise CaseError(f"{scenario}: no profile '{profile}' (profiles: {', '.join(profiles) or 'none'})")
-        tree = merge(tree, profiles[profile])
-    machine = tree.get("machine")
-    if machine:
-        for k in ("tractor", "implement"):
-            if k in machine and not os.path.isabs(machine[k]):
-                machine[k] = os.path.normpath(os.path.join(os.path.dirname(path), machine[k]))
-    return tree
+    return resolved("tillage_run", path, sets, "--profile", profile or "default")
 
 
 def generate_implement(tree, overrides, case_dir):
     urdf = tree["machine"]["implement"]
     name = os.path.splitext(os.path.basename(urdf))[0]
-    params_path = os.path.join(ROOT, "config", "implements", name + ".yaml")
-    with open(params_path) as f:
-        params = yaml.safe_load(f)
-    for k, v in overrides.items():
-        set_dotted(params, k, v, params_path)
+    params = resolved("tillage_implement_gen", os.path.join(ROOT, "config", "implements", name + ".yaml"), overrides)
     os.makedirs(os.path.join(case_dir, "implement"), exist_ok=True)
     out_params = os.path.join(case_dir, "implement", name + ".yaml")
     write_atomically(out_params, yaml.safe_dump(params, sort_keys=False))
@@ -113,9 +96,7 @@ def prepare_case(case_dir, spec):
     """spec: {scenario, profile, set: {...}, implement: {...}}. Writes scenario.yaml and case.json."""
     case_dir = os.path.abspath(case_dir)
     os.makedirs(case_dir, exist_ok=True)
-    tree = scenario_tree(spec["scenario"], spec.get("profile", "default"))
-    for k, v in (spec.get("set") or {}).items():
-        set_dotted(tree, k, v, spec["scenario"])
+    tree = scenario_tree(spec["scenario"], spec.get("profile", "default"), spec.get("set"))
     if spec.get("implement"):
         generate_implement(tree, spec["implement"], case_dir)
     with open(os.path.join(case_dir, "scenario.yaml"), "w") as f:
@@ -289,6 +270,22 @@ def run_case(case_dir, spec, bed_cache, record_dir=None, threads=2, log=sys.stdo
     return load_metrics(case_dir)
 
 
+def run_cases(tool, cases, runs, bed_cache, record, what):
+    """Runs each (path parts, spec) of cases into runs/<parts> (recorded in record/<parts>); a case
+    that fails is reported and the others still run. Returns the exit code: 1 if any failed."""
+    failed = []
+    for parts, spec in cases:
+        try:
+            run_case(os.path.join(runs, *parts), spec, bed_cache, record_dir=in_record(record, *parts))
+        except CaseError as e:
+            print(f"{tool}: {e}", file=sys.stderr)
+            failed.append("/".join(parts))
+    if failed:
+        print(f"{tool}: {len(failed)} {what} failed: {', '.join(failed)}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def load_metrics(case_dir):
     """metrics.json's metrics (null, i.e. not a number, read as NaN). A metric read at several azimuths
     (`<metric>_azimuth_<i>`: the repose heap's flanks) with no error of its own takes the standard
@@ -368,6 +365,16 @@ def run_report_cli(doc, config, runs, record):
     sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
     sub.choices["run"].add_argument("--only", nargs="*")
     return ap, sub.choices["report"]
+
+
+def run_report_main(tool, args, cmd_run, cmd_report):
+    """The tools' one entry: runs the subcommand; a refusal of the config or the record is its
+    message on stderr and exit code 2."""
+    try:
+        return cmd_run(args) if args.cmd == "run" else cmd_report(args)
+    except (CaseError, KeyError, ValueError, OSError, yaml.YAMLError) as e:
+        print(f"{tool}: {type(e).__name__}: {e}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

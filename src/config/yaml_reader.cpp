@@ -1,9 +1,9 @@
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 #include <cmath>
 #include <sstream>
 
-namespace tillage::scene {
+namespace tillage::config {
 
 using dem::ConfigError;
 
@@ -155,14 +155,4 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
 }
 
-YAML::Node merge_yaml(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
-  for (auto it = over.begin(); it != over.end(); ++it) {
-    const std::string k = it->first.as<std::string>();
-    out[k] = (out[k].IsDefined() && out[k].IsMap()) ? merge_yaml(out[k], it->second) : YAML::Clone(it->second);
-  }
-  return out;
-}
-
-}  // namespace tillage::scene
+}  // namespace tillage::config

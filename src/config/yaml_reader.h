@@ -10,7 +10,7 @@
 
 #include "dem/types.h"
 
-namespace tillage::scene {
+namespace tillage::config {
 
 class YamlReader {
  public:
@@ -43,7 +43,4 @@ class YamlReader {
 // Parses a YAML file; ConfigError naming the file for a missing or malformed one.
 YAML::Node load_yaml_file(const std::string& path);
 
-// Merges `over` onto `base` (maps recursively, everything else replaced) and returns the result.
-YAML::Node merge_yaml(const YAML::Node& base, const YAML::Node& over);
-
-}  // namespace tillage::scene
+}  // namespace tillage::config

@@ -3,7 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scene/yaml_reader.h"
+#include "config/overrides.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 
@@ -65,13 +66,13 @@ MassProperties tube_mass(double ro, double ri, double len, double density) {
   return p;
 }
 
-HitchPoints read_hitch_points(scene::YamlReader& r) {
+HitchPoints read_hitch_points(config::YamlReader& r) {
   HitchPoints h;
   if (!r.has("hitch")) {
     r.raw("hitch");
     return h;
   }
-  scene::YamlReader c = r.child("hitch");
+  config::YamlReader c = r.child("hitch");
   // ISO 730: category 1 683 mm / 460 mm, category 2 825 / 610, category 3 965 / 685.
   h.lower_pin_spread = c.number("lower_pin_spread", h.lower_pin_spread, 0.6, 1.2);
   h.mast_height = c.number("mast_height", h.mast_height, 0.4, 0.8);
@@ -79,10 +80,14 @@ HitchPoints read_hitch_points(scene::YamlReader& r) {
   return h;
 }
 
-Description generate_description(const std::string& path) {
-  const YAML::Node root = scene::load_yaml_file(path);
+YAML::Node resolve_parameters(const std::string& path, const std::vector<config::Override>& overrides) {
+  const YAML::Node root = config::load_yaml_file(path);
   if (!root.IsMap()) throw ConfigError(path + ": expected a map of parameters");
-  scene::YamlReader r(root, path);
+  return config::apply_overrides(root, overrides, path);
+}
+
+Description generate_description(const std::string& path, const std::vector<config::Override>& overrides) {
+  config::YamlReader r(resolve_parameters(path, overrides), path);
   const std::string kind =
       r.choice("kind", "", {"in_situ_plough", "subsoiler_roller", "single_tooth", "strip_tiller", "disc_cultivator", "tractor"});
   Description d;

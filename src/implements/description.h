@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "config/overrides.h"
 #include "implements/urdf_writer.h"
 
-namespace tillage::scene {
+namespace tillage::config {
 class YamlReader;
 }
 
@@ -54,7 +55,7 @@ class DescriptionBuilder {
   double density_;
 };
 
-HitchPoints read_hitch_points(scene::YamlReader& r);
+HitchPoints read_hitch_points(config::YamlReader& r);
 // A tube along y centred at the origin (hollow rotor shafts).
 MassProperties tube_mass(double outer_radius, double inner_radius, double length, double density);
 // A subsoiler shank in its own frame: origin at the point's tip, x forward, rising `height`.
@@ -67,20 +68,23 @@ struct CrushingTooth {
   void append_to(TriangleMesh& holders, TriangleMesh& teeth, double phi, double y) const;
 };
 
-// Reads the YAML (its `kind:` key chooses the generator) and generates the description.
-// Throws ConfigError naming the key and its allowed range for a parameter out of range.
-Description generate_description(const std::string& yaml_path);
+// Reads the YAML with the overrides set over it (config/overrides.h; its `kind:` key chooses the
+// generator) and generates the description. Throws ConfigError naming the key and its allowed
+// range for a parameter out of range.
+Description generate_description(const std::string& yaml_path, const std::vector<config::Override>& overrides = {});
+// The parameters generate_description reads, as one YAML tree (tillage_implement_gen --print-resolved).
+YAML::Node resolve_parameters(const std::string& yaml_path, const std::vector<config::Override>& overrides = {});
 // Writes <urdf_dir>/<robot>.urdf and its meshes; files are written to temporaries and renamed, so
 // a failure leaves no half-written description.
 void write_description(const Description& d, const std::string& urdf_dir);
 
 // Generators (each reads its own section; tests call them with edited parameters).
-Description generate_in_situ_plough(scene::YamlReader& r);
-Description generate_subsoiler_roller(scene::YamlReader& r);
-Description generate_strip_tiller(scene::YamlReader& r);
-Description generate_disc_cultivator(scene::YamlReader& r);
-Description generate_single_tooth(scene::YamlReader& r);
-Description generate_tractor(scene::YamlReader& r);
+Description generate_in_situ_plough(config::YamlReader& r);
+Description generate_subsoiler_roller(config::YamlReader& r);
+Description generate_strip_tiller(config::YamlReader& r);
+Description generate_disc_cultivator(config::YamlReader& r);
+Description generate_single_tooth(config::YamlReader& r);
+Description generate_tractor(config::YamlReader& r);
 
 double deg(double degrees);  // to radians
 

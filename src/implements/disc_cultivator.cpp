@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "implements/description.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 
@@ -29,10 +29,10 @@ Vec3 disc_axis(double adjusting_angle, double shaft_angle, double side) {
   return Vec3(std::sin(adjusting_angle) * std::cos(dip), side * std::cos(adjusting_angle) * std::cos(dip), std::sin(dip));
 }
 
-Description generate_disc_cultivator(scene::YamlReader& r) {
+Description generate_disc_cultivator(config::YamlReader& r) {
   const HitchPoints hitch = read_hitch_points(r);
   const double density = r.number("steel_density", 7850.0, 7000.0, 8100.0);
-  scene::YamlReader p = r.child("disc_cultivator");
+  config::YamlReader p = r.child("disc_cultivator");
   const int units = p.integer("units", 5, 1, 7);
   const double spacing = p.number("ridge_spacing", 0.8, 0.7, 0.9);              // seed 003: 700-900 mm
   const double diameter = p.number("disc_diameter", 0.46, 0.3, 0.6);

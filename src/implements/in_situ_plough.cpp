@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "implements/description.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 
@@ -65,10 +65,10 @@ struct PloughSurface {
 };
 }  // namespace
 
-Description generate_in_situ_plough(scene::YamlReader& r) {
+Description generate_in_situ_plough(config::YamlReader& r) {
   const HitchPoints hitch = read_hitch_points(r);
   const double density = r.number("steel_density", 7850.0, 7000.0, 8100.0);
-  scene::YamlReader p = r.child("plough");
+  config::YamlReader p = r.child("plough");
   // Ranges: the paper's screening (table 4) and optimisation (tables 7-8) ranges together.
   const double d = p.number("width", 0.228, 0.312);
   const double theta0 = deg(p.number("share_angle_deg", 35.0, 45.0));

@@ -4,14 +4,14 @@
 #include <cmath>
 
 #include "implements/description.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 
-Description generate_single_tooth(scene::YamlReader& r) {
+Description generate_single_tooth(config::YamlReader& r) {
   const HitchPoints hitch = read_hitch_points(r);
   const double density = r.number("steel_density", 7800.0, 7000.0, 8100.0);
-  scene::YamlReader p = r.child("single_tooth");
+  config::YamlReader p = r.child("single_tooth");
   const double tilt = deg(p.number("tooth_tilt_deg", 27.0, 37.0));  // seed 001 tables 4-5
   const double edge = p.number("tooth_edge", 0.020, 0.030);
   const double diameter = p.number("working_diameter", 0.5, 0.4, 0.6);

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "implements/description.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 
@@ -29,10 +29,10 @@ double blade_column_phase(const std::string& arrangement, int strip, int strips,
   return rank * z * step;
 }
 
-Description generate_strip_tiller(scene::YamlReader& r) {
+Description generate_strip_tiller(config::YamlReader& r) {
   const HitchPoints hitch = read_hitch_points(r);
   const double density = r.number("steel_density", 7850.0, 7000.0, 8100.0);
-  scene::YamlReader p = r.child("strip_tiller");
+  config::YamlReader p = r.child("strip_tiller");
   const double radius = p.number("rotor_radius", 0.25, 0.2, 0.3);
   const int strips = p.integer("strips", 4, 1, 8);
   const double strip_width = p.number("strip_width", 0.3, 0.15, 0.45);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "implements/description.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 
@@ -39,10 +39,10 @@ void CrushingTooth::append_to(TriangleMesh& holders, TriangleMesh& teeth, double
                           {corner(trail, -h, -h), corner(lead, h, -h), corner(lead, h, h), corner(trail, -h, h)}));
 }
 
-Description generate_subsoiler_roller(scene::YamlReader& r) {
+Description generate_subsoiler_roller(config::YamlReader& r) {
   const HitchPoints hitch = read_hitch_points(r);
   const double density = r.number("steel_density", 7800.0, 7000.0, 8100.0);
-  scene::YamlReader p = r.child("subsoiler_roller");
+  config::YamlReader p = r.child("subsoiler_roller");
   const double tilt = deg(p.number("tooth_tilt_deg", 27.0, 37.0));     // seed 001 tables 4-5
   const double edge = p.number("tooth_edge", 0.020, 0.030);
   const double diameter = p.number("roller_diameter", 0.5, 0.4, 0.6);

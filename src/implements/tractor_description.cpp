@@ -8,7 +8,7 @@
 
 #include "implements/description.h"
 #include "machine/tractor_config.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 
@@ -19,9 +19,9 @@ TriangleMesh bar(double length, double section) {
 }
 }  // namespace
 
-Description generate_tractor(scene::YamlReader& r) {
+Description generate_tractor(config::YamlReader& r) {
   const double density = r.number("steel_density", 7850.0, 7000.0, 8100.0);
-  scene::YamlReader tr = r.child("tractor");
+  config::YamlReader tr = r.child("tractor");
   const machine::TractorGeometry t = machine::read_tractor_geometry(tr);
   tr.finish();
   const machine::HitchGeometry& h = t.hitch;

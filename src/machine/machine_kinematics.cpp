@@ -6,28 +6,39 @@
 #include "dem/state_archive.h"
 #include "machine/urdf_check.h"
 #include "machine/urdf_collision.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::machine {
 
 using dem::ConfigError;
 using dem::Vec3;
 
-MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir) {
+namespace {
+const char* const kMachineFiles[] = {"tractor", "implement"};
+
+std::string resolve_file(const std::string& file, const std::string& base_dir) {
+  const std::filesystem::path p(file);
+  return (p.is_absolute() ? p : std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+}  // namespace
+
+void make_machine_files_absolute(YAML::Node machine, const std::string& base_dir) {
+  const std::string dir = std::filesystem::absolute(base_dir.empty() ? "." : base_dir).string();
+  for (const char* key : kMachineFiles)
+    if (machine[key].IsScalar()) machine[key] = resolve_file(machine[key].Scalar(), dir);
+}
+
+MachineSpec read_machine_spec(config::YamlReader& r, const std::string& base_dir) {
   MachineSpec m;
-  const auto resolve = [&](const std::string& f) {
-    const std::filesystem::path p(f);
-    return (p.is_absolute() ? p : std::filesystem::path(base_dir) / p).lexically_normal().string();
-  };
-  m.tractor_file = resolve(r.text("tractor"));
-  m.implement_file = resolve(r.text("implement"));
+  m.tractor_file = resolve_file(r.text(kMachineFiles[0]), base_dir);
+  m.implement_file = resolve_file(r.text(kMachineFiles[1]), base_dir);
   m.speed = kmh_to_ms(r.number("speed_kmh", 0.0, 20.0));
   m.ramp_time = r.number("ramp_time", 0.0, 0.0, 10.0);
   const std::vector<double> start = r.has("start") ? r.numbers("start") : (r.raw("start"), std::vector<double>{0, 0, 0});
   if (start.size() != 3) throw ConfigError(r.path() + ".start: expected [x, y, z] of base_link in map (m)");
   m.start = Vec3(start[0], start[1], start[2]);
   m.start_given = r.has("start") && !r.boolean("auto_start_x", true);
-  scene::YamlReader d = r.child("depth_control");
+  config::YamlReader d = r.child("depth_control");
   m.depth.mode = parse_depth_mode(d.choice("mode", "position", {"position", "draft", "float"}));
   m.depth.working_depth = d.number("working_depth", 0.0, 0.6);
   m.depth.draft_set_point = d.number("draft_set_point", 0.0, 0.0, 1e6);

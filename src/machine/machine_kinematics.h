@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "dem/tool.h"
 #include "machine/implement_pose.h"
 #include "machine/tractor.h"
 #include "machine/tractor_config.h"
 
-namespace tillage::scene {
+namespace tillage::config {
 class YamlReader;
 }
 
@@ -46,7 +48,10 @@ struct MachineSpec {
 };
 
 // Reads the scenario's `machine:` section; relative file names are taken from `base_dir`.
-MachineSpec read_machine_spec(scene::YamlReader& r, const std::string& base_dir);
+MachineSpec read_machine_spec(config::YamlReader& r, const std::string& base_dir);
+
+// The same file names made absolute in a `machine:` section's YAML (a copy saved elsewhere).
+void make_machine_files_absolute(YAML::Node machine, const std::string& base_dir);
 
 // Unless the start was given in full (auto_start_x: false), moves start.x so that the implement's
 // foremost collision point is 10 mm behind map x = 0 (the bin's rear wall) at t = 0. The soil and

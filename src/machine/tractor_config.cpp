@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::machine {
 
@@ -21,7 +21,7 @@ double TractorGeometry::convergence_distance() const {
 }
 
 namespace {
-Point2 point(scene::YamlReader& r, const std::string& key, double lo, double hi) {
+Point2 point(config::YamlReader& r, const std::string& key, double lo, double hi) {
   const std::vector<double> v = r.numbers(key);
   if (v.size() != 2) throw ConfigError(r.path() + "." + key + ": expected [x_rearward, z_up] in m");
   for (double c : v)
@@ -33,9 +33,9 @@ Point2 point(scene::YamlReader& r, const std::string& key, double lo, double hi)
 }
 }  // namespace
 
-TractorGeometry read_tractor_geometry(scene::YamlReader& r) {
+TractorGeometry read_tractor_geometry(config::YamlReader& r) {
   TractorGeometry t;
-  scene::YamlReader h = r.child("hitch");
+  config::YamlReader h = r.child("hitch");
   t.hitch.lower_link_pivot = point(h, "lower_link_pivot", -1.0, 2.0);
   t.hitch.top_link_pivot = point(h, "top_link_pivot", -1.0, 2.0);
   t.hitch.rockshaft = point(h, "rockshaft", -1.0, 2.0);
@@ -65,10 +65,10 @@ TractorGeometry read_tractor_geometry(scene::YamlReader& r) {
 }
 
 TractorGeometry load_tractor_geometry(const std::string& path) {
-  const YAML::Node root = scene::load_yaml_file(path);
-  scene::YamlReader r(root, path);
+  const YAML::Node root = config::load_yaml_file(path);
+  config::YamlReader r(root, path);
   r.text("kind");
-  scene::YamlReader t = r.child("tractor");
+  config::YamlReader t = r.child("tractor");
   TractorGeometry g = read_tractor_geometry(t);
   t.finish();
   r.finish();

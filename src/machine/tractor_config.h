@@ -7,7 +7,7 @@
 
 #include "machine/hitch.h"
 
-namespace tillage::scene {
+namespace tillage::config {
 class YamlReader;
 }
 
@@ -28,7 +28,7 @@ struct TractorGeometry {
   double convergence_distance() const;
 };
 
-TractorGeometry read_tractor_geometry(scene::YamlReader& r);
+TractorGeometry read_tractor_geometry(config::YamlReader& r);
 TractorGeometry load_tractor_geometry(const std::string& yaml_path);  // the file's `tractor:` section
 
 }  // namespace tillage::machine

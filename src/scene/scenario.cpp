@@ -6,10 +6,12 @@
 #include <sstream>
 
 #include "dem/clumps.h"
-#include "scene/yaml_reader.h"
+#include "config/overrides.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::scene {
 
+using config::YamlReader;
 using dem::ConfigError;
 
 namespace {
@@ -157,21 +159,13 @@ void scale_repose_rig(Scenario& s, double k) {
 }  // namespace
 
 namespace {
-Scenario parse_checked(const std::string& yaml_text, const std::string& profile, const std::string& source);
+Scenario parse_checked(const YAML::Node& root, const std::string& source);
 }  // namespace
 
 // Every refusal is a ConfigError naming the file: yaml-cpp's own exceptions (a value of the wrong
 // kind read somewhere not guarded) come out as one, with the line and column yaml-cpp gives.
-Scenario parse_scenario(const std::string& yaml_text, const std::string& profile, const std::string& source) {
-  try {
-    return parse_checked(yaml_text, profile, source);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ": " + e.what());
-  }
-}
-
-namespace {
-Scenario parse_checked(const std::string& yaml_text, const std::string& profile, const std::string& source) {
+Scenario parse_scenario(const std::string& yaml_text, const std::string& profile, const std::string& source,
+                        const std::vector<config::Override>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -179,22 +173,19 @@ Scenario parse_checked(const std::string& yaml_text, const std::string& profile,
     throw ConfigError(source + ": malformed YAML: " + e.what());
   }
   if (!root.IsMap()) throw ConfigError(source + ": a scenario file must be a YAML map");
-  Scenario s;
-  if (!profile.empty() && profile != "default") {
-    const YAML::Node profiles = root["profiles"];
-    if (profiles.IsDefined() && !profiles.IsMap()) throw ConfigError(source + ": profiles must be a map of profile names");
-    if (!profiles.IsDefined() || !profiles[profile].IsDefined()) {
-      std::string known;
-      if (profiles.IsMap())
-        for (auto it = profiles.begin(); it != profiles.end(); ++it) known += (known.empty() ? "" : ", ") + it->first.Scalar();
-      throw ConfigError(source + ": profile '" + profile + "' is not defined; profiles: " + (known.empty() ? "(none)" : known));
-    }
-    if (!profiles[profile].IsMap()) throw ConfigError(source + ": profiles." + profile + " must be a map");
-    root = merge_yaml(root, profiles[profile]);
-    s.profile = profile;
+  try {
+    Scenario s = parse_checked(config::apply_overrides(config::apply_profile(root, profile, source), overrides, source), source);
+    if (!profile.empty()) s.profile = profile;
+    return s;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": " + e.what());
   }
+}
+
+namespace {
+Scenario parse_checked(const YAML::Node& root, const std::string& source) {
+  Scenario s;
   YamlReader r(root, source);
-  r.raw("profiles");
   s.name = r.text("scenario");
   s.kind = r.choice("kind", "settle", {"settle", "tillage", "repose"});
   s.description = r.text("description", "");
@@ -491,12 +482,26 @@ Scenario parse_checked(const std::string& yaml_text, const std::string& profile,
 }
 }  // namespace
 
-Scenario load_scenario(const std::string& path, const std::string& profile) {
+namespace {
+std::string read_scenario_text(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError("cannot open scenario file '" + path + "'");
   std::stringstream buf;
   buf << in.rdbuf();
-  return parse_scenario(buf.str(), profile, path);
+  return buf.str();
+}
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::string& profile, const std::vector<config::Override>& overrides) {
+  return parse_scenario(read_scenario_text(path), profile, path, overrides);
+}
+
+YAML::Node resolve_scenario_yaml(const std::string& path, const std::string& profile,
+                                 const std::vector<config::Override>& overrides) {
+  parse_scenario(read_scenario_text(path), profile, path, overrides);  // refuses what a run would refuse
+  YAML::Node root = config::apply_overrides(config::apply_profile(config::load_yaml_file(path), profile, path), overrides, path);
+  if (root["machine"].IsMap()) machine::make_machine_files_absolute(root["machine"], std::filesystem::path(path).parent_path().string());
+  return root;
 }
 
 dem::MaterialTable build_material_table(const Scenario& s) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "config/overrides.h"
 #include "dem/bonds.h"
 #include "dem/simulation.h"
 #include "machine/machine_kinematics.h"
@@ -193,10 +194,18 @@ struct Scenario {
 };
 
 // Parses a scenario file; `profile` picks an entry of its `profiles:` map, merged over the base
-// before parsing ("" or "default": the base alone). Throws dem::ConfigError naming the key.
-Scenario load_scenario(const std::string& path, const std::string& profile = "");
+// before parsing ("" or "default": the base alone), and the overrides are set over that
+// (config/overrides.h: the one rule). Throws dem::ConfigError naming the key.
+Scenario load_scenario(const std::string& path, const std::string& profile = "",
+                       const std::vector<config::Override>& overrides = {});
 Scenario parse_scenario(const std::string& yaml_text, const std::string& profile = "",
-                        const std::string& source = "<string>");
+                        const std::string& source = "<string>", const std::vector<config::Override>& overrides = {});
+
+// The scenario a run of (path, profile, overrides) reads, as one YAML tree: profile merged,
+// overrides set, the profiles map gone, the machine's file names absolute (the tree may be saved
+// elsewhere). Refuses what load_scenario refuses. `tillage_run --print-resolved` prints it.
+YAML::Node resolve_scenario_yaml(const std::string& path, const std::string& profile = "",
+                                 const std::vector<config::Override>& overrides = {});
 
 dem::MaterialTable build_material_table(const Scenario& s);
 

@@ -21,7 +21,8 @@
 #include "doe/doe_io.h"
 #include "doe/launch.h"
 #include "doe/optimize.h"
-#include "scene/yaml_reader.h"
+#include "config/overrides.h"
+#include "scene/scenario.h"
 #include "tools/cli.h"
 
 namespace fs = std::filesystem;
@@ -271,45 +272,20 @@ int cmd_optimize(const OptimizeOptions& a) {
   return 0;
 }
 
-// Writes value at a dotted path (list indices as numbers) into a YAML tree.
-void set_path(YAML::Node root, const std::string& path, double value) {
-  std::vector<std::string> keys;
-  std::stringstream ss(path);
-  std::string k;
-  while (std::getline(ss, k, '.')) keys.push_back(k);
-  YAML::Node n = root;
-  for (size_t i = 0; i + 1 < keys.size(); ++i) {
-    const bool index = !keys[i].empty() && std::all_of(keys[i].begin(), keys[i].end(), ::isdigit);
-    YAML::Node next = index ? n[std::stoi(keys[i])] : n[keys[i]];
-    if (!next.IsDefined() || next.IsNull()) throw ConfigError("run: scenario has no '" + path + "' (at '" + keys[i] + "')");
-    n.reset(next);
-  }
-  n[keys.back()] = value;
-}
-
 std::string self_dir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }
 
-YAML::Node load_scenario_yaml(const std::string& path, const std::string& profile) {
-  YAML::Node base = YAML::LoadFile(path);
-  if (!profile.empty()) {
-    if (!base["profiles"] || !base["profiles"][profile]) throw ConfigError("profile '" + profile + "' not in " + path);
-    base = scene::merge_yaml(base, base["profiles"][profile]);
-  }
-  base.remove("profiles");
-  return base;
-}
-
-// The scenario a point runs: the base with each factor's key set. Relative file names in the base
-// (machine.tractor, ...) are made absolute, since the point's copy lives elsewhere.
-YAML::Node point_scenario(const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs,
-                          const std::vector<double>& values) {
-  YAML::Node sc = YAML::Clone(base);
-  const fs::path dir = fs::absolute(base_path).parent_path();
-  if (sc["machine"])
-    for (const char* k : {"tractor", "implement"})
-      if (sc["machine"][k] && fs::path(sc["machine"][k].as<std::string>()).is_relative())
-        sc["machine"][k] = (dir / sc["machine"][k].as<std::string>()).lexically_normal().string();
-  for (size_t f = 0; f < specs.size(); ++f) set_path(sc, specs[f].scenario_key, values[f]);
+// The scenario a point runs: the base (scene::resolve_scenario_yaml: profile merged, file names
+// absolute, since the point's copy lives elsewhere) with each factor's key set by the one override
+// rule, and read by the scenario loader before it is written: a factor naming a key the loader
+// does not know is refused at the start, naming it.
+YAML::Node point_scenario(const YAML::Node& base, const std::vector<doe::FactorSpec>& specs, const std::vector<double>& values,
+                          const std::string& where) {
+  std::vector<config::Override> sets;
+  for (size_t f = 0; f < specs.size(); ++f) sets.push_back({specs[f].scenario_key, YAML::Node(values[f])});
+  const YAML::Node sc = config::apply_overrides(base, sets, where);
+  std::ostringstream text;
+  text << sc;
+  scene::parse_scenario(text.str(), "", where);
   return sc;
 }
 
@@ -354,13 +330,13 @@ DesignRuns read_manifest(const fs::path& out) {
 
 // Writes the scenario of every point of `share` that has not finished; returns those points.
 std::vector<size_t> prepare_points(const DesignRuns& d, const std::vector<size_t>& share, const YAML::Node& base,
-                                   const std::string& base_path, const std::vector<doe::FactorSpec>& specs) {
+                                   const std::vector<doe::FactorSpec>& specs) {
   std::vector<size_t> todo;
   for (size_t i : share) {
     if (d.finished(i)) continue;
     fs::create_directories(d.dir(i));
     std::ostringstream text;
-    text << point_scenario(base, base_path, specs, d.points[i]) << "\n";
+    text << point_scenario(base, specs, d.points[i], (d.dir(i) / "scenario.yaml").string()) << "\n";
     dem::write_file_atomically(d.dir(i) / "scenario.yaml", text.str());
     todo.push_back(i);
   }
@@ -449,13 +425,13 @@ std::vector<size_t> all_points(size_t n) {
 
 // Runs every design point on this machine in up to `jobs` processes; resumable: a point whose
 // metrics.json exists is not run again. Writes out/results.csv; returns the number of failed points.
-size_t run_points(const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs,
+size_t run_points(const YAML::Node& base, const std::vector<doe::FactorSpec>& specs,
                   const std::vector<std::vector<double>>& points, const std::vector<std::string>& responses,
                   const fs::path& out, int jobs, const std::string& bed_cache) {
   fs::create_directories(out);
   const DesignRuns d = design_runs(out, specs, points, responses);
   write_manifest(d);
-  const std::vector<size_t> todo = prepare_points(d, all_points(points.size()), base, base_path, specs);
+  const std::vector<size_t> todo = prepare_points(d, all_points(points.size()), base, specs);
   std::printf("run: %zu points, %zu to run, %d jobs\n", points.size(), todo.size(), jobs);
   const size_t failed = run_pool(d, todo, jobs, point_runner(bed_cache));
   write_table(d);
@@ -467,13 +443,13 @@ size_t run_points(const YAML::Node& base, const std::string& base_path, const st
 // when a point failed (a non-zero rank would make mpirun stop rank 0 before it writes the table);
 // rank 0's status says whether every point finished.
 int run_mpi_rank(const DesignRuns& d, const doe::Rank& rank, int jobs, const std::string& bed_cache,
-                 const YAML::Node& base, const std::string& base_path, const std::vector<doe::FactorSpec>& specs) {
+                 const YAML::Node& base, const std::vector<doe::FactorSpec>& specs) {
   if (rank.job.empty())
     throw ConfigError("--launcher mpi: this MPI launcher sets no job id (PMIX_NAMESPACE or SLURM_JOB_ID); give --job NAME");
   const std::string prefix = "rank " + std::to_string(rank.rank) + "/" + std::to_string(rank.size) + ": ";
   if (rank.rank == 0) write_manifest(d);
   const std::vector<size_t> share = doe::share_of(d.points.size(), rank);
-  const std::vector<size_t> todo = prepare_points(d, share, base, base_path, specs);
+  const std::vector<size_t> todo = prepare_points(d, share, base, specs);
   std::printf("%s%zu of %zu points, %zu to run, %d jobs\n", prefix.c_str(), share.size(), d.points.size(), todo.size(),
               jobs);
   const size_t failed = run_pool(d, todo, jobs, point_runner(bed_cache, prefix));
@@ -494,7 +470,7 @@ int run_mpi_rank(const DesignRuns& d, const doe::Rank& rank, int jobs, const std
 int write_slurm_job(const DesignRuns& d, const RunOptions& a, const YAML::Node& base,
                     const std::vector<doe::FactorSpec>& specs) {
   write_manifest(d);
-  const std::vector<size_t> todo = prepare_points(d, all_points(d.points.size()), base, a.scenario, specs);
+  const std::vector<size_t> todo = prepare_points(d, all_points(d.points.size()), base, specs);
   std::printf("run: %zu points, %zu to run\n", d.points.size(), todo.size());
   if (todo.empty()) return write_table(d).empty() ? 0 : 1;
   doe::SlurmJob job;
@@ -534,10 +510,10 @@ int cmd_run(const RunOptions& a) {
     points.emplace_back();
     for (int c : cols) points.back().push_back(row[c]);
   }
-  const YAML::Node base = load_scenario_yaml(a.scenario, a.profile);
+  const YAML::Node base = scene::resolve_scenario_yaml(a.scenario, a.profile);
   switch (doe::parse_launcher(a.launcher)) {
     case doe::Launcher::local:
-      return run_points(base, a.scenario, specs, points, responses, a.out, a.jobs, a.bed_cache) == 0 ? 0 : 1;
+      return run_points(base, specs, points, responses, a.out, a.jobs, a.bed_cache) == 0 ? 0 : 1;
     case doe::Launcher::mpi: {
       std::optional<doe::Rank> rank = doe::rank_from_environment(::getenv);
       if (!rank)
@@ -545,7 +521,7 @@ int cmd_run(const RunOptions& a) {
                           "SLURM_PROCID); start it as `mpirun -np N tillage_doe run ...`");
       if (!a.job.empty()) rank->job = a.job;
       fs::create_directories(a.out);
-      return run_mpi_rank(design_runs(a.out, specs, points, responses), *rank, a.jobs, a.bed_cache, base, a.scenario,
+      return run_mpi_rank(design_runs(a.out, specs, points, responses), *rank, a.jobs, a.bed_cache, base,
                           specs);
     }
     case doe::Launcher::slurm:
@@ -570,7 +546,7 @@ int cmd_calibrate_repose(const CalibrateOptions& a) {
   const int jobs = a.jobs;
   const fs::path out = a.out;
   const std::string response = "angle_of_repose_deg";
-  const YAML::Node base = load_scenario_yaml(scenario, a.profile);
+  const YAML::Node base = scene::resolve_scenario_yaml(scenario, a.profile);
   if (!base["kind"] || base["kind"].as<std::string>() != "repose")
     throw ConfigError("calibrate-repose: " + scenario + " is not a repose scene (kind: repose)");
   fs::create_directories(out);
@@ -582,7 +558,7 @@ int cmd_calibrate_repose(const CalibrateOptions& a) {
     points.emplace_back();
     for (int f = 0; f < k; ++f) points.back().push_back(specs[f].factor.natural(d.coded(r, f)));
   }
-  if (run_points(base, scenario, specs, points, {response}, out / "design", jobs, a.bed_cache) > 0)
+  if (run_points(base, specs, points, {response}, out / "design", jobs, a.bed_cache) > 0)
     throw ConfigError("calibrate-repose: some design points failed (see " + (out / "design").string() + ")");
 
   const std::vector<doe::Factor> factors = factors_only(specs);
@@ -613,13 +589,13 @@ int cmd_calibrate_repose(const CalibrateOptions& a) {
   for (int f = 0; f < k; ++f) solution.push_back(factors[f].natural(o.coded(f)));
 
   // Re-simulate the solution: the model's answer is checked by the simulation itself.
-  if (run_points(base, scenario, specs, {solution}, {response}, out / "verify", 1, a.bed_cache) > 0)
+  if (run_points(base, specs, {solution}, {response}, out / "verify", 1, a.bed_cache) > 0)
     throw ConfigError("calibrate-repose: the re-simulation failed (see " + (out / "verify").string() + ")");
   const doe::Table v = doe::read_csv((out / "verify" / "results.csv").string());
   const double achieved = v.rows.at(0).at(v.column(response));
 
   YAML::Node calibrated;
-  const YAML::Node sc = point_scenario(base, scenario, specs, solution);
+  const YAML::Node sc = point_scenario(base, specs, solution, scenario);
   calibrated["target_angle_deg"] = target;
   calibrated["predicted_angle_deg"] = o.responses[0];
   calibrated["achieved_angle_deg"] = achieved;

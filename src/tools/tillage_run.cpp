@@ -10,7 +10,9 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "scene/run_figures.h"
 #include "scene/runner.h"
@@ -36,6 +38,29 @@ void on_signal(int sig) {
 
 const char* kCheckpointFile = "checkpoint.tsckpt";
 
+// The overrides travel in the checkpoint's labels, one per line.
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+std::vector<tillage::config::Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<tillage::config::Override> out;
+  for (const auto& s : sets) {
+    if (s.find('\n') != std::string::npos) throw tillage::dem::ConfigError("--set '" + s + "': one line per override");
+    out.push_back(tillage::config::parse_override(s));
+  }
+  return out;
+}
+
 struct CheckpointOptions {
   double every = 0.0;  // wall-clock s between checkpoints; 0: only on a signal
   std::string dir;     // "" : OUT/checkpoint
@@ -44,8 +69,9 @@ struct CheckpointOptions {
 
 struct RunOptions {
   std::string path, profile, out = "results/run", bed_cache = "results/bed_cache";
+  std::vector<std::string> sets;  // KEY=VALUE overrides (config/overrides.h)
   int threads = 0;
-  bool quiet = false, particles = false, vtk = false, no_figures = false;
+  bool quiet = false, particles = false, vtk = false, no_figures = false, print_resolved = false;
   double vtk_every = 0.05;
   CheckpointOptions ck;
 };
@@ -62,6 +88,8 @@ std::string adopt_checkpoint(RunOptions& o, const CLI::App& app) {
   if (!o.path.empty() && std::filesystem::absolute(o.path).lexically_normal() != resumed.scenario_path) refuse("the scenario file");
   if (given("--profile") && o.profile != resumed.profile && !(o.profile.empty() && resumed.profile == "default")) refuse("--profile");
   if (given("--threads") && o.threads != resumed.threads) refuse("--threads");
+  if (given("--set") && join_lines(o.sets) != resumed.labels["set"]) refuse("--set");
+  o.sets = split_lines(resumed.labels["set"]);
   o.path = resumed.scenario_path;
   o.profile = resumed.profile;
   o.threads = resumed.threads;
@@ -106,7 +134,8 @@ int run_to_end(tillage::scene::ScenarioRunner& runner, const RunOptions& o, cons
   const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   double next_checkpoint = o.ck.every;
   runner.set_interrupt([&] { return g_signal != 0 || (o.ck.every > 0.0 && wall() >= next_checkpoint); });
-  const std::map<std::string, std::string> labels{{"out", o.out}, {"checkpoint_every", std::to_string(o.ck.every)}};
+  const std::map<std::string, std::string> labels{
+      {"out", o.out}, {"checkpoint_every", std::to_string(o.ck.every)}, {"set", join_lines(o.sets)}};
   const double begin = runner.time(), end = runner.end_time(), chunk = (end - begin) / 20.0;
   const double half_step = 0.5 * runner.simulation().dt();
   const auto frame = [&]() { frames->write_frame(runner.simulation(), runner.time() - runner.start_time(), runner.pass()); };
@@ -149,6 +178,10 @@ int main(int argc, char** argv) {
   CLI::App& app = cli.app();
   app.add_option("scenario", o.path, "scenario YAML (config/scenarios/NAME.yaml); with --resume, the checkpoint's");
   app.add_option("--profile", o.profile, "named profile of the scenario merged over its base (quick, standard, fine, ci, ...)");
+  app.add_option("--set", o.sets, "KEY=VALUE: sets a dotted scenario key over the profile (repeatable; machine.speed_kmh=4.5, "
+                               "interactions.0.restitution=0.3, time_step={rayleigh_fraction: 0.1})");
+  app.add_flag("--print-resolved", o.print_resolved,
+               "print the scenario this run would read (profile merged, --set applied, file names absolute) as YAML, and exit");
   app.add_option("--out", o.out, "output folder (metrics.json, timeseries.csv, ...)");
   app.add_option("--threads", o.threads, "OpenMP threads (0: the scenario's run.threads, else all)")->check(CLI::Range(0, 1024));
   app.add_option("--bed-cache", o.bed_cache, "folder of prepared beds reused across runs ('' = prepare every time)");
@@ -173,7 +206,14 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
 
-    tillage::scene::Scenario s = tillage::scene::load_scenario(o.path, o.profile);
+    const std::vector<tillage::config::Override> overrides = parse_overrides(o.sets);
+    if (o.print_resolved) {
+      YAML::Emitter e;
+      e << tillage::scene::resolve_scenario_yaml(o.path, o.profile, overrides);
+      std::cout << e.c_str() << "\n";
+      return 0;
+    }
+    tillage::scene::Scenario s = tillage::scene::load_scenario(o.path, o.profile, overrides);
     if (o.threads > 0) s.run.threads = o.threads;
     tillage::scene::ScenarioRunner runner(s, o.bed_cache);
     runner.set_source(o.path);

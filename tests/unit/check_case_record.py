@@ -24,7 +24,9 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 import tillage_cases  # noqa: E402
 
 FAKE_RUN = """#!/bin/sh
-# tillage_run SCENARIO --out DIR ...: one call more in calls.txt, metrics.json with the call count
+# tillage_run SCENARIO --out DIR ...: one call more in calls.txt, metrics.json with the call count;
+# tillage_run SCENARIO --print-resolved ...: the real one's answer (the cases resolve through it)
+case " $* " in *" --print-resolved "*) exec REAL_BIN/tillage_run "$@";; esac
 dir=$(dirname "$0")
 n=$(( $(cat "$dir/calls.txt" 2>/dev/null || echo 0) + 1 ))
 echo $n > "$dir/calls.txt"
@@ -44,7 +46,7 @@ def main():
     try:
         bin_dir = os.path.join(work, "lib", "tillage_sim")
         os.makedirs(bin_dir)
-        for name, text in (("tillage_run", FAKE_RUN), ("tillage_implement_gen", "#!/bin/sh\n")):
+        for name, text in (("tillage_run", FAKE_RUN.replace("REAL_BIN", tillage_cases.BIN)), ("tillage_implement_gen", "#!/bin/sh\n")):
             with open(os.path.join(bin_dir, name), "w") as f:
                 f.write(text)
             os.chmod(os.path.join(bin_dir, name), 0o755)
@@ -88,6 +90,7 @@ def main():
         # Another checkout (its own copy of the scenarios) with its runs in another folder.
         other_root = os.path.join(work, "checkout2")
         shutil.copytree(os.path.join(ROOT, "config"), os.path.join(other_root, "config"))
+        os.symlink(os.path.join(ROOT, "urdf"), os.path.join(other_root, "urdf"))  # the loader opens the machine's files
         tillage_cases.ROOT = other_root
         moved_case = os.path.join(work, "elsewhere", "runs", "plough_quick")
         m = tillage_cases.run_case(moved_case, spec, beds, record_dir=os.path.join(work, "record", "third"), log=quiet)

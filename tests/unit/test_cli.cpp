@@ -112,6 +112,29 @@ TEST(Cli, AStabilityStopExitsFour) {
   EXPECT_FALSE(std::filesystem::exists(out + "/metrics.json"));
 }
 
+// --print-resolved is what the Python tools read instead of merging YAML themselves.
+TEST(Cli, PrintResolvedShowsTheProfileAndTheOverridesByTheLoadersRule) {
+  const std::string scenario = kSrc + "/config/scenarios/in_situ_plough.yaml";
+  Result r = run(bin("tillage_run") + " " + scenario + " --profile quick --set machine.speed_kmh=4.5 --set "
+                 "'time_step={rayleigh_fraction: 0.1}' --print-resolved");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("speed_kmh: 4.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rayleigh_fraction: 0.1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("max_impact_speed:"), std::string::npos) << "a map merges into the map it lands on\n" << r.out;
+  EXPECT_EQ(r.out.find("profiles:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("implement: " + kSrc + "/urdf/in_situ_plough.urdf"), std::string::npos) << r.out;
+  // A misspelt key is created by the override and then refused by the strict loader, named.
+  r = run(bin("tillage_run") + " " + scenario + " --set machine.sped_kmh=4.5 --print-resolved");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("sped_kmh"), std::string::npos) << r.err;
+  r = run(bin("tillage_run") + " " + scenario + " --set interactions.9.restitution=0.3 --print-resolved");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("'interactions' has"), std::string::npos) << r.err;
+  r = run(bin("tillage_implement_gen") + " " + kSrc + "/config/implements/in_situ_plough.yaml --set plough.bogus=1 --print-resolved");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+}
+
 TEST(Cli, TheCommandLinePageIsTheToolsOwnHelp) {
   const Result r = run("/usr/bin/python3 " + kSrc + "/tools/cli_docs.py --check --bin " + kBin);
   EXPECT_EQ(r.code, 0) << r.err;

@@ -16,7 +16,7 @@
 
 #include "implements/description.h"
 #include "machine/urdf_check.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::implements {
 namespace {
@@ -299,7 +299,7 @@ TEST(Implements, StripTillerBladesMeasuredBackForEachArrangement) {
   for (const auto& [arrangement, expected] : phases) {
     YAML::Node root = YAML::LoadFile(kRoot + "/config/implements/strip_tiller.yaml");
     root["strip_tiller"]["arrangement"] = arrangement;
-    scene::YamlReader r(root, "strip_tiller");
+    config::YamlReader r(root, "strip_tiller");
     r.text("kind");
     const Description d = generate_strip_tiller(r);
     const dem::TriangleMesh* blades = nullptr;

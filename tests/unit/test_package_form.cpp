@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
 #include <set>
 #include <string>
 
@@ -46,6 +49,32 @@ TEST(PackageForm, NoPathInsideThePackageLeadsBackToTheWorkspace) {
     ASSERT_NE(real, workspace) << it->path() << " leads back into the workspace";
     ASSERT_LT(it.depth(), 16) << it->path() << ": the package walks too deep (a link loop?)";
   }
+}
+
+// The layers of src/, lowest first (DEVELOPERS.md: dem <- config <- machine, metrics, doe <- scene
+// <- implements, nodes, tools): a file may include its own subsystem and any lower layer, never a
+// higher one nor another subsystem of its own layer. Of the top three, the tools (the implement
+// generator) stand on the implements.
+const std::map<std::string, int> kLayer{{"dem", 0},   {"config", 1},     {"machine", 2}, {"metrics", 2}, {"doe", 2},
+                                        {"scene", 3}, {"implements", 4}, {"nodes", 5},   {"tools", 5}};
+
+TEST(PackageForm, IncludesRunDownTheLayers) {
+  const std::regex include_line(R"(^\s*#\s*include\s*"([a-z_]+)/)");
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(kView / "src")) {
+    if (!e.is_regular_file()) continue;
+    const std::string from = fs::relative(e.path(), kView / "src").begin()->string();
+    ASSERT_TRUE(kLayer.count(from)) << "src/" << from << " is in no layer: add it to kLayer";
+    ++files;
+    std::ifstream in(e.path());
+    for (std::string line; std::getline(in, line);) {
+      std::smatch m;
+      if (!std::regex_search(line, m, include_line) || m[1] == from) continue;
+      ASSERT_TRUE(kLayer.count(m[1])) << e.path() << ": " << line;
+      EXPECT_LT(kLayer.at(m[1]), kLayer.at(from)) << e.path() << " (" << from << ") includes " << m[1] << ": " << line;
+    }
+  }
+  EXPECT_GT(files, 100);  // the walk reached the sources
 }
 
 }  // namespace

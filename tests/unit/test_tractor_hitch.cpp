@@ -11,7 +11,7 @@
 #include "machine/machine_kinematics.h"
 #include "machine/tractor_config.h"
 #include "machine/urdf_check.h"
-#include "scene/yaml_reader.h"
+#include "config/yaml_reader.h"
 
 namespace tillage::machine {
 namespace {
@@ -134,7 +134,7 @@ TEST(MachineKinematics, BadMachineSectionsAreRefusedNamingTheKey) {
     YAML::Node n = YAML::Load("tractor: t.yaml\nimplement: i.urdf\n" + extra);
     if (!n["depth_control"]) n["depth_control"]["working_depth"] = 0.2;
     try {
-      scene::YamlReader r(n, "machine");
+      config::YamlReader r(n, "machine");
       read_machine_spec(r, "/");
       r.finish();
       ADD_FAILURE() << extra << " accepted";
