@@ -30,6 +30,19 @@ class YamlReader {
   YamlReader child(const std::string& key);             // required map
   std::vector<YamlReader> list(const std::string& key);  // required sequence of maps
   YAML::Node raw(const std::string& key);  // marks the key read; caller validates the content
+  // An optional map: when given, read(child) fills from it and its unknown keys are refused;
+  // when absent, the key is marked read. Returns whether it was given.
+  template <class Read>
+  bool optional_child(const std::string& key, Read&& read) {
+    if (!has(key)) {
+      read_.insert(key);
+      return false;
+    }
+    YamlReader c = child(key);
+    read(c);
+    c.finish();
+    return true;
+  }
   // Throws ConfigError naming each unknown key and the allowed ones.
   void finish() const;
 

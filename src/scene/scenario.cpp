@@ -16,7 +16,7 @@ using dem::ConfigError;
 
 namespace {
 
-void parse_contact_model(YamlReader r, dem::ContactModelSpec& m) {
+void parse_contact_model(YamlReader& r, dem::ContactModelSpec& m) {
   m.normal = r.text("normal", m.normal);
   m.cohesion = r.text("cohesion", m.cohesion);
   m.damping = r.text("damping", m.damping);
@@ -30,7 +30,7 @@ void parse_contact_model(YamlReader r, dem::ContactModelSpec& m) {
   }
 }
 
-void parse_time_step(YamlReader r, dem::SimulationConfig& c) {
+void parse_time_step(YamlReader& r, dem::SimulationConfig& c) {
   c.dt = r.number("dt", 0.0, 0.0, 1.0);
   c.time_step.rayleigh_fraction = r.number("rayleigh_fraction", c.time_step.rayleigh_fraction, 1e-4, 2.0);
   c.time_step.max_rayleigh_fraction = r.number("max_rayleigh_fraction", c.time_step.max_rayleigh_fraction, 1e-4, 2.0);
@@ -40,7 +40,7 @@ void parse_time_step(YamlReader r, dem::SimulationConfig& c) {
   r.finish();
 }
 
-void parse_guard(YamlReader r, dem::GuardConfig& g) {
+void parse_guard(YamlReader& r, dem::GuardConfig& g) {
   g.check_interval = r.integer("check_interval", g.check_interval, 1, 1000000);
   g.max_overlap_fraction = r.number("max_overlap_fraction", g.max_overlap_fraction, 1e-4, 1.0);
   g.max_speed = r.number("max_speed", g.max_speed, 1e-3, 1e5);
@@ -183,12 +183,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
 }
 
 namespace {
-Scenario parse_checked(const YAML::Node& root, const std::string& source) {
-  Scenario s;
-  YamlReader r(root, source);
-  s.name = r.text("scenario");
-  s.kind = r.choice("kind", "settle", {"settle", "tillage", "repose"});
-  s.description = r.text("description", "");
+
+// The sections of a scenario, one reader each, in the order parse_checked calls them.
+
+void parse_materials(YamlReader& r, std::vector<MaterialSpec>& out) {
   for (YamlReader m : r.list("materials")) {
     MaterialSpec ms;
     ms.material.name = m.text("name");
@@ -196,272 +194,190 @@ Scenario parse_checked(const YAML::Node& root, const std::string& source) {
     ms.material.shear_modulus = m.number("shear_modulus", 1e3, 1e12);
     ms.material.poisson = m.number("poisson", 0.0, 0.499);
     m.finish();
-    s.materials.push_back(ms);
+    out.push_back(ms);
   }
-  for (YamlReader m : r.list("interactions")) {
-    InteractionSpec is;
-    const std::vector<std::string> pair = [&] {
-      const YAML::Node n = m.raw("pair");
-      if (!n.IsSequence() || n.size() != 2 || !n[0].IsScalar() || !n[1].IsScalar())
-        throw ConfigError(m.path() + ".pair: expected [material, material]");
-      return std::vector<std::string>{n[0].Scalar(), n[1].Scalar()};
-    }();
-    is.a = pair[0];
-    is.b = pair[1];
-    // The keys of every registered contact sub-model; any other is refused by finish().
-    for (const dem::ParameterSpec& p : dem::registered_parameters())
-      is.params.set(p.key, p.required ? m.number(p.key, p.min, p.max) : m.number(p.key, p.default_value, p.min, p.max));
-    is.surface_energy_given = is.params.get("surface_energy");
-    is.surface_energy_radius = m.number("surface_energy_radius", 0.0, 0.0, 1.0);
-    if (is.surface_energy_radius > 0.0 && !(is.surface_energy_given > 0.0))
-      throw ConfigError(m.path() + ".surface_energy_radius: scales a surface_energy > 0, and this pair has none");
-    m.finish();
-    s.interactions.push_back(is);
+}
+
+InteractionSpec parse_interaction(YamlReader& m) {
+  InteractionSpec is;
+  const YAML::Node n = m.raw("pair");
+  if (!n.IsSequence() || n.size() != 2 || !n[0].IsScalar() || !n[1].IsScalar())
+    throw ConfigError(m.path() + ".pair: expected [material, material]");
+  is.a = n[0].Scalar();
+  is.b = n[1].Scalar();
+  // The keys of every registered contact sub-model; any other is refused by finish().
+  for (const dem::ParameterSpec& p : dem::registered_parameters())
+    is.params.set(p.key, p.required ? m.number(p.key, p.min, p.max) : m.number(p.key, p.default_value, p.min, p.max));
+  is.surface_energy_given = is.params.get("surface_energy");
+  is.surface_energy_radius = m.number("surface_energy_radius", 0.0, 0.0, 1.0);
+  if (is.surface_energy_radius > 0.0 && !(is.surface_energy_given > 0.0))
+    throw ConfigError(m.path() + ".surface_energy_radius: scales a surface_energy > 0, and this pair has none");
+  m.finish();
+  return is;
+}
+
+void parse_bin(YamlReader& b, BinSpec& bin) {
+  bin.length = b.number("length", 1e-3, 100.0);
+  bin.width = b.number("width", 1e-3, 100.0);
+  bin.depth = b.number("depth", 1e-3, 100.0);
+  bin.wall_material = b.text("wall_material", bin.wall_material);
+  bin.periodic_y = b.boolean("periodic_y", false);
+}
+
+void parse_layers(YamlReader& b, std::vector<LayerSpec>& layers) {
+  for (YamlReader l : b.list("layers")) {
+    LayerSpec ls;
+    ls.name = l.text("name");
+    ls.material = l.text("material");
+    const std::vector<double> d = l.numbers("depth");
+    if (d.size() != 2 || !(d[0] >= 0) || !(d[1] > d[0]))
+      throw ConfigError(l.path() + ".depth: expected [top, bottom] in m below the surface, 0 <= top < bottom");
+    ls.top_depth = d[0];
+    ls.bottom_depth = d[1];
+    l.finish();
+    layers.push_back(ls);
   }
-  if (r.has("contact_model")) parse_contact_model(r.child("contact_model"), s.sim.model);
-  else r.raw("contact_model");
-  if (r.has("time_step")) parse_time_step(r.child("time_step"), s.sim);
-  else r.raw("time_step");
-  if (r.has("guard")) parse_guard(r.child("guard"), s.sim.guard);
-  else r.raw("guard");
-  s.sim.gravity = r.vec3("gravity", s.sim.gravity);
-  s.sim.neighbor_skin = r.number("neighbor_skin", 0.0, 0.0, 1.0);
-  {
-    YamlReader b = r.child("bin");
-    s.bin.length = b.number("length", 1e-3, 100.0);
-    s.bin.width = b.number("width", 1e-3, 100.0);
-    s.bin.depth = b.number("depth", 1e-3, 100.0);
-    s.bin.wall_material = b.text("wall_material", s.bin.wall_material);
-    s.bin.periodic_y = b.boolean("periodic_y", false);
-    b.finish();
-  }
-  parse_particles(r.child("particles"), s.particles);
-  for (InteractionSpec& is : s.interactions)
-    if (is.surface_energy_radius > 0.0)
-      is.params.set("surface_energy", is.surface_energy_given * s.particles.radius_mean / is.surface_energy_radius);
-  if (r.has("bed")) {
-    YamlReader b = r.child("bed");
-    if (b.has("layers")) {
-      for (YamlReader l : b.list("layers")) {
-        LayerSpec ls;
-        ls.name = l.text("name");
-        ls.material = l.text("material");
-        const std::vector<double> d = l.numbers("depth");
-        if (d.size() != 2 || !(d[0] >= 0) || !(d[1] > d[0]))
-          throw ConfigError(l.path() + ".depth: expected [top, bottom] in m below the surface, 0 <= top < bottom");
-        ls.top_depth = d[0];
-        ls.bottom_depth = d[1];
-        l.finish();
-        s.bed.layers.push_back(ls);
-      }
-      if (s.bed.layers.size() > 250) throw ConfigError(b.path() + ".layers: at most 250 layers");
-    } else {
-      b.raw("layers");
+  if (layers.size() > 250) throw ConfigError(b.path() + ".layers: at most 250 layers");
+}
+
+void parse_bonds(YamlReader& c, BedSpec& bed) {
+  bed.bonds = true;
+  bed.bond.normal_stiffness = c.number("normal_stiffness", 0.0, 1e16);
+  bed.bond.shear_stiffness = c.number("shear_stiffness", 0.0, 1e16);
+  bed.bond.critical_normal_stress = c.number("critical_normal_stress", 0.0, 1e12);
+  bed.bond.critical_shear_stress = c.number("critical_shear_stress", 0.0, 1e12);
+  bed.bond.disc_radius = c.number("disc_radius", 0.0, 0.0, 1.0);
+  bed.bond.formation_ratio = c.number("formation_ratio", 1.0, 0.5, 3.0);
+  bed.bond.ends_with_contact = c.boolean("ends_with_contact", false);
+  bed.bond.break_ratio = c.number("break_ratio", 0.0, 0.0, 3.0);
+  c.optional_child("zone", [&](YamlReader& z) { bed.bond_zone = region(z); });
+}
+
+void parse_ridges(YamlReader& g, BedSpec& bed) {
+  metrics::RidgeProfile rp;
+  rp.spacing = g.number("spacing", 0.3, 2.0);
+  rp.height = g.number("height", 0.01, 0.5);
+  rp.crest_width = g.number("crest_width", 0.0, 2.0);
+  rp.furrow_width = g.number("furrow_width", 0.0, 2.0);
+  rp.crest_y = g.number("crest_y", 0.0, -1.0, 1.0);
+  bed.ridge_depth_from_crest = g.choice("depth_from", "furrow", {"furrow", "crest"}) == "crest";
+  g.finish();
+  rp.validate();
+  bed.ridges = rp;
+}
+
+void parse_bed(YamlReader& b, BedSpec& bed) {
+  if (b.has("layers")) parse_layers(b, bed.layers);
+  else b.raw("layers");
+  b.optional_child("compaction", [&](YamlReader& c) {
+    bed.target_bulk_density = c.number("target_bulk_density", 1.0, 1e5);
+    bed.plate_speed = c.number("plate_speed", bed.plate_speed, 1e-4, 10.0);
+  });
+  b.optional_child("bonds", [&](YamlReader& c) { parse_bonds(c, bed); });
+  b.optional_child("ridges", [&](YamlReader& g) { parse_ridges(g, bed); });
+  bed.cache = b.boolean("cache", true);
+  bed.layers_per_batch = b.integer("layers_per_batch", 25, 1, 100000);
+}
+
+void parse_run(YamlReader& run, RunSpec& rs) {
+  rs.settle_time = run.number("settle_time", rs.settle_time, 1e-6, 1e4);
+  rs.rest_kinetic_energy = run.number("rest_kinetic_energy", rs.rest_kinetic_energy, 0.0, 1e6);
+  rs.output_interval = run.number("output_interval", rs.output_interval, 1e-6, 1e4);
+  rs.tillage_time = run.number("tillage_time", rs.tillage_time, 1e-3, 1e3);
+  rs.control_period = run.number("control_period", rs.control_period, 1e-5, 1.0);
+  rs.open_rear_wall = run.boolean("open_rear_wall", false);
+  rs.stop_before_wall = run.number("stop_before_wall", 0.0, 0.0, 10.0);
+  rs.threads = run.integer("threads", 0, 0, 256);
+  run.optional_child("rest_after_pass", [&](YamlReader& rest) {
+    rs.rest_min_time = rest.number("min_time", 1e-3, 100.0);
+    rs.rest_max_time = rest.number("max_time", 1e-3, 100.0);
+    rest.finish();
+    if (rs.rest_max_time < rs.rest_min_time) throw ConfigError(rest.path() + ".max_time must be at least min_time");
+  });
+}
+
+void parse_funnel(YamlReader& f, FunnelSpec& fs, const std::string& source) {
+  fs.top_diameter = f.number("top_diameter", fs.top_diameter, 1e-3, 2.0);
+  fs.outlet_diameter = f.number("outlet_diameter", fs.outlet_diameter, 1e-3, 1.0);
+  fs.height = f.number("height", fs.height, 1e-3, 2.0);
+  fs.outlet_height = f.number("outlet_height", fs.outlet_height, 1e-3, 2.0);
+  fs.material = f.text("material", fs.material);
+  fs.flow_time = f.number("flow_time", fs.flow_time, 1e-3, 1e3);
+  fs.azimuths = f.integer("azimuths", 3, 1, 36);
+  f.finish();
+  if (!(fs.top_diameter > fs.outlet_diameter))
+    throw ConfigError(source + ": funnel.top_diameter must exceed funnel.outlet_diameter");
+}
+
+void parse_soil_fall_rate(YamlReader& g, MetricsSpec& ms) {
+  ms.soil_fall_rate = region(g);
+  g.optional_child("other_boxes", [&](YamlReader& others) {
+    for (const std::string& name : others.keys()) {
+      YamlReader o = others.child(name);
+      ms.other_fall_boxes.emplace_back(name, region(o));
+      o.finish();
     }
-    if (b.has("compaction")) {
-      YamlReader c = b.child("compaction");
-      s.bed.target_bulk_density = c.number("target_bulk_density", 1.0, 1e5);
-      s.bed.plate_speed = c.number("plate_speed", s.bed.plate_speed, 1e-4, 10.0);
-      c.finish();
-    } else {
-      b.raw("compaction");
-    }
-    if (b.has("bonds")) {
-      YamlReader c = b.child("bonds");
-      s.bed.bonds = true;
-      s.bed.bond.normal_stiffness = c.number("normal_stiffness", 0.0, 1e16);
-      s.bed.bond.shear_stiffness = c.number("shear_stiffness", 0.0, 1e16);
-      s.bed.bond.critical_normal_stress = c.number("critical_normal_stress", 0.0, 1e12);
-      s.bed.bond.critical_shear_stress = c.number("critical_shear_stress", 0.0, 1e12);
-      s.bed.bond.disc_radius = c.number("disc_radius", 0.0, 0.0, 1.0);
-      s.bed.bond.formation_ratio = c.number("formation_ratio", 1.0, 0.5, 3.0);
-      s.bed.bond.ends_with_contact = c.boolean("ends_with_contact", false);
-      s.bed.bond.break_ratio = c.number("break_ratio", 0.0, 0.0, 3.0);
-      if (c.has("zone")) {
-        YamlReader z = c.child("zone");
-        s.bed.bond_zone = region(z);
-        z.finish();
-      } else {
-        c.raw("zone");
-      }
-      c.finish();
-    } else {
-      b.raw("bonds");
-    }
-    if (b.has("ridges")) {
-      YamlReader g = b.child("ridges");
-      metrics::RidgeProfile rp;
-      rp.spacing = g.number("spacing", 0.3, 2.0);
-      rp.height = g.number("height", 0.01, 0.5);
-      rp.crest_width = g.number("crest_width", 0.0, 2.0);
-      rp.furrow_width = g.number("furrow_width", 0.0, 2.0);
-      rp.crest_y = g.number("crest_y", 0.0, -1.0, 1.0);
-      s.bed.ridge_depth_from_crest = g.choice("depth_from", "furrow", {"furrow", "crest"}) == "crest";
-      g.finish();
-      rp.validate();
-      s.bed.ridges = rp;
-    } else {
-      b.raw("ridges");
-    }
-    s.bed.cache = b.boolean("cache", true);
-    s.bed.layers_per_batch = b.integer("layers_per_batch", 25, 1, 100000);
-    b.finish();
-  } else {
-    r.raw("bed");
+  });
+}
+
+void parse_crushing_rate(YamlReader& g, MetricsSpec& ms) {
+  ms.crushing_zone = region(g);
+  ms.crushing_count = g.choice("count", "bonds_in_zone", {"bonds_in_bin", "bonds_in_zone", "grains_in_zone"});
+  if (!g.has("clod_sizes")) {
+    g.raw("clod_sizes");
+    return;
   }
-  if (r.has("run")) {
-    YamlReader run = r.child("run");
-    s.run.settle_time = run.number("settle_time", s.run.settle_time, 1e-6, 1e4);
-    s.run.rest_kinetic_energy = run.number("rest_kinetic_energy", s.run.rest_kinetic_energy, 0.0, 1e6);
-    s.run.output_interval = run.number("output_interval", s.run.output_interval, 1e-6, 1e4);
-    s.run.tillage_time = run.number("tillage_time", s.run.tillage_time, 1e-3, 1e3);
-    s.run.control_period = run.number("control_period", s.run.control_period, 1e-5, 1.0);
-    s.run.open_rear_wall = run.boolean("open_rear_wall", false);
-    s.run.stop_before_wall = run.number("stop_before_wall", 0.0, 0.0, 10.0);
-    s.run.threads = run.integer("threads", 0, 0, 256);
-    if (run.has("rest_after_pass")) {
-      YamlReader rest = run.child("rest_after_pass");
-      s.run.rest_min_time = rest.number("min_time", 1e-3, 100.0);
-      s.run.rest_max_time = rest.number("max_time", 1e-3, 100.0);
-      rest.finish();
-      if (s.run.rest_max_time < s.run.rest_min_time)
-        throw ConfigError(rest.path() + ".max_time must be at least min_time");
-    } else {
-      run.raw("rest_after_pass");
-    }
-    run.finish();
-  } else {
-    r.raw("run");
+  for (double size : g.numbers("clod_sizes")) {
+    if (!(size > 0.0 && size <= 1.0)) throw ConfigError(g.path() + ".clod_sizes: each in (0, 1] m, got " + std::to_string(size));
+    ms.clod_sizes.push_back(size);
   }
-  if (r.has("funnel")) {
-    YamlReader f = r.child("funnel");
-    s.funnel.top_diameter = f.number("top_diameter", s.funnel.top_diameter, 1e-3, 2.0);
-    s.funnel.outlet_diameter = f.number("outlet_diameter", s.funnel.outlet_diameter, 1e-3, 1.0);
-    s.funnel.height = f.number("height", s.funnel.height, 1e-3, 2.0);
-    s.funnel.outlet_height = f.number("outlet_height", s.funnel.outlet_height, 1e-3, 2.0);
-    s.funnel.material = f.text("material", s.funnel.material);
-    s.funnel.flow_time = f.number("flow_time", s.funnel.flow_time, 1e-3, 1e3);
-    s.funnel.azimuths = f.integer("azimuths", 3, 1, 36);
-    f.finish();
-    if (!(s.funnel.top_diameter > s.funnel.outlet_diameter))
-      throw ConfigError(source + ": funnel.top_diameter must exceed funnel.outlet_diameter");
-  } else {
-    r.raw("funnel");
+}
+
+MetricsSpec::Profiles parse_surface(YamlReader& g) {
+  MetricsSpec::Profiles pr;
+  range(g, "x", pr.x_lo, pr.x_hi);
+  range(g, "y", pr.y_lo, pr.y_hi);
+  pr.stations = g.integer("stations", 5, 1, 1000);
+  pr.samples = g.integer("samples", 61, 3, 100000);
+  pr.wall_depth = g.number("wall_depth", 0.0, 0.0, 1.0);
+  pr.wall_smoothing = g.number("wall_smoothing", 0.0, 0.0, 0.1);
+  pr.flat_y_lo = pr.y_lo;
+  pr.flat_y_hi = pr.y_hi;
+  if (g.has("flatness_y")) {
+    range(g, "flatness_y", pr.flat_y_lo, pr.flat_y_hi);
+    if (pr.flat_y_lo < pr.y_lo || pr.flat_y_hi > pr.y_hi)
+      throw ConfigError(g.path() + ".flatness_y: [" + std::to_string(pr.flat_y_lo) + ", " + std::to_string(pr.flat_y_hi) +
+                        "] must lie inside y [" + std::to_string(pr.y_lo) + ", " + std::to_string(pr.y_hi) + "]");
   }
-  if (r.has("rig_scaling")) {
-    YamlReader g = r.child("rig_scaling");
-    if (s.kind != "repose") throw ConfigError(g.path() + ": only a repose rig (kind: repose) scales with its grains");
-    const double reference = g.number("reference_radius", 1e-5, 1.0);
-    g.finish();
-    scale_repose_rig(s, s.particles.radius_mean / reference);
-  } else {
-    r.raw("rig_scaling");
-  }
-  if (r.has("metrics")) {
-    YamlReader m = r.child("metrics");
-    // A module given by its region alone.
-    const auto region_module = [&](const std::string& key, std::optional<RegionSpec>& out) {
-      if (!m.has(key)) {
-        m.raw(key);
-        return;
-      }
-      YamlReader g = m.child(key);
-      out = region(g);
-      g.finish();
-    };
-    if (m.has("soil_fall_rate")) {
-      YamlReader g = m.child("soil_fall_rate");
-      s.metrics.soil_fall_rate = region(g);
-      if (g.has("other_boxes")) {
-        YamlReader others = g.child("other_boxes");
-        for (const std::string& name : others.keys()) {
-          YamlReader o = others.child(name);
-          s.metrics.other_fall_boxes.emplace_back(name, region(o));
-          o.finish();
-        }
-        others.finish();
-      } else {
-        g.raw("other_boxes");
-      }
-      g.finish();
-    } else {
-      m.raw("soil_fall_rate");
-    }
-    if (m.has("crushing_rate")) {
-      YamlReader g = m.child("crushing_rate");
-      s.metrics.crushing_zone = region(g);
-      s.metrics.crushing_count = g.choice("count", "bonds_in_zone", {"bonds_in_bin", "bonds_in_zone", "grains_in_zone"});
-      if (g.has("clod_sizes"))
-        for (double size : g.numbers("clod_sizes")) {
-          if (!(size > 0.0 && size <= 1.0)) throw ConfigError(g.path() + ".clod_sizes: each in (0, 1] m, got " + std::to_string(size));
-          s.metrics.clod_sizes.push_back(size);
-        }
-      else
-        g.raw("clod_sizes");
-      g.finish();
-    } else {
-      m.raw("crushing_rate");
-    }
-    region_module("ridge", s.metrics.ridge);
-    if (m.has("inversion")) {
-      YamlReader g = m.child("inversion");
-      s.metrics.inversion = region(g);
-      s.metrics.inversion_layer = g.text("layer");
-      s.metrics.inversion_depth = g.number("inverted_below", 0.0, 1.0);
-      g.finish();
-    } else {
-      m.raw("inversion");
-    }
-    s.metrics.steady_fraction = m.number("steady_fraction", 0.5, 0.05, 1.0);
-    s.metrics.wall_clearance = m.number("wall_clearance", 0.1, 0.0, 10.0);
-    if (m.has("surface")) {
-      YamlReader g = m.child("surface");
-      MetricsSpec::Profiles pr;
-      range(g, "x", pr.x_lo, pr.x_hi);
-      range(g, "y", pr.y_lo, pr.y_hi);
-      pr.stations = g.integer("stations", 5, 1, 1000);
-      pr.samples = g.integer("samples", 61, 3, 100000);
-      pr.wall_depth = g.number("wall_depth", 0.0, 0.0, 1.0);
-      pr.wall_smoothing = g.number("wall_smoothing", 0.0, 0.0, 0.1);
-      pr.flat_y_lo = pr.y_lo;
-      pr.flat_y_hi = pr.y_hi;
-      if (g.has("flatness_y")) {
-        range(g, "flatness_y", pr.flat_y_lo, pr.flat_y_hi);
-        if (pr.flat_y_lo < pr.y_lo || pr.flat_y_hi > pr.y_hi)
-          throw ConfigError(g.path() + ".flatness_y: [" + std::to_string(pr.flat_y_lo) + ", " + std::to_string(pr.flat_y_hi) +
-                            "] must lie inside y [" + std::to_string(pr.y_lo) + ", " + std::to_string(pr.y_hi) + "]");
-      }
-      g.finish();
-      s.metrics.surface = pr;
-    } else {
-      m.raw("surface");
-    }
-    m.finish();
-  } else {
-    r.raw("metrics");
-  }
-  if (r.has("markers")) {
-    YamlReader g = r.child("markers");
-    s.markers = parse_markers(g);
-    g.finish();
-  } else {
-    r.raw("markers");
-  }
-  if (r.has("machine")) {
-    YamlReader m = r.child("machine");
-    s.machine = machine::read_machine_spec(m, std::filesystem::path(source).parent_path().string());
-    m.finish();
-  } else {
-    r.raw("machine");
-  }
-  r.finish();
+  return pr;
+}
+
+void parse_metrics(YamlReader& m, MetricsSpec& ms) {
+  m.optional_child("soil_fall_rate", [&](YamlReader& g) { parse_soil_fall_rate(g, ms); });
+  m.optional_child("crushing_rate", [&](YamlReader& g) { parse_crushing_rate(g, ms); });
+  m.optional_child("ridge", [&](YamlReader& g) { ms.ridge = region(g); });
+  m.optional_child("inversion", [&](YamlReader& g) {
+    ms.inversion = region(g);
+    ms.inversion_layer = g.text("layer");
+    ms.inversion_depth = g.number("inverted_below", 0.0, 1.0);
+  });
+  ms.steady_fraction = m.number("steady_fraction", 0.5, 0.05, 1.0);
+  ms.wall_clearance = m.number("wall_clearance", 0.1, 0.0, 10.0);
+  m.optional_child("surface", [&](YamlReader& g) { ms.surface = parse_surface(g); });
+}
+
+bool has_material(const Scenario& s, const std::string& name) {
+  for (const auto& m : s.materials)
+    if (m.material.name == name) return true;
+  return false;
+}
+
+// What no one section can check: the sections against each other.
+void check_sections_agree(const Scenario& s, const std::string& source) {
   if (s.kind == "tillage" && !s.machine) throw ConfigError(source + ": kind tillage needs a machine: section");
   if (s.markers && !s.bed.ridges) throw ConfigError(source + ": markers stand on ridges: they need bed.ridges");
-  if (s.markers && s.markers->seedlings) {
-    bool found = false;
-    for (const auto& m : s.materials) found = found || m.material.name == s.markers->plant_material;
-    if (!found) throw ConfigError(source + ": markers.seedlings.material '" + s.markers->plant_material + "' is not in materials");
-  }
+  if (s.markers && s.markers->seedlings && !has_material(s, s.markers->plant_material))
+    throw ConfigError(source + ": markers.seedlings.material '" + s.markers->plant_material + "' is not in materials");
   if (s.machine && s.bin.periodic_y && !s.machine->periodic_tools)
     throw ConfigError(source + ": machine.periodic_tools is required with bin.periodic_y: true; allowed: repeat (machine.tool_links "
                       "are one repeat of the machine, acting in every period) or section (the links are the whole machine, "
@@ -478,9 +394,50 @@ Scenario parse_checked(const YAML::Node& root, const std::string& source) {
   } catch (const ConfigError& e) {
     throw ConfigError(source + ": " + e.what());
   }
+}
+
+Scenario parse_checked(const YAML::Node& root, const std::string& source) {
+  Scenario s;
+  YamlReader r(root, source);
+  s.name = r.text("scenario");
+  s.kind = r.choice("kind", "settle", {"settle", "tillage", "repose"});
+  s.description = r.text("description", "");
+  parse_materials(r, s.materials);
+  for (YamlReader m : r.list("interactions")) s.interactions.push_back(parse_interaction(m));
+  r.optional_child("contact_model", [&](YamlReader& c) { parse_contact_model(c, s.sim.model); });
+  r.optional_child("time_step", [&](YamlReader& c) { parse_time_step(c, s.sim); });
+  r.optional_child("guard", [&](YamlReader& c) { parse_guard(c, s.sim.guard); });
+  s.sim.gravity = r.vec3("gravity", s.sim.gravity);
+  s.sim.neighbor_skin = r.number("neighbor_skin", 0.0, 0.0, 1.0);
+  {
+    YamlReader b = r.child("bin");
+    parse_bin(b, s.bin);
+    b.finish();
+  }
+  parse_particles(r.child("particles"), s.particles);
+  for (InteractionSpec& is : s.interactions)
+    if (is.surface_energy_radius > 0.0)
+      is.params.set("surface_energy", is.surface_energy_given * s.particles.radius_mean / is.surface_energy_radius);
+  r.optional_child("bed", [&](YamlReader& b) { parse_bed(b, s.bed); });
+  r.optional_child("run", [&](YamlReader& run) { parse_run(run, s.run); });
+  r.optional_child("funnel", [&](YamlReader& f) { parse_funnel(f, s.funnel, source); });
+  r.optional_child("rig_scaling", [&](YamlReader& g) {  // after the funnel, the bin and the run, which it scales
+    if (s.kind != "repose") throw ConfigError(g.path() + ": only a repose rig (kind: repose) scales with its grains");
+    const double reference = g.number("reference_radius", 1e-5, 1.0);
+    g.finish();
+    scale_repose_rig(s, s.particles.radius_mean / reference);
+  });
+  r.optional_child("metrics", [&](YamlReader& m) { parse_metrics(m, s.metrics); });
+  r.optional_child("markers", [&](YamlReader& g) { s.markers = parse_markers(g); });
+  r.optional_child("machine", [&](YamlReader& m) {
+    s.machine = machine::read_machine_spec(m, std::filesystem::path(source).parent_path().string());
+  });
+  r.finish();
+  check_sections_agree(s, source);
   return s;
 }
 }  // namespace
+
 
 namespace {
 std::string read_scenario_text(const std::string& path) {
