@@ -188,114 +188,132 @@ std::string bed_cache_key(const Scenario& s) {
   return hex;
 }
 
-BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string& cache_dir, const PrepareProgress& progress) {
-  // A settling run reports its simulated time over the longest it may take.
-  const auto settling = [&](const char* stage) {
-    return [&progress, &s, stage](double t) {
-      if (progress) progress(stage, std::min(1.0, t / s.run.settle_time));
-    };
+namespace {
+
+// A settling run reports its simulated time over the longest it may take.
+std::function<void(double)> settling(const PrepareProgress& progress, const Scenario& s, const char* stage) {
+  return [&progress, &s, stage](double t) {
+    if (progress) progress(stage, std::min(1.0, t / s.run.settle_time));
   };
+}
+
+// kg of soil in the bin: free grains and clumps.
+double bed_mass(const dem::Simulation& sim) {
+  const dem::Particles& p = sim.particles();
+  double mass = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.clump[i] < 0) mass += p.mass[i];
+  for (double m : sim.clumps().mass) mass += m;
+  return mass;
+}
+
+void load_cached_bed(dem::Simulation& sim, const Scenario& s, BedReport& rep) {
+  dem::load_bed(sim, rep.cache_file);
+  rep.from_cache = true;
+  rep.settled = true;
+  rep.surface_height = bed_surface(sim.particles(), s);
+  rep.bonds = sim.bonds() ? sim.bonds()->bonds().size() : 0;
+  rep.bulk_density = bed_mass(sim) / (s.bin.length * s.bin.width * rep.surface_height);
+}
+
+// A plate comes down from just above the surface until the bed under it is dense enough, then
+// withdraws and the bed relaxes under gravity.
+void compact_bed(dem::Simulation& sim, const Scenario& s, double mass, BedReport& rep, const PrepareProgress& progress) {
+  const dem::Particles& p = sim.particles();
+  const double area = s.bin.length * s.bin.width;
+  // Equal spheres pack at most to about 0.64 (random close packing); nothing denser is reachable.
+  const double rho_p = sim.materials().material(sim.materials().index_of(s.particles.material)).density;
+  if (s.bed.target_bulk_density > 0.64 * rho_p)
+    throw dem::ConfigError("bed.compaction.target_bulk_density = " + std::to_string(s.bed.target_bulk_density) +
+                           " kg/m3 exceeds random close packing of the particles (0.64 x " + std::to_string(rho_p) +
+                           " = " + std::to_string(0.64 * rho_p) + " kg/m3)");
+  dem::PlaneWall plate;
+  plate.name = "compaction_plate";
+  // Start clear of every grain: the median surface leaves some tops above it, and a plate placed
+  // through a grain would push it out at once.
+  double top = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) top = std::max(top, p.x[i].z() + p.radius[i]);
+  plate.point = dem::Vec3(0, 0, top + 0.002);
+  plate.normal = -dem::Vec3::UnitZ();
+  plate.velocity = dem::Vec3(0, 0, -s.bed.plate_speed);
+  plate.material = sim.materials().index_of(s.bin.wall_material);
+  const int w = sim.walls().add(plate);
+  // Compact frictionless so that the bed densifies by rearranging, not by squeezing soft grains
+  // (the usual DEM practice); the scene's friction comes back before the bed relaxes.
+  std::vector<std::tuple<int, int, dem::PairParameters>> saved;
+  for (int a = 0; a < sim.materials().size(); ++a)
+    for (int b = a; b < sim.materials().size(); ++b)
+      if (sim.materials().has_pair(a, b)) {
+        saved.emplace_back(a, b, sim.materials().pair_parameters(a, b));
+        dem::PairParameters slip = sim.materials().pair_parameters(a, b);
+        slip.set("friction", 0.0).set("rolling_friction", 0.0);
+        sim.set_pair_parameters(a, b, slip);
+      }
+  sim.initialize();
+  while (true) {
+    sim.run(50);
+    const double rho = mass / (area * sim.walls().wall(w).point.z());
+    if (progress) progress("compacting", std::min(1.0, rho / s.bed.target_bulk_density));
+    if (rho >= s.bed.target_bulk_density) {
+      rep.plate_bulk_density = rho;
+      break;
+    }
+    if (rho > 0.7 * rho_p)  // the plate is crushing the particles into each other: stop
+      throw dem::ConfigError("bed.compaction.target_bulk_density = " + std::to_string(s.bed.target_bulk_density) +
+                             " kg/m3 is not reached before the plate crushes the bed (plate at " +
+                             std::to_string(sim.walls().wall(w).point.z()) + " m): lower the target");
+  }
+  for (const auto& [a, b, pp] : saved) sim.set_pair_parameters(a, b, pp);
+  sim.walls().wall(w).velocity = dem::Vec3::Zero();
+  sim.walls().wall(w).point.z() = 1e3;
+  rep.settled = settle(sim, s, settling(progress, s, "settling after compaction")) && rep.settled;
+}
+
+// Ridges, seedlings, layer tags and bonds on the poured (and compacted) bed.
+void shape_and_tag_bed(dem::Simulation& sim, const Scenario& s, BedReport& rep, const PrepareProgress& progress) {
+  // Depth of a point below the bed's surface: on a ridged bed, below the ridge profile over the
+  // furrow bottom, which is then the bed's surface.
+  std::function<double(const dem::Vec3&)> depth_of = [&rep](const dem::Vec3& x) { return rep.surface_height - x.z(); };
+  if (s.bed.ridges) {
+    rep.surface_height = cut_ridges(sim, s, rep.surface_height);
+    rep.settled = settle(sim, s, settling(progress, s, "settling the ridges")) && rep.settled;
+    const metrics::RidgeProfile ridges = *s.bed.ridges;
+    depth_of = [&rep, ridges](const dem::Vec3& x) { return rep.surface_height + ridges.rise(x.y()) - x.z(); };
+    if (s.markers && s.markers->seedlings) {
+      plant_seedlings(sim, s, depth_of);
+      rep.settled = settle(sim, s, settling(progress, s, "settling the seedlings")) && rep.settled;
+    }
+  }
+  tag_layers(sim, s, depth_of);
+  if (!s.bed.bonds) return;
+  if (s.bed.bond_zone) {
+    const metrics::Box zone = region_box(*s.bed.bond_zone, rep.surface_height);
+    rep.bonds = sim.form_bonds(zone.lo, zone.hi);
+  } else {
+    rep.bonds = sim.form_bonds();
+  }
+}
+
+}  // namespace
+
+BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string& cache_dir, const PrepareProgress& progress) {
   BedReport rep;
   if (s.bed.bonds) sim.enable_bonds(s.bed.bond);
   const bool use_cache = s.bed.cache && !cache_dir.empty();
   if (use_cache) {
     rep.cache_file = (std::filesystem::path(cache_dir) / ("bed_" + bed_cache_key(s) + ".tsbed")).string();
     if (std::filesystem::exists(rep.cache_file)) {
-      dem::load_bed(sim, rep.cache_file);
-      rep.from_cache = true;
-      rep.settled = true;
-      rep.surface_height = bed_surface(sim.particles(), s);
-      rep.bonds = sim.bonds() ? sim.bonds()->bonds().size() : 0;
-      double mass = 0.0;
-      for (size_t i = 0; i < sim.particles().size(); ++i)
-        if (sim.particles().clump[i] < 0) mass += sim.particles().mass[i];
-      for (double m : sim.clumps().mass) mass += m;
-      rep.bulk_density = mass / (s.bin.length * s.bin.width * rep.surface_height);
+      load_cached_bed(sim, s, rep);
       return rep;
     }
   }
   rep.settled = pour(sim, s, s.bed.layers_per_batch, progress);
+  const double mass = bed_mass(sim);  // as poured (the density below is of these grains)
+  if (s.bed.target_bulk_density > 0.0) compact_bed(sim, s, mass, rep, progress);
   dem::Particles& p = sim.particles();
-  double mass = 0.0;
-  for (size_t i = 0; i < p.size(); ++i)
-    if (p.clump[i] < 0) mass += p.mass[i];
-  for (double m : sim.clumps().mass) mass += m;
-  const double area = s.bin.length * s.bin.width;
-  if (s.bed.target_bulk_density > 0.0) {
-    // Equal spheres pack at most to about 0.64 (random close packing); nothing denser is reachable.
-    const double rho_p = sim.materials().material(sim.materials().index_of(s.particles.material)).density;
-    if (s.bed.target_bulk_density > 0.64 * rho_p)
-      throw dem::ConfigError("bed.compaction.target_bulk_density = " + std::to_string(s.bed.target_bulk_density) +
-                             " kg/m3 exceeds random close packing of the particles (0.64 x " + std::to_string(rho_p) +
-                             " = " + std::to_string(0.64 * rho_p) + " kg/m3)");
-    // A plate comes down from just above the surface until the bed under it is dense enough.
-    const int steel = sim.materials().index_of(s.bin.wall_material);
-    dem::PlaneWall plate;
-    plate.name = "compaction_plate";
-    // Start clear of every grain: the median surface leaves some tops above it, and a plate placed
-    // through a grain would push it out at once.
-    double top = 0.0;
-    for (size_t i = 0; i < p.size(); ++i) top = std::max(top, p.x[i].z() + p.radius[i]);
-    plate.point = dem::Vec3(0, 0, top + 0.002);
-    plate.normal = -dem::Vec3::UnitZ();
-    plate.velocity = dem::Vec3(0, 0, -s.bed.plate_speed);
-    plate.material = steel;
-    const int w = sim.walls().add(plate);
-    // Compact frictionless so that the bed densifies by rearranging, not by squeezing soft grains
-    // (the usual DEM practice); the scene's friction comes back before the bed relaxes.
-    std::vector<std::tuple<int, int, dem::PairParameters>> saved;
-    for (int a = 0; a < sim.materials().size(); ++a)
-      for (int b = a; b < sim.materials().size(); ++b)
-        if (sim.materials().has_pair(a, b)) {
-          saved.emplace_back(a, b, sim.materials().pair_parameters(a, b));
-          dem::PairParameters slip = sim.materials().pair_parameters(a, b);
-          slip.set("friction", 0.0).set("rolling_friction", 0.0);
-          sim.set_pair_parameters(a, b, slip);
-        }
-    sim.initialize();
-    while (true) {
-      sim.run(50);
-      const double rho = mass / (area * sim.walls().wall(w).point.z());
-      if (progress) progress("compacting", std::min(1.0, rho / s.bed.target_bulk_density));
-      if (rho >= s.bed.target_bulk_density) {
-        rep.plate_bulk_density = rho;
-        break;
-      }
-      if (rho > 0.7 * rho_p)  // the plate is crushing the particles into each other: stop
-        throw dem::ConfigError("bed.compaction.target_bulk_density = " + std::to_string(s.bed.target_bulk_density) +
-                               " kg/m3 is not reached before the plate crushes the bed (plate at " +
-                               std::to_string(sim.walls().wall(w).point.z()) + " m): lower the target");
-    }
-    // Withdraw the plate, restore friction and let the bed relax under gravity.
-    for (const auto& [a, b, pp] : saved) sim.set_pair_parameters(a, b, pp);
-    sim.walls().wall(w).velocity = dem::Vec3::Zero();
-    sim.walls().wall(w).point.z() = 1e3;
-    rep.settled = settle(sim, s, settling("settling after compaction")) && rep.settled;
-  }
   rep.surface_height = surface(p, s.bin);
-  rep.bulk_density = mass / (area * rep.surface_height);
-  // Depth of a point below the bed's surface: on a ridged bed, below the ridge profile over the
-  // furrow bottom, which is then the bed's surface.
-  std::function<double(const dem::Vec3&)> depth_of = [&rep](const dem::Vec3& x) { return rep.surface_height - x.z(); };
-  if (s.bed.ridges) {
-    rep.surface_height = cut_ridges(sim, s, rep.surface_height);
-    rep.settled = settle(sim, s, settling("settling the ridges")) && rep.settled;
-    const metrics::RidgeProfile ridges = *s.bed.ridges;
-    depth_of = [&rep, ridges](const dem::Vec3& x) { return rep.surface_height + ridges.rise(x.y()) - x.z(); };
-    if (s.markers && s.markers->seedlings) {
-      plant_seedlings(sim, s, depth_of);
-      rep.settled = settle(sim, s, settling("settling the seedlings")) && rep.settled;
-    }
-  }
-  tag_layers(sim, s, depth_of);
-  if (s.bed.bonds) {
-    if (s.bed.bond_zone) {
-      const metrics::Box zone = region_box(*s.bed.bond_zone, rep.surface_height);
-      rep.bonds = sim.form_bonds(zone.lo, zone.hi);
-    } else {
-      rep.bonds = sim.form_bonds();
-    }
-  }
+  rep.bulk_density = mass / (s.bin.length * s.bin.width * rep.surface_height);
+  shape_and_tag_bed(sim, s, rep, progress);
   p.x0 = p.x;  // where every particle started, for inversion, mixing and throw metrics
   rep.surface_height = bed_surface(p, s);  // as a load from the cache will read it
   sim.initialize();
