@@ -42,37 +42,48 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
   external_ = external_first.has_value();
   period_ns_ = machine::period_nanoseconds(s.run.control_period);
   const machine::MachineSpec spec = machine::resolve_start(*s.machine);
-  std::vector<machine::LinkCollision> links =
-      machine::load_urdf_collisions(spec.implement_file, "tillage_sim", machine::package_root_of(spec.implement_file));
-  if (!spec.tool_links.empty()) {
-    std::vector<machine::LinkCollision> chosen;
-    for (const auto& name : spec.tool_links) {
-      auto it = std::find_if(links.begin(), links.end(), [&](const machine::LinkCollision& l) { return l.link == name; });
-      if (it == links.end()) throw ConfigError("machine.tool_links: '" + name + "' is not a link with collision geometry in " + spec.implement_file);
-      chosen.push_back(*it);
-    }
-    // The other repeats of a periodic bin move as the simulated one: their moving joints follow
-    // the simulated link of the same name but for the repeat number (disc_1_left <- disc_3_left).
-    const auto without_digits = [](std::string n) {
-      n.erase(std::remove_if(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c); }), n.end());
-      return n;
-    };
-    for (const auto& l : links) {
-      if (l.joint == "fixed" || std::find(spec.tool_links.begin(), spec.tool_links.end(), l.link) != spec.tool_links.end()) continue;
-      for (size_t c = 0; c < chosen.size(); ++c)
-        if (chosen[c].joint != "fixed" && without_digits(chosen[c].link) == without_digits(l.link)) repeat_joints_.push_back({l.joint_name, c});
-    }
-    links = std::move(chosen);
-  }
+  const std::vector<machine::LinkCollision> links = select_tool_links(
+      spec, machine::load_urdf_collisions(spec.implement_file, "tillage_sim", machine::package_root_of(spec.implement_file)));
   machine_ = std::make_shared<machine::MachineKinematics>(machine::MachineKinematics::load(spec));
   carrier_ = std::make_shared<dem::SampledTrajectory>();
   const machine::HitchPose first = external_ ? *external_first : machine::hitch_pose_of(machine_->state());
   carrier_->add(t0_, world_from_map() * first.base_in_map * first.implement_in_base);
   double r_max = 0.0;
   for (double r : sim.particles().radius) r_max = std::max(r_max, r);
-  dem::ToolSet& tools = sim.enable_tools(spec.broad_phase);
+  add_tools(spec, links, r_max);
+  record_before_pass();
+  front_limit_ = s.bin.length - std::max(2.0 * r_max, s.run.stop_before_wall);
+  samples_.push_back(sample());
+  sim.reset_max_overlap();
+}
+
+std::vector<machine::LinkCollision> TillagePass::select_tool_links(const machine::MachineSpec& spec,
+                                                                   std::vector<machine::LinkCollision> links) {
+  if (spec.tool_links.empty()) return links;
+  std::vector<machine::LinkCollision> chosen;
+  for (const auto& name : spec.tool_links) {
+    auto it = std::find_if(links.begin(), links.end(), [&](const machine::LinkCollision& l) { return l.link == name; });
+    if (it == links.end()) throw ConfigError("machine.tool_links: '" + name + "' is not a link with collision geometry in " + spec.implement_file);
+    chosen.push_back(*it);
+  }
+  // The other repeats of a periodic bin move as the simulated one: their moving joints follow
+  // the simulated link of the same name but for the repeat number (disc_1_left <- disc_3_left).
+  const auto without_digits = [](std::string n) {
+    n.erase(std::remove_if(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c); }), n.end());
+    return n;
+  };
+  for (const auto& l : links) {
+    if (l.joint == "fixed" || std::find(spec.tool_links.begin(), spec.tool_links.end(), l.link) != spec.tool_links.end()) continue;
+    for (size_t c = 0; c < chosen.size(); ++c)
+      if (chosen[c].joint != "fixed" && without_digits(chosen[c].link) == without_digits(l.link)) repeat_joints_.push_back({l.joint_name, c});
+  }
+  return chosen;
+}
+
+void TillagePass::add_tools(const machine::MachineSpec& spec, const std::vector<machine::LinkCollision>& links, double r_max) {
+  dem::ToolSet& tools = sim_.enable_tools(spec.broad_phase);
   tools.set_query_cell(2.0 * r_max);
-  const int material = sim.materials().index_of(spec.tool_material);
+  const int material = sim_.materials().index_of(spec.tool_material);
   const double pto = 2 * dem::kPi * spec.pto_rpm / 60.0;
   for (const auto& l : links) {
     dem::ToolLinkSpec t;
@@ -81,7 +92,7 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     t.material = material;
     t.offset = l.pose_in_root;
     t.axis = l.axis;
-    t.average_window = 10 * s.run.control_period;
+    t.average_window = 10 * scenario_.run.control_period;
     if (l.joint != "fixed") {
       t.joint = dem::JointKind::passive;
       for (const auto& d : spec.drives)
@@ -100,15 +111,20 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     joint_of_link_.push_back(l.joint_name);
   }
   if (spec.periodic_tools) tools.periodic_tools = *spec.periodic_tools;
-  if (spec.periodic_tools == dem::PeriodicTools::section) {
-    try {
-      // Soil the tools reach rises at most a ridge's height above the surface; 0.25 m allows for
-      // the highest ridge a scene builds.
-      dem::check_tools_fold_into_section(tools, sim.config().periodic_y, t0_, surface_ + 0.25);
-    } catch (const ConfigError& e) {
-      throw ConfigError(std::string("machine.start (machine.periodic_tools: section): ") + e.what());
-    }
+  if (spec.periodic_tools != dem::PeriodicTools::section) return;
+  try {
+    // Soil the tools reach rises at most a ridge's height above the surface; 0.25 m allows for
+    // the highest ridge a scene builds.
+    dem::check_tools_fold_into_section(tools, sim_.config().periodic_y, t0_, surface_ + 0.25);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("machine.start (machine.periodic_tools: section): ") + e.what());
   }
+}
+
+// The bed as the pass finds it, for the metrics that compare after with before.
+void TillagePass::record_before_pass() {
+  const Scenario& s = scenario_;
+  dem::Simulation& sim = sim_;
   if (s.metrics.soil_fall_rate)
     volume_before_ = metrics::particle_volume_in_box(sim.particles(), region_box(*s.metrics.soil_fall_rate, surface_));
   for (const auto& [name, box] : s.metrics.other_fall_boxes)
@@ -120,19 +136,15 @@ TillagePass::TillagePass(const Scenario& s, dem::Simulation& sim, double surface
     for (size_t w = 0; w < sim.walls().size(); ++w)
       if (sim.walls().wall(w).name == "rear") sim.walls().wall(w).point.x() = -1e3;
   if (sim.bonds()) breaks_before_ = sim.bonds()->breaks().size();
-  front_limit_ = s.bin.length - std::max(2.0 * r_max, s.run.stop_before_wall);
   if (s.markers) place_markers();
-  if (s.bed.ridges && s.metrics.surface) {
-    const std::vector<char> soil = soil_mask(metrics::resting_on_bed(sim.particles(), 0.0, 0.01, sim.config().periodic_y));
-    const auto& pr = *s.metrics.surface;
-    for (int k = 0; k < pr.stations; ++k) {
-      const double x = pr.station_x(k);
-      const double spacing = pr.sample_spacing();
-      crest_before_.push_back(metrics::surface_profile(sim.particles(), x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &soil));
-    }
+  if (!(s.bed.ridges && s.metrics.surface)) return;
+  const std::vector<char> soil = soil_mask(metrics::resting_on_bed(sim.particles(), 0.0, 0.01, sim.config().periodic_y));
+  const auto& pr = *s.metrics.surface;
+  for (int k = 0; k < pr.stations; ++k) {
+    const double x = pr.station_x(k);
+    const double spacing = pr.sample_spacing();
+    crest_before_.push_back(metrics::surface_profile(sim.particles(), x, 2.0 * spacing, pr.y_lo, pr.y_hi, pr.samples, &soil));
   }
-  samples_.push_back(sample());
-  sim.reset_max_overlap();
 }
 
 std::vector<char> TillagePass::soil_mask(const std::vector<char>& on_bed) const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "machine/machine_kinematics.h"
+#include "machine/urdf_collision.h"
 #include "metrics/bed_metrics.h"
 #include "metrics/field_rows.h"
 #include "metrics/strip_walls.h"
@@ -125,6 +126,12 @@ class TillagePass {
   std::vector<Metric> fall_rate_metrics(const dem::Particles& p) const;
   std::vector<Metric> marker_metrics() const;
   std::vector<Metric> hilling_metrics(const dem::Particles& p, const std::vector<char>& on_bed) const;
+  // Parts of the constructor: the URDF links that become tools (and the repeats that follow
+  // them), the tools themselves, and the bed's state before the pass.
+  std::vector<machine::LinkCollision> select_tool_links(const machine::MachineSpec& spec,
+                                                        std::vector<machine::LinkCollision> links);
+  void add_tools(const machine::MachineSpec& spec, const std::vector<machine::LinkCollision>& links, double r_max);
+  void record_before_pass();
   void place_markers();
   std::vector<char> soil_mask(const std::vector<char>& on_bed) const;  // resting soil: no stems
   const Scenario& scenario_;
