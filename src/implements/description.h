@@ -67,6 +67,9 @@ struct CrushingTooth {
   // forward) and at y along it, appended to the two meshes.
   void append_to(TriangleMesh& holders, TriangleMesh& teeth, double phi, double y) const;
 };
+// The tooth's keys in a generator's section (tooth_tilt_deg, tooth_edge, tooth_length,
+// tooth_in_holder, shaft_diameter and the working circle's diameter under diameter_key).
+CrushingTooth read_crushing_tooth(config::YamlReader& p, const std::string& diameter_key);
 
 // Reads the YAML with the overrides set over it (config/overrides.h; its `kind:` key chooses the
 // generator) and generates the description. Throws ConfigError naming the key and its allowed

@@ -12,19 +12,12 @@ Description generate_single_tooth(config::YamlReader& r) {
   const HitchPoints hitch = read_hitch_points(r);
   const double density = r.number("steel_density", 7800.0, 7000.0, 8100.0);
   config::YamlReader p = r.child("single_tooth");
-  const double tilt = deg(p.number("tooth_tilt_deg", 27.0, 37.0));  // seed 001 tables 4-5
-  const double edge = p.number("tooth_edge", 0.020, 0.030);
-  const double diameter = p.number("working_diameter", 0.5, 0.4, 0.6);
-  const double tooth_length = p.number("tooth_length", 0.188, 0.1, 0.25);
-  const double in_holder = p.number("tooth_in_holder", 0.058, 0.02, 0.1);
-  const double shaft_d = p.number("shaft_diameter", 0.089, 0.05, 0.15);
+  const CrushingTooth crushing_tooth = read_crushing_tooth(p, "working_diameter");
+  const double tilt = crushing_tooth.tilt, edge = crushing_tooth.edge, diameter = 2.0 * crushing_tooth.tip_radius;
+  const double tip_r = crushing_tooth.tip_radius, shaft_r = crushing_tooth.shaft_radius;
   const double shaft_len = p.number("shaft_length", 0.1, 0.04, 0.5);
   const int segments = p.integer("mesh_segments", 48, 12, 256);
   p.finish();
-  const double tip_r = 0.5 * diameter, shaft_r = 0.5 * shaft_d;
-  if (!(tip_r - tooth_length > shaft_r))
-    throw dem::ConfigError(p.path() + ": tooth_length must be shorter than working_diameter / 2 - shaft_diameter / 2 (" +
-                           format_number(tip_r - shaft_r) + " m)");
   if (!(shaft_len > edge + 0.012)) throw dem::ConfigError(p.path() + ".shaft_length must exceed the holder (tooth_edge + 12 mm)");
 
   DescriptionBuilder b("single_tooth", density);
@@ -45,7 +38,7 @@ Description generate_single_tooth(config::YamlReader& r) {
   b.fixed("implement_hitch", "implement_frame", Vec3::Zero());
   TriangleMesh shaft = cylinder_at(shaft_r, shaft_len, segments, Eigen::Isometry3d::Identity());
   TriangleMesh holder, tooth;
-  CrushingTooth{tilt, edge, tip_r, tooth_length, in_holder, shaft_r}.append_to(holder, tooth, 0.0, 0.0);
+  crushing_tooth.append_to(holder, tooth, 0.0, 0.0);
   holder.finalize();
   tooth.finalize();
   b.add_link("tooth_rotor", {{"tooth_shaft", shaft}, {"tooth_holder", holder}, {"crushing_tooth", tooth}});

@@ -39,18 +39,29 @@ void CrushingTooth::append_to(TriangleMesh& holders, TriangleMesh& teeth, double
                           {corner(trail, -h, -h), corner(lead, h, -h), corner(lead, h, h), corner(trail, -h, h)}));
 }
 
+CrushingTooth read_crushing_tooth(config::YamlReader& p, const std::string& diameter_key) {
+  CrushingTooth t;
+  t.tilt = deg(p.number("tooth_tilt_deg", 27.0, 37.0));  // seed 001 tables 4-5
+  t.edge = p.number("tooth_edge", 0.020, 0.030);
+  t.tip_radius = 0.5 * p.number(diameter_key, 0.5, 0.4, 0.6);
+  t.length = p.number("tooth_length", 0.188, 0.1, 0.25);
+  t.in_holder = p.number("tooth_in_holder", 0.058, 0.02, 0.1);
+  t.shaft_radius = 0.5 * p.number("shaft_diameter", 0.089, 0.05, 0.15);
+  if (!(t.tip_radius - t.length > t.shaft_radius))
+    throw dem::ConfigError(p.path() + ": tooth_length must be shorter than " + diameter_key + " / 2 - shaft_diameter / 2 (" +
+                           format_number(t.tip_radius - t.shaft_radius) + " m)");
+  return t;
+}
+
 Description generate_subsoiler_roller(config::YamlReader& r) {
   const HitchPoints hitch = read_hitch_points(r);
   const double density = r.number("steel_density", 7800.0, 7000.0, 8100.0);
   config::YamlReader p = r.child("subsoiler_roller");
-  const double tilt = deg(p.number("tooth_tilt_deg", 27.0, 37.0));     // seed 001 tables 4-5
-  const double edge = p.number("tooth_edge", 0.020, 0.030);
-  const double diameter = p.number("roller_diameter", 0.5, 0.4, 0.6);
+  const CrushingTooth tooth = read_crushing_tooth(p, "roller_diameter");
+  const double tilt = tooth.tilt, edge = tooth.edge, diameter = 2.0 * tooth.tip_radius;
+  const double tip_r = tooth.tip_radius, shaft_r = tooth.shaft_radius;
   const int teeth = p.integer("teeth", 35, 12, 80);
-  const double tooth_length = p.number("tooth_length", 0.188, 0.1, 0.25);
-  const double in_holder = p.number("tooth_in_holder", 0.058, 0.02, 0.1);
   const double width = p.number("roller_width", 2.0, 1.0, 2.4);
-  const double shaft_d = p.number("shaft_diameter", 0.089, 0.05, 0.15);
   const double shaft_len = p.number("shaft_length", 2.075, 1.0, 2.5);
   const double shank_spacing = p.number("subsoiler_spacing", 1.0, 0.5, 1.6);
   const double subsoil_depth = p.number("subsoiler_depth", 0.22, 0.20, 0.25);  // the plough pan
@@ -59,10 +70,6 @@ Description generate_subsoiler_roller(config::YamlReader& r) {
   const int press_teeth = p.integer("press_roller_teeth", 12, 0, 40);
   const int segments = p.integer("mesh_segments", 48, 12, 256);
   p.finish();
-  const double tip_r = 0.5 * diameter, shaft_r = 0.5 * shaft_d;
-  if (!(tip_r - tooth_length > shaft_r))
-    throw dem::ConfigError(p.path() + ": tooth_length must be shorter than roller radius - shaft radius (" +
-                           format_number(tip_r - shaft_r) + " m)");
   if (!(shaft_len >= width)) throw dem::ConfigError(p.path() + ".shaft_length must be at least roller_width");
 
   DescriptionBuilder b("subsoiler_roller", density);
@@ -90,7 +97,6 @@ Description generate_subsoiler_roller(config::YamlReader& r) {
   // width and at angle phi_k = k 360/teeth about the axis: one helix turn over the width.
   TriangleMesh shaft = cylinder_at(shaft_r, shaft_len, segments, Eigen::Isometry3d::Identity());
   TriangleMesh holders, tooth_set;
-  const CrushingTooth tooth{tilt, edge, tip_r, tooth_length, in_holder, shaft_r};
   for (int k = 0; k < teeth; ++k)
     tooth.append_to(holders, tooth_set, 2 * dem::kPi * k / teeth, -0.5 * width + (k + 0.5) * width / teeth);
   holders.finalize();
