@@ -32,6 +32,19 @@ NoCoefficients mix_nothing(const Material&, const Material&, const PairParameter
   return {};
 }
 
+// What the "none" sub-model of every slot shares; each adds its slot's do-nothing apply().
+struct NoSubModel {
+  static constexpr const char* kName = "none";
+  static constexpr std::array<ParameterSpec, 0> kParameters{};
+  using Coefficients = NoCoefficients;
+  static constexpr int kHistory = 0;
+  static constexpr std::array<double, 0> kSwapSign{};
+  template <class N>
+  static Coefficients mix(const Material& a, const Material& b, const PairParameters& p, const N& n) {
+    return mix_nothing(a, b, p, n);
+  }
+};
+
 // ---------------------------------------------------------------- normal
 struct HertzNormal {
   static constexpr const char* kName = "hertz";
@@ -55,15 +68,8 @@ struct HertzNormal {
 };
 
 // ---------------------------------------------------------------- cohesion
-struct NoCohesion {
-  static constexpr const char* kName = "none";
+struct NoCohesion : NoSubModel {
   static constexpr bool kReachesBeyondContact = false;
-  static constexpr std::array<ParameterSpec, 0> kParameters{};
-  using Coefficients = NoCoefficients;
-  template <class N>
-  static Coefficients mix(const Material& a, const Material& b, const PairParameters& p, const N& n) {
-    return mix_nothing(a, b, p, n);
-  }
   static TILLAGE_ALWAYS_INLINE double range(const Coefficients&, double) { return 0.0; }
   static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry&, const Coefficients&, ContactResult&) {}
 };
@@ -124,14 +130,7 @@ struct JkrCohesion {
 };
 
 // ---------------------------------------------------------------- damping
-struct NoDamping {
-  static constexpr const char* kName = "none";
-  static constexpr std::array<ParameterSpec, 0> kParameters{};
-  using Coefficients = NoCoefficients;
-  template <class N>
-  static Coefficients mix(const Material& a, const Material& b, const PairParameters& p, const N& n) {
-    return mix_nothing(a, b, p, n);
-  }
+struct NoDamping : NoSubModel {
   static TILLAGE_ALWAYS_INLINE double coefficient(const Coefficients&, double, double) { return 0.0; }
 };
 
@@ -160,16 +159,7 @@ struct HertzMindlinDamping {
 };
 
 // ---------------------------------------------------------------- tangential
-struct NoTangential {
-  static constexpr const char* kName = "none";
-  static constexpr std::array<ParameterSpec, 0> kParameters{};
-  using Coefficients = NoCoefficients;
-  static constexpr int kHistory = 0;
-  static constexpr std::array<double, 0> kSwapSign{};
-  template <class N>
-  static Coefficients mix(const Material& a, const Material& b, const PairParameters& p, const N& n) {
-    return mix_nothing(a, b, p, n);
-  }
+struct NoTangential : NoSubModel {
   template <class Damping>
   static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry&, const Coefficients&, const typename Damping::Coefficients&,
                                           double, double*, ContactResult&) {}
@@ -233,16 +223,7 @@ struct MindlinTangential {
 };
 
 // ---------------------------------------------------------------- rolling
-struct NoRolling {
-  static constexpr const char* kName = "none";
-  static constexpr std::array<ParameterSpec, 0> kParameters{};
-  using Coefficients = NoCoefficients;
-  static constexpr int kHistory = 0;
-  static constexpr std::array<double, 0> kSwapSign{};
-  template <class N>
-  static Coefficients mix(const Material& a, const Material& b, const PairParameters& p, const N& n) {
-    return mix_nothing(a, b, p, n);
-  }
+struct NoRolling : NoSubModel {
   static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry&, const Coefficients&, double, double*, ContactResult&) {}
 };
 
