@@ -135,6 +135,16 @@ int trimming(const std::string& path, const std::string& profile, const std::str
   return 0;
 }
 
+// The fields every benchmark result starts with, in this order (bench/run_bench.sh reads them).
+nlohmann::ordered_json result_head(const std::string& scene, size_t particles, long steps, int threads) {
+  nlohmann::ordered_json j;
+  j["scene"] = scene;
+  j["particles"] = particles;
+  j["steps"] = steps;
+  j["threads"] = threads;
+  return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -191,11 +201,7 @@ int main(int argc, char** argv) {
         std::sort(z.begin(), z.end());
         top = z[static_cast<size_t>(0.98 * (z.size() - 1))];
       }
-      nlohmann::ordered_json j;
-      j["scene"] = scene_name;
-      j["particles"] = sim->particles().size();
-      j["steps"] = steps;
-      j["threads"] = threads;
+      nlohmann::ordered_json j = result_head(scene_name, sim->particles().size(), steps, threads);
       j["bed_surface_m"] = top;
       std::vector<std::string> phases =
           broad_phase == "both" ? std::vector<std::string>{"bullet_bvh", "grid"} : std::vector<std::string>{broad_phase};
@@ -233,11 +239,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     sim->run(steps);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    nlohmann::ordered_json j;
-    j["scene"] = scene_name;
-    j["particles"] = sim->particles().size();
-    j["steps"] = steps;
-    j["threads"] = threads;
+    nlohmann::ordered_json j = result_head(scene_name, sim->particles().size(), steps, threads);
     j["wall_s"] = wall;
     j["particle_steps_per_second"] = static_cast<double>(sim->particles().size()) * steps / wall;
     j["peak_rss_bytes"] = peak_rss_bytes();
