@@ -122,10 +122,9 @@ std::vector<uint32_t> NeighborList::spatial_order(const Particles& p) const {
 }
 
 void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of_new) {
-  // The pairs found, and their order (by index), do not depend on the cells; the cost does. A
-  // dense heap with a few grains spread across a wide plate grew 4-cells-a-particle cells to four
-  // grain diameters, and each grain then tested ~70 others per cell. 64 a particle keeps the
-  // cells at the contact reach in such a scene, for 256 bytes a particle.
+  // The pairs found, and their order (by index), do not depend on the cells; the cost does. Up to
+  // 64 cells a particle keeps the cells at the contact reach when a few far-flung grains widen the
+  // box around a dense heap (docs/development.md, "Measurements behind code defaults").
   const Grid g = make_grid(p, 64.0);
   bin_particles(p, g);
   std::vector<uint32_t> new_offsets, new_neighbors;
