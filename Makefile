@@ -15,7 +15,7 @@ RVIZ ?= 0
 # docs/layout.md) or, for headers reached by a real path, at the root.
 OURS := ^$(CURDIR)(/$(WS)/src/tillage_sim)?/(src|tests)/
 
-.PHONY: deps build demo test sanitize bench stability descriptions cli-docs calibrate validate accuracy clean help
+.PHONY: deps build demo test sanitize bench stability descriptions cli-docs calibrate validate accuracy studies clean help
 
 help:
 	@echo "make demo    - install deps, build, run the plough pass headless, print its metrics, draw its pictures"
@@ -29,6 +29,7 @@ help:
 	@echo "make calibrate - choose the parameters the papers do not print at our grain sizes, write docs/calibration.md"
 	@echo "make validate - run the papers' conditions, write docs/validation.md (about 25 min on 2 cores, beds cached)"
 	@echo "make accuracy - every scenario at several resolutions, write docs/accuracy.md (hours on 2 cores)"
+	@echo "make studies - the papers' designed experiments run point by point and fitted, write docs/studies.md (a day on 2 cores)"
 
 deps:
 	@RVIZ=$(RVIZ) bash tools/install_deps.sh
@@ -98,6 +99,12 @@ validate: build
 accuracy: build
 	@$(ROSPATH) python3 tools/accuracy.py run; status=$$?; \
 	  $(ROSPATH) python3 tools/accuracy.py report || exit 1; exit $$status
+
+# Runs are kept in results/studies and recorded in docs/runs/studies: a second call runs only the
+# points missing or from another build. The page is written from whatever has run.
+studies: build
+	@$(ROSPATH) python3 tools/studies.py run; status=$$?; \
+	  $(ROSPATH) python3 tools/studies.py report || exit 1; exit $$status
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(WS)/src/CMakeLists.txt $(SAN_WS) $(OUT)

@@ -367,6 +367,11 @@ def run_report_cli(doc, config, runs, record):
     return ap, sub.choices["report"]
 
 
+def subcommands(ap):
+    """The `run` and `report` parsers of run_report_cli's parser, to add an option both take."""
+    return [a for a in ap._actions if isinstance(a, __import__("argparse")._SubParsersAction)][0].choices.values()
+
+
 def run_report_main(tool, args, cmd_run, cmd_report):
     """The tools' one entry: runs the subcommand; a refusal of the config or the record is its
     message on stderr and exit code 2."""

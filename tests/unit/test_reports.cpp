@@ -147,6 +147,15 @@ TEST(CaseRecord, ARecordedCaseIsRestoredAndAnotherBuildRunsItAgain) {
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
+// make studies' tool on a toy study whose stand-in runs answer a known quadratic: the fitted
+// coefficients are that quadratic's, the paper's its own, and the sign check names the one that
+// differs (the checks are in check_studies.py, which exits non-zero at the first that fails).
+TEST(Studies, AToyStudyFitsTheKnownSurfaceAndComparesSignsWithThePaper) {
+  const std::string src = TILLAGE_SOURCE_DIR;
+  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_studies.py > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
 // `--only` picks cases in both tools; a name that picks nothing exits 2 before anything runs
 // (the checks are in check_select_only.py, which exits non-zero at the first that fails).
 TEST(CaseSelection, OnlyPicksNamedCasesAndRefusesAnUnknownName) {

@@ -1,0 +1,55 @@
+# make studies (tools/studies.py): each paper's designed experiment, point by point on its scene,
+# fitted with the paper's model beside the paper's own table (config/validation/paper_tables.yaml).
+# A study names the table (its rows are the points, in the paper's order), the factors (the table's
+# column, the natural levels coded -1 and +1 - `low`, `high` - or a categorical factor's `levels`;
+# `coded: true` when the table prints coded levels; the scenario keys (`set`) and implement keys
+# (`implement`) each level goes on, with `as`, an expression in the natural level x, where the key
+# takes another unit), and the responses (our metric, the table's column, `scale` from the table's
+# unit to ours, and the paper's goal). `pass_distance` (m) sets run.tillage_time so that every speed
+# covers the same ground. A repeated point (the design's centre) runs on another particle seed.
+profile: quick
+studies:
+  seed001_crushing:
+    title: "Seed 001: tooth tilt, edge length and speed on the crushing rate (Box-Behnken, 17 runs)"
+    scenario: single_tooth_crushing
+    profile: standard          # at quick's 12 mm grains the 25 mm tooth is one grain wide
+    table: seed_001_table_5
+    pass_distance: 1.264       # the scene's 1 s at 1.26 m/s, as the validation's speed runs
+    factors:
+      - {column: tilt_deg, name: tilt, low: 27, high: 37, implement: [single_tooth.tooth_tilt_deg]}
+      - {column: edge_mm, name: edge, low: 20, high: 30, implement: [single_tooth.tooth_edge], as: "x / 1000"}
+      - {column: speed_m_s, name: speed, low: 1.1, high: 2.1, set: [machine.speed_kmh], as: "x * 3.6"}
+    responses:
+      - {metric: crushing_rate_pct, column: crushing_rate_pct, goal: max}
+    model: quadratic
+  seed002_rotor:
+    title: "Seed 002: forward speed, rotor speed and blade arrangement on crushing and flatness (orthogonal design, 17 runs)"
+    scenario: strip_rotor      # the paper's own simulation: the rotary mechanism alone
+    table: seed_002_table_4
+    factors:
+      - {column: A, name: speed, coded: true, low: 1.8, high: 5.4, set: [machine.speed_kmh]}
+      - {column: B, name: rotor_speed, coded: true, low: 220, high: 260, set: [machine.drives.0.gear_ratio], as: "540 / x"}
+      - {column: C, name: arrangement, levels: {-1: single_helix, 0: double_helix, 1: one_way_helix},
+         implement: [strip_tiller.arrangement]}
+    responses:
+      - {metric: crushing_rate_pct, column: crushing_rate_pct, goal: max}
+      - {metric: surface_flatness_mm, column: surface_flatness_mm, goal: min}
+    model: quadratic
+  seed003_ridging:
+    title: "Seed 003: working depth, speed and adjusting angle on ridging, weeding and injury (rotatable central composite, 23 runs)"
+    scenario: disc_cultivator
+    table: seed_003_table_3
+    factors:
+      - {column: X1, name: depth, coded: true, low: 0.0782, high: 0.1318,
+         set: [machine.depth_control.working_depth], implement: [disc_cultivator.working_depth]}
+      - {column: X2, name: speed, coded: true, low: 4.608, high: 6.392, set: [machine.speed_kmh]}
+      - {column: X3, name: angle, coded: true, low: 28.11, high: 51.89, implement: [disc_cultivator.adjusting_angle_deg]}
+    responses:
+      - {metric: ridge_height_mm, column: ridge_height_m, scale: 1000, goal: "target=75"}
+      - {metric: weeding_rate_pct, column: weeding_pct, goal: max}
+      - {metric: seedling_injury_pct, column: injury_pct, goal: min}
+    model: quadratic
+    note: >
+      The field's experiment (no DEM in the paper): the table's responses were measured in the field,
+      ours are the simulated pass's. The coded levels +-1.682 are the table's depth 0.06-0.15 m, speed
+      4-7 km/h and angle 20-60 deg.
