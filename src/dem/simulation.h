@@ -73,6 +73,7 @@ class Simulation {
 
   double time() const { return time_; }
   long step_count() const { return step_; }
+  int threads() const { return buffers_.threads(); }  // the OpenMP threads the last step ran on
   // The step in use; before initialize() the configured one (0 when it is to be derived).
   double dt() const { return initialized_ ? dt_ : cfg_.dt; }
   const TimeStepReport& time_step_report() const { return ts_report_; }

@@ -38,11 +38,36 @@ bool ScenarioRunner::draft_controlled() const {
 
 ScenarioRunner::~ScenarioRunner() = default;
 
+namespace {
+// The run's OpenMP thread count for the length of one call, the caller's restored after it: a
+// runner leaves the process's count as it found it (0: the caller's count).
+class ScopedThreads {
+ public:
+  explicit ScopedThreads(int threads) {
+#ifdef _OPENMP
+    if (threads > 0 && threads != omp_get_max_threads()) {
+      previous_ = omp_get_max_threads();
+      omp_set_num_threads(threads);
+    }
+#endif
+  }
+  ~ScopedThreads() {
+#ifdef _OPENMP
+    if (previous_ > 0) omp_set_num_threads(previous_);
+#endif
+  }
+  ScopedThreads(const ScopedThreads&) = delete;
+  ScopedThreads& operator=(const ScopedThreads&) = delete;
+
+ private:
+  int previous_ = 0;
+};
+}  // namespace
+
 void ScenarioRunner::prepare() {
   const auto started = std::chrono::steady_clock::now();
-#ifdef _OPENMP
-  if (scenario_.run.threads > 0) omp_set_num_threads(scenario_.run.threads);
-#endif
+  threads_ = scenario_.run.threads;
+  const ScopedThreads scoped(threads_);
   require_memory(scenario_, dem::omp_threads());  // before anything is allocated
   const BedSpec& bed = scenario_.bed;
   if (scenario_.kind == "repose") {
@@ -90,6 +115,7 @@ void ScenarioRunner::record_row() {
 
 bool ScenarioRunner::advance_to(double t) {
   if (finished_) return false;
+  const ScopedThreads scoped(threads_);
   const auto start = std::chrono::steady_clock::now();
   const double n = static_cast<double>(sim_->particles().size());
   const double end = std::min(t, end_time());
@@ -126,6 +152,7 @@ bool ScenarioRunner::advance_to(double t) {
 }
 
 std::vector<Metric> ScenarioRunner::metrics() const {
+  const ScopedThreads scoped(threads_);
   if (rig_) {
     std::vector<Metric> m{{"steps", static_cast<double>(sim_->step_count())},
                           {"time_step_s", sim_->dt()},
@@ -279,9 +306,8 @@ void ScenarioRunner::resume(const std::string& file) {
   if (scenario_.run.threads > 0 && scenario_.run.threads != threads)
     throw ConfigError(what + " was written by a run on " + std::to_string(threads) + " threads, not " +
                       std::to_string(scenario_.run.threads) + " (the same results need the same thread count)");
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#endif
+  threads_ = threads;
+  const ScopedThreads scoped(threads_);
   require_memory(scenario_, threads);
   try {
     restore(r);

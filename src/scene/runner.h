@@ -66,7 +66,8 @@ class ScenarioRunner {
   void save_checkpoint(const std::string& file, const std::map<std::string, std::string>& labels = {}) const;
   // Instead of prepare(): rebuilds the scene from the scenario and continues from the
   // checkpoint. The run then takes the very steps the run that wrote it would have taken, and
-  // ends with the same outputs bit for bit (on the same thread count, which it sets).
+  // ends with the same outputs bit for bit (on the same thread count, which the runner uses inside
+  // each of its calls and restores after).
   void resume(const std::string& file);
   // Checked before every step of advance_to; when it returns true advance_to returns early
   // (interrupted() tells), so the caller can checkpoint between any two steps.
@@ -93,6 +94,7 @@ class ScenarioRunner {
   double next_output_ = 0.0;
   bool finished_ = false;
   bool rested_ = false;
+  int threads_ = 0;  // OpenMP threads inside each call (the scenario's or the checkpoint's; 0: the caller's)
   double wall_seconds_ = 0.0;
   double preparation_seconds_ = 0.0;
   std::string source_;

@@ -68,6 +68,23 @@ TEST(Determinism, AThreadCountChangedAfterInitializeGetsBuffersForEveryThread) {
   EXPECT_THROW(b.force(1), std::logic_error);
 }
 
+// A scenario's run.threads holds inside each of the runner's calls (its steps run on 3 threads,
+// the count its force buffers are sized for) and the caller's count is back after each.
+TEST(Determinism, TheRunnerUsesItsThreadCountOnlyInsideItsCalls) {
+  Scenario s = load_scenario(std::string(TILLAGE_SOURCE_DIR) + "/tests/ros/fixtures/tiny_bed.yaml");
+  s.run.threads = 3;
+  omp_set_num_threads(1);
+  ScenarioRunner runner(s);
+  runner.prepare();
+  EXPECT_EQ(omp_get_max_threads(), 1);
+  runner.advance_to(0.01);
+  EXPECT_EQ(omp_get_max_threads(), 1);
+  EXPECT_EQ(runner.simulation().threads(), 3);
+  runner.metrics();
+  EXPECT_EQ(omp_get_max_threads(), 1);
+  omp_set_num_threads(2);
+}
+
 // A heap of 3375 touching 1.2 mm grains in a 40 mm cube, and 30 grains rolled out across a
 // 0.5 m plate (what a funnel run looks like): the box is sparse, the heap dense.
 TEST(NeighborList, HoldsEveryPairWithinReachOfADenseHeapOnAWidePlate) {
