@@ -207,13 +207,23 @@ double bed_mass(const dem::Simulation& sim) {
   return mass;
 }
 
+// kg/m3 of the prepared bed: its mass over the volume under its surface - on a ridged bed the
+// furrow bottom `surface` plus the ridge profile above it, across the bin's width.
+double bulk_density(const dem::Simulation& sim, const Scenario& s, double surface) {
+  if (!s.bed.ridges) return bed_mass(sim) / (s.bin.length * s.bin.width * surface);
+  const int n = 2000;  // midpoints across the width: the profile's flanks are straight
+  double area = 0.0;
+  for (int k = 0; k < n; ++k) area += surface + s.bed.ridges->rise(-0.5 * s.bin.width + (k + 0.5) * s.bin.width / n);
+  return bed_mass(sim) / (s.bin.length * area * s.bin.width / n);
+}
+
 void load_cached_bed(dem::Simulation& sim, const Scenario& s, BedReport& rep) {
   dem::load_bed(sim, rep.cache_file);
   rep.from_cache = true;
   rep.settled = true;
   rep.surface_height = bed_surface(sim.particles(), s);
   rep.bonds = sim.bonds() ? sim.bonds()->bonds().size() : 0;
-  rep.bulk_density = bed_mass(sim) / (s.bin.length * s.bin.width * rep.surface_height);
+  rep.bulk_density = bulk_density(sim, s, rep.surface_height);
 }
 
 // A plate comes down from just above the surface until the bed under it is dense enough, then
@@ -316,6 +326,7 @@ BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string
   shape_and_tag_bed(sim, s, rep, progress);
   p.x0 = p.x;  // where every particle started, for inversion, mixing and throw metrics
   rep.surface_height = bed_surface(p, s);  // as a load from the cache will read it
+  if (s.bed.ridges) rep.bulk_density = bulk_density(sim, s, rep.surface_height);  // the ridged bed's, as the cache's
   sim.initialize();
   if (use_cache) {
     std::filesystem::create_directories(cache_dir);

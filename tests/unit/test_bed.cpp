@@ -103,6 +103,30 @@ TEST_F(BedTest, LayersByDepthBondsAndCacheReuse) {
   EXPECT_NE(bed_cache_key(other), bed_cache_key(s));
 }
 
+// A ridged bed's density is its mass over the volume under the ridge profile, whether the bed was
+// just prepared or comes from the cache (the fresh one read the flat bed before the ridges were cut).
+TEST_F(BedTest, ARidgedBedReportsOneBulkDensityFreshOrFromTheCache) {
+  const Scenario s = parse_scenario(kBed, "", "<kBed>",
+                                    {config::parse_override("bin={width: 0.32}"), config::parse_override("particles.count=2500"), config::parse_override("run.settle_time=0.3"),
+                                     config::parse_override("bed.bonds=null"),
+                                     config::parse_override("bed.ridges={spacing: 0.3, height: 0.01, crest_width: 0.1, "
+                                                            "furrow_width: 0.1}")});
+  auto a = build_empty_simulation(s);
+  const BedReport fresh = prepare_bed(*a, s, dir_.string());
+  auto b = build_empty_simulation(s);
+  const BedReport cached = prepare_bed(*b, s, dir_.string());
+  ASSERT_FALSE(fresh.from_cache);
+  ASSERT_TRUE(cached.from_cache);
+  EXPECT_EQ(cached.surface_height, fresh.surface_height);
+  EXPECT_DOUBLE_EQ(cached.bulk_density, fresh.bulk_density);
+  // And the flat bed's, as before: mass over the bin's area times the surface height.
+  auto c = build_empty_simulation(parse_scenario(kBed));
+  const BedReport flat = prepare_bed(*c, parse_scenario(kBed), "");
+  double mass = 0.0;
+  for (double m : c->particles().mass) mass += m;
+  EXPECT_DOUBLE_EQ(flat.bulk_density, mass / (0.1 * 0.06 * flat.surface_height));
+}
+
 TEST_F(BedTest, FileRoundTripsBitForBitAndBadFilesAreRefused) {
   Scenario s = parse_scenario(kBed);
   s.bed.bonds = false;
