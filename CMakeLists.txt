@@ -317,7 +317,10 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_reports tests/unit/test_reports.cpp)
   target_link_libraries(test_reports ${GTEST_MAIN_LIBRARIES})
-  target_compile_definitions(test_reports PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The tools' Python resolves cases through this build's loaders (make sanitize's has its own).
+  target_compile_definitions(test_reports PRIVATE TILLAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TILLAGE_BIN_DIR="$<TARGET_FILE_DIR:tillage_run>")
+  add_dependencies(test_reports tillage_run tillage_doe tillage_implement_gen)
 
   add_rostest_gtest(test_soil_dem_node tests/ros/soil_dem_node.test tests/ros/test_soil_dem_node.cpp)
   target_include_directories(test_soil_dem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

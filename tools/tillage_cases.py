@@ -385,11 +385,17 @@ def run_report_main(tool, args, cmd_run, cmd_report):
 if __name__ == "__main__":
     # tillage_cases.py prepare DIR SPEC_JSON: writes the case's scenario.yaml (and implement) into
     # DIR without running it - to see what a validation or accuracy case will run.
-    if len(sys.argv) != 4 or sys.argv[1] != "prepare":
-        print("usage: tillage_cases.py prepare DIR SPEC_JSON  (spec: {scenario, profile, set, implement})", file=sys.stderr)
+    # --bin DIR: the build whose loaders resolve the case (default: this checkout's catkin_ws).
+    argv = sys.argv[1:]
+    if len(argv) == 5 and argv[3] == "--bin":
+        BIN = argv[4]
+        argv = argv[:3]
+    if len(argv) != 3 or argv[0] != "prepare":
+        print("usage: tillage_cases.py prepare DIR SPEC_JSON [--bin DIR]  (spec: {scenario, profile, set, implement})",
+              file=sys.stderr)
         sys.exit(2)
     try:
-        print(os.path.join(prepare_case(sys.argv[2], json.loads(sys.argv[3])), "scenario.yaml"))
+        print(os.path.join(prepare_case(argv[1], json.loads(argv[2])), "scenario.yaml"))
     except (CaseError, KeyError, ValueError, OSError) as e:
         print(f"tillage_cases: {e}", file=sys.stderr)
         sys.exit(1)

@@ -23,6 +23,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import tillage_cases  # noqa: E402
 
+# --bin DIR: the build under test (test_reports passes its own; default: this checkout's catkin_ws).
+if len(sys.argv) == 3 and sys.argv[1] == "--bin":
+    tillage_cases.BIN = sys.argv[2]
+
 FAKE_RUN = """#!/bin/sh
 # tillage_run SCENARIO --out DIR ...: one call more in calls.txt, metrics.json with the call count;
 # tillage_run SCENARIO --print-resolved ...: the real one's answer (the cases resolve through it)

@@ -20,6 +20,10 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import tillage_cases  # noqa: E402
+
+# --bin DIR: the build under test (test_reports passes its own; default: this checkout's catkin_ws).
+if len(sys.argv) == 3 and sys.argv[1] == "--bin":
+    tillage_cases.BIN = sys.argv[2]
 import studies  # noqa: E402
 
 FIXTURES = os.path.join(ROOT, "tests", "unit", "fixtures", "studies")

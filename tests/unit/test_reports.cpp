@@ -128,7 +128,8 @@ TEST(CaseSpec, ASetMapMergesIntoTheScenarioMap) {
   std::system(("rm -rf " + dir).c_str());
   const std::string spec = R"({"scenario": "in_situ_plough", "profile": "quick", "set": {"time_step": {"rayleigh_fraction": 0.1}, )"
                            R"("particles": {"count": 7700, "radius_mean": 0.0165}, "machine.speed_kmh": 4.0}})";
-  const std::string cmd = "/usr/bin/python3 " + src + "/tools/tillage_cases.py prepare " + dir + " '" + spec + "' > /dev/null";
+  const std::string cmd = "/usr/bin/python3 " + src + "/tools/tillage_cases.py prepare " + dir + " '" + spec + "' --bin " +
+                          TILLAGE_BIN_DIR + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::string got = slurp(dir + "/scenario.yaml");
   EXPECT_NE(got.find("time_step:\n  max_impact_speed: 3.0\n  rayleigh_fraction: 0.1\n"), std::string::npos) << got;
@@ -143,7 +144,7 @@ TEST(CaseSpec, ASetMapMergesIntoTheScenarioMap) {
 // counts are in check_case_record.py; it exits non-zero at the first that fails.
 TEST(CaseRecord, ARecordedCaseIsRestoredAndAnotherBuildRunsItAgain) {
   const std::string src = TILLAGE_SOURCE_DIR;
-  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_case_record.py";
+  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_case_record.py --bin " + TILLAGE_BIN_DIR;
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
@@ -152,7 +153,7 @@ TEST(CaseRecord, ARecordedCaseIsRestoredAndAnotherBuildRunsItAgain) {
 // differs (the checks are in check_studies.py, which exits non-zero at the first that fails).
 TEST(Studies, AToyStudyFitsTheKnownSurfaceAndComparesSignsWithThePaper) {
   const std::string src = TILLAGE_SOURCE_DIR;
-  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_studies.py > /dev/null";
+  const std::string cmd = "/usr/bin/python3 " + src + "/tests/unit/check_studies.py --bin " + TILLAGE_BIN_DIR + " > /dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
