@@ -1,5 +1,5 @@
-// tillage_run's checkpoints from the outside: a run killed (SIGKILL) part-way and resumed, then
-// stopped by SIGTERM and resumed again, ends with the metrics.json and timeseries.csv of an
+// tillage_run's checkpoints from the outside: a run (with a --set override) killed (SIGKILL)
+// part-way and resumed, then stopped by SIGTERM and resumed again, ends with the metrics.json and timeseries.csv of an
 // uninterrupted run, bit for bit (the blade pass under draft control, so the hitch controller's
 // state is carried too); SIGTERM exits 143 saying how to resume; a truncated or corrupted
 // checkpoint is refused (exit 3) with a message naming the file.
@@ -88,7 +88,10 @@ class CheckpointCli : public ::testing::Test {
     if (!HasFailure()) fs::remove_all(dir_);  // a failed run's files stay to be read
   }
   std::vector<std::string> run_args(const std::string& out) const {
-    return {kScenario, "--profile", "checkpoint", "--bed-cache", "", "--threads", "2", "--quiet", "--out", out};
+    // An override over the profile: a resumed run must read it from the checkpoint (its set point
+    // moves the blade, so a resume without it would end elsewhere).
+    return {kScenario, "--profile", "checkpoint", "--set", "machine.depth_control.draft_set_point=4.0", "--bed-cache", "",
+            "--threads", "2", "--quiet", "--out", out};
   }
   fs::path dir_;
 };
@@ -138,6 +141,12 @@ TEST_F(CheckpointCli, AKilledRunResumedEndsAsTheUninterruptedOneBitForBit) {
     EXPECT_NE(log.find((bad / "checkpoint.tsckpt").string()), std::string::npos) << log;
     EXPECT_NE(log.find(why), std::string::npos) << log;
   }
+
+  // Another override than the run's is refused (the checkpoint carries the run's).
+  status = wait_status(start({"--resume", ck.string(), "--set", "machine.depth_control.draft_set_point=3.0", "--quiet"},
+                             dir_ / "other_set.log"));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3) << slurp(dir_ / "other_set.log");
+  EXPECT_NE(slurp(dir_ / "other_set.log").find("--set differs from the checkpoint's"), std::string::npos) << slurp(dir_ / "other_set.log");
 
   // Resumed to the end.
   status = wait_status(start({"--resume", ck.string(), "--quiet"}, dir_ / "resumed.log"));
