@@ -386,8 +386,6 @@ def report(cfg, tables, runs, figures, doc_dir):
 def cmd_report(args):
     cfg = check_config(tillage_cases.load_yaml(args.config), args.config)
     tables = tillage_cases.load_yaml(args.tables)
-    for name, st in cfg["studies"].items():
-        table_of(st, tables, f"{args.config}: studies.{name}")
     text = report(cfg, tables, os.path.abspath(args.runs), args.figures, os.path.dirname(os.path.abspath(args.doc)))
     tillage_cases.write_atomically(args.doc, text)
     print(f"studies: wrote {args.doc}")
@@ -395,11 +393,10 @@ def cmd_report(args):
 
 
 def main(argv):
+    tables = os.path.join(ROOT, "config", "validation", "paper_tables.yaml")
     ap, report_args = tillage_cases.run_report_cli(__doc__, os.path.join(ROOT, "config", "studies", "studies.yaml"),
                                                    os.path.join(ROOT, "results", "studies"),
-                                                   os.path.join(tillage_cases.RECORD, "studies"))
-    for p in tillage_cases.subcommands(ap):
-        p.add_argument("--tables", default=os.path.join(ROOT, "config", "validation", "paper_tables.yaml"))
+                                                   os.path.join(tillage_cases.RECORD, "studies"), both=[("--tables", tables)])
     report_args.add_argument("--doc", default=os.path.join(ROOT, "docs", "studies.md"))
     report_args.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures"))
     args = ap.parse_args(argv)

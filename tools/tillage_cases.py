@@ -350,9 +350,10 @@ def load_yaml(path):
         return yaml.safe_load(f)
 
 
-def run_report_cli(doc, config, runs, record):
-    """The argument parser both tools share: `run` (--config --runs --record --bed-cache --only) and
-    `report` (--config --runs, reading the record by default; each tool adds its outputs)."""
+def run_report_cli(doc, config, runs, record, both=()):
+    """The argument parser the tools share: `run` (--config --runs --record --bed-cache --only) and
+    `report` (--config --runs, reading the record by default; each tool adds its outputs). `both`:
+    (flag, default) of further options both subcommands take."""
     import argparse
     ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -360,16 +361,13 @@ def run_report_cli(doc, config, runs, record):
         p = sub.add_parser(name)
         p.add_argument("--config", default=config)
         p.add_argument("--runs", default=runs if name == "run" else record)
+        for flag, default in both:
+            p.add_argument(flag, default=default)
     sub.choices["run"].add_argument("--record", default=record,
                                     help="where finished cases are kept for the report and restored from ('' for none)")
     sub.choices["run"].add_argument("--bed-cache", default=os.path.join(ROOT, "results", "bed_cache"))
     sub.choices["run"].add_argument("--only", nargs="*")
     return ap, sub.choices["report"]
-
-
-def subcommands(ap):
-    """The `run` and `report` parsers of run_report_cli's parser, to add an option both take."""
-    return [a for a in ap._actions if isinstance(a, __import__("argparse")._SubParsersAction)][0].choices.values()
 
 
 def run_report_main(tool, args, cmd_run, cmd_report):
