@@ -162,10 +162,14 @@ namespace {
 Scenario parse_checked(const YAML::Node& root, const std::string& source);
 }  // namespace
 
-// Every refusal is a ConfigError naming the file: yaml-cpp's own exceptions (a value of the wrong
-// kind read somewhere not guarded) come out as one, with the line and column yaml-cpp gives.
-Scenario parse_scenario(const std::string& yaml_text, const std::string& profile, const std::string& source,
-                        const std::vector<config::Override>& overrides) {
+// The loader's two steps, shared by load_scenario and resolve_scenario_yaml. Every refusal is a
+// ConfigError naming the file: yaml-cpp's own exceptions (a value of the wrong kind read somewhere
+// not guarded) come out as one, with the line and column yaml-cpp gives.
+namespace {
+
+// The scenario's text as one tree: its profile laid over it and the overrides set.
+YAML::Node resolved_tree(const std::string& yaml_text, const std::string& profile, const std::string& source,
+                         const std::vector<config::Override>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -174,12 +178,27 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& profile
   }
   if (!root.IsMap()) throw ConfigError(source + ": a scenario file must be a YAML map");
   try {
-    Scenario s = parse_checked(config::apply_overrides(config::apply_profile(root, profile, source), overrides, source), source);
+    return config::apply_overrides(config::apply_profile(root, profile, source), overrides, source);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": " + e.what());
+  }
+}
+
+Scenario read_tree(const YAML::Node& root, const std::string& profile, const std::string& source) {
+  try {
+    Scenario s = parse_checked(root, source);
     if (!profile.empty()) s.profile = profile;
     return s;
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ": " + e.what());
   }
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& profile, const std::string& source,
+                        const std::vector<config::Override>& overrides) {
+  return read_tree(resolved_tree(yaml_text, profile, source, overrides), profile, source);
 }
 
 namespace {
@@ -455,8 +474,8 @@ Scenario load_scenario(const std::string& path, const std::string& profile, cons
 
 YAML::Node resolve_scenario_yaml(const std::string& path, const std::string& profile,
                                  const std::vector<config::Override>& overrides) {
-  parse_scenario(read_scenario_text(path), profile, path, overrides);  // refuses what a run would refuse
-  YAML::Node root = config::apply_overrides(config::apply_profile(config::load_yaml_file(path), profile, path), overrides, path);
+  YAML::Node root = resolved_tree(read_scenario_text(path), profile, path, overrides);
+  read_tree(root, profile, path);  // refuses what a run would refuse
   if (root["machine"].IsMap()) machine::make_machine_files_absolute(root["machine"], std::filesystem::path(path).parent_path().string());
   return root;
 }
