@@ -96,18 +96,24 @@ class PairForceEngine final : public ForceEngine {
             }
             continue;
           }
+          // Few divisions: one reciprocal for the normal's three components, one for the
+          // effective radius and mass, and the overlap's share of the radius only when it may be
+          // the deepest yet.
           const double dist = std::sqrt(dist2);
+          const double rj = rad[j];
           ContactGeometry g;
-          g.n = d / dist;
+          g.n = d * (1.0 / dist);
           g.overlap = rsum - dist;
-          const double fraction = g.overlap / std::min(ri, rad[j]);
-          if (fraction > worst.fraction) worst = {fraction, i};
-          g.r_eff = ri * rad[j] / rsum;
+          const double r_min = std::min(ri, rj);
+          if (g.overlap > worst.fraction * r_min && g.overlap / r_min > worst.fraction) worst = {g.overlap / r_min, i};
+          const double m_sum = mass[i] + mass[j];
+          const double inv_products = 1.0 / (rsum * m_sum);
+          g.r_eff = ri * rj * m_sum * inv_products;
           g.radius_i = ri;
-          g.radius_j = rad[j];
-          g.m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+          g.radius_j = rj;
+          g.m_eff = mass[i] * mass[j] * rsum * inv_products;
           g.lever_i = ri - 0.5 * g.overlap;
-          g.lever_j = rad[j] - 0.5 * g.overlap;
+          g.lever_j = rj - 0.5 * g.overlap;
           g.v_rel = v[i] - v[j] + (g.lever_i * w[i] + g.lever_j * w[j]).cross(g.n);
           g.omega_i = w[i];
           g.omega_j = w[j];
