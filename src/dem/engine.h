@@ -15,7 +15,7 @@ class StateReader;
 
 struct StepContext {
   Particles& particles;
-  ForceBuffers& buffers;  // zeroed before the force engines; reduced into particles after them
+  ForceBuffers& buffers;  // thread 0: the particles' own arrays; the others' reduced into them after the engines
   double dt;
   double time;
   long step;

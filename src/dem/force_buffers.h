@@ -1,6 +1,8 @@
 // Per-thread force and torque accumulators. A half neighbour list writes to both particles of a
 // pair, so threads accumulate privately and the buffers are summed in thread order: the result is
-// the same for the same thread count, run after run.
+// the same for the same thread count, run after run. Thread 0 adds straight into the particles'
+// own force and torque arrays; threads 1..T-1 into buffers of their own, which the reduction adds
+// and clears in one pass (a one-thread run has no buffers at all).
 #pragma once
 
 #include <vector>
@@ -12,20 +14,28 @@ namespace tillage::dem {
 class ForceBuffers {
  public:
   void resize(int threads, size_t n);
-  int threads() const { return static_cast<int>(force_.size()); }
-  size_t particles() const { return force_.empty() ? 0 : force_[0].size(); }
-  // Thread t's buffers; a thread without one (more threads than at resize()) is a logic error
-  // that stops the program here rather than writing past the buffers.
-  Vec3* force(int t) { return force_.at(checked(t)).data(); }
-  Vec3* torque(int t) { return torque_.at(checked(t)).data(); }
+  int threads() const { return threads_; }
+  size_t particles() const { return particles_; }
+  // Before a step's force engines: thread 0 writes into p.force / p.torque (which hold the step's
+  // body and applied forces by then), and buffers left over by a step that never reached its
+  // reduction are cleared.
+  void begin_step(Particles& p);
+  // Thread t's arrays; a thread without any (more threads than at resize(), or thread 0 before
+  // begin_step) is a logic error that stops the program here rather than writing past them.
+  Vec3* force(int t);
+  Vec3* torque(int t);
   void zero();
-  // Adds every thread's buffer into p.force / p.torque in thread order.
-  void reduce_into(Particles& p) const;
+  // Adds threads 1..T-1's buffers into p.force / p.torque in thread order, clearing them.
+  void reduce_into(Particles& p);
   size_t bytes() const;
 
  private:
   size_t checked(int t) const;
-  std::vector<std::vector<Vec3>> force_, torque_;
+  int threads_ = 0;
+  size_t particles_ = 0;
+  Particles* bound_ = nullptr;  // thread 0's arrays, from begin_step
+  bool pending_ = false;        // handed out since the last reduction
+  std::vector<std::vector<Vec3>> force_, torque_;  // threads 1..T-1
 };
 
 int omp_threads();

@@ -213,7 +213,7 @@ void Simulation::step() {
     if (ext) p.force[i] += p.external_force[i];
     p.torque[i].setZero();
   }
-  buffers_.zero();
+  buffers_.begin_step(p);
   StepContext ctx{p, buffers_, dt_, time_, step_};
   pair_engine_->compute(ctx);
   if (wall_engine_) wall_engine_->compute(ctx);

@@ -88,7 +88,8 @@ MemoryEstimate estimate_memory(const Scenario& s, int threads) {
   const double cells = std::min(64.0 * n + 64.0, bin_cells);
   e.parts.emplace_back("neighbour list", 2.0 * (4.0 * n + entries * (4.0 + 8.0 * stride)) + 4.0 * entries + 4.0 * n +
                                              n * sizeof(dem::Vec3) + 4.0 * (cells + 2.0 * n));
-  e.parts.emplace_back("force buffers", T * n * 2.0 * sizeof(dem::Vec3));
+  // Thread 0 adds into the particles' own force and torque: the other threads have buffers.
+  e.parts.emplace_back("force buffers", (T - 1.0) * n * 2.0 * sizeof(dem::Vec3));
   // Walls keep the spheres within reach of them (floor and sides of the bed), with history.
   const double bed_volume = n * (4.0 / 3.0 * dem::kPi * r * r * r) / kPacking;
   const double bed_height = bed_volume / (s.bin.length * s.bin.width);

@@ -124,7 +124,7 @@ struct BondPair {
     p.x[1] += u * dt;
     p.force[0].setZero();
     p.force[1].setZero();
-    buffers.zero();
+    buffers.begin_step(p);
     dem::StepContext ctx{p, buffers, dt, t, step};
     engine->compute(ctx);
     buffers.reduce_into(p);

@@ -68,6 +68,43 @@ TEST(Determinism, AThreadCountChangedAfterInitializeGetsBuffersForEveryThread) {
   EXPECT_THROW(b.force(1), std::logic_error);
 }
 
+// Thread 0 adds into the particles' own arrays; the other threads' buffers are added in thread
+// order and left cleared, and a step that never reached its reduction leaves nothing behind.
+TEST(Determinism, ForceBuffersAddThreadsInOrderAndClearAsTheyReduce) {
+  dem::Particles p;
+  for (int k = 0; k < 3; ++k) p.add_sphere(dem::Vec3(k, 0, 0), 0.01, 2650, 0);
+  dem::ForceBuffers b;
+  b.resize(3, p.size());
+  EXPECT_EQ(b.bytes(), 2u * 2 * 3 * sizeof(dem::Vec3));  // threads 1 and 2: force and torque
+  EXPECT_THROW(b.force(0), std::logic_error);            // thread 0's arrays are bound per step
+  p.force.assign(3, dem::Vec3(1, 0, 0));
+  b.begin_step(p);
+  EXPECT_EQ(b.force(0), p.force.data());
+  b.force(0)[1] += dem::Vec3(0.5, 0, 0);
+  b.force(1)[1] += dem::Vec3(0.25, 0, 0);
+  b.force(2)[1] += dem::Vec3(0.125, 0, 0);
+  b.torque(2)[2] += dem::Vec3(0, 0, 2);
+  b.reduce_into(p);
+  EXPECT_EQ(p.force[1].x(), 1.875);
+  EXPECT_EQ(p.force[0].x(), 1.0);
+  EXPECT_EQ(p.torque[2].z(), 2.0);
+  // Reduced buffers are clear: a second reduction adds nothing.
+  b.reduce_into(p);
+  EXPECT_EQ(p.force[1].x(), 1.875);
+  // A step stopped before its reduction (an engine threw) is cleared by the next begin_step.
+  b.force(1)[0] += dem::Vec3(7, 0, 0);
+  b.begin_step(p);
+  b.reduce_into(p);
+  EXPECT_EQ(p.force[0].x(), 1.0);
+  // One thread: no buffers, and the reduction leaves the particles' sums as they are.
+  b.resize(1, p.size());
+  EXPECT_EQ(b.bytes(), 0u);
+  b.begin_step(p);
+  b.force(0)[2] += dem::Vec3(3, 0, 0);
+  b.reduce_into(p);
+  EXPECT_EQ(p.force[2].x(), 4.0);
+}
+
 // A scenario's run.threads holds inside each of the runner's calls (its steps run on 3 threads,
 // the count its force buffers are sized for) and the caller's count is back after each.
 TEST(Determinism, TheRunnerUsesItsThreadCountOnlyInsideItsCalls) {

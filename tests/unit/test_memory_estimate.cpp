@@ -58,7 +58,8 @@ TEST(MemoryEstimate, TheParticleArraysAndForceBuffersAreTheirElementSizes) {
   s.particles.count = 1000;
   const MemoryEstimate e = estimate_memory(s, 3);
   EXPECT_DOUBLE_EQ(part(e, "particles"), 1000.0 * (187 + 24));  // an applied force would add 24
-  EXPECT_DOUBLE_EQ(part(e, "force buffers"), 3 * 1000.0 * 2 * 24);  // force and torque, per thread
+  // Force and torque for threads 1 and 2; thread 0 adds into the particles' own arrays.
+  EXPECT_DOUBLE_EQ(part(e, "force buffers"), 2 * 1000.0 * 2 * 24);
   // Clumps of three spheres: three times the spheres, their clump records besides.
   s.particles.shapes = {{"three_sphere", 1.0}};
   const MemoryEstimate c = estimate_memory(s, 3);
