@@ -19,6 +19,14 @@ int thread_count() {
   return 1;
 #endif
 }
+// Room for n elements in a reused array: one too small is released before the larger one is
+// taken (never both at once), with an eighth to spare so that a list growing a little keeps it.
+template <class T>
+void make_room(std::vector<T>& v, size_t n) {
+  if (v.capacity() >= n) return;
+  std::vector<T>().swap(v);
+  v.reserve(n + n / 8);
+}
 int thread_id() {
 #ifdef _OPENMP
   return omp_get_thread_num();
@@ -125,14 +133,15 @@ void NeighborList::build(const Particles& p, const std::vector<uint32_t>* old_of
   // The pairs found, and their order (by index), do not depend on the cells; the cost does. Up to
   // 64 cells a particle keeps the cells at the contact reach when a few far-flung grains widen the
   // box around a dense heap (docs/development.md, "Measurements behind code defaults").
+  // The new list is built in the arrays the list before last used, then the two trade places:
+  // a rebuild reuses memory it already has instead of faulting in fresh pages.
   const Grid g = make_grid(p, 64.0);
   bin_particles(p, g);
-  std::vector<uint32_t> new_offsets, new_neighbors;
-  find_pairs(p, g, new_offsets, new_neighbors);
-  std::vector<double> new_history = carry_history(new_offsets, new_neighbors, old_of_new);
-  offsets_.swap(new_offsets);
-  neighbors_.swap(new_neighbors);
-  history_.swap(new_history);
+  find_pairs(p, g, spare_offsets_, spare_neighbors_);
+  carry_history(spare_offsets_, spare_neighbors_, old_of_new, spare_history_);
+  offsets_.swap(spare_offsets_);
+  neighbors_.swap(spare_neighbors_);
+  history_.swap(spare_history_);
   x_at_build_ = p.x;
   ++builds_;
 }
@@ -153,11 +162,13 @@ void NeighborList::bin_particles(const Particles& p, const Grid& g) {
 }
 
 void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets,
-                              std::vector<uint32_t>& neighbors) const {
+                              std::vector<uint32_t>& neighbors) {
   const size_t n = p.size();
   const int threads = thread_count();
-  std::vector<std::vector<uint32_t>> local(threads);
-  std::vector<uint32_t> count(n, 0);
+  std::vector<std::vector<uint32_t>>& local = thread_pairs_;
+  if (static_cast<int>(local.size()) < threads) local.resize(threads);
+  std::vector<uint32_t>& count = pair_count_;
+  count.assign(n, 0);
   const double reach = range_ + skin_;
 #pragma omp parallel
   {
@@ -180,6 +191,8 @@ void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uin
             const int x = ix + dx;
             if (x < 0 || x >= g.nx) continue;
             const int cc = (z * g.ny + y) * g.nx + x;
+            // A cell's items are in index order: one whose last is not above i holds no pair of i's.
+            if (cell_start_[cc] == cell_start_[cc + 1] || cell_items_[cell_start_[cc + 1] - 1] <= i) continue;
             for (uint32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
               const uint32_t j = cell_items_[k];
               if (j <= i) continue;
@@ -197,8 +210,10 @@ void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uin
       std::sort(out.begin() + static_cast<long>(before), out.end());
     }
   }
+  make_room(offsets, n + 1);
   offsets.assign(n + 1, 0);
   for (size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + count[i];
+  make_room(neighbors, offsets[n]);
   neighbors.resize(offsets[n]);
   size_t pos = 0;
   for (int t = 0; t < threads; ++t) {
@@ -207,11 +222,12 @@ void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uin
   }
 }
 
-std::vector<double> NeighborList::carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
-                                                const std::vector<uint32_t>* old_of_new) const {
+void NeighborList::carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
+                                 const std::vector<uint32_t>* old_of_new, std::vector<double>& history) const {
   const size_t n = offsets.size() - 1;
-  std::vector<double> history(static_cast<size_t>(offsets[n]) * stride_, 0.0);
-  if (stride_ == 0 || neighbors_.empty()) return history;
+  make_room(history, static_cast<size_t>(offsets[n]) * stride_);
+  history.assign(static_cast<size_t>(offsets[n]) * stride_, 0.0);
+  if (stride_ == 0 || neighbors_.empty()) return;
   const size_t old_n = offsets_.size() - 1;
 #pragma omp parallel for schedule(static)
   for (long li = 0; li < static_cast<long>(n); ++li) {
@@ -233,7 +249,6 @@ std::vector<double> NeighborList::carry_history(const std::vector<uint32_t>& off
         history[static_cast<size_t>(k) * stride_ + s] = (swapped ? swap_sign_[s] : 1.0) * history_[src + s];
     }
   }
-  return history;
 }
 
 void NeighborList::save_state(StateWriter& w) const {
@@ -269,8 +284,11 @@ void NeighborList::load_state(const StateReader& r, size_t n) {
 }
 
 size_t NeighborList::bytes() const {
-  return offsets_.capacity() * 4 + neighbors_.capacity() * 4 + history_.capacity() * 8 +
-         x_at_build_.capacity() * sizeof(Vec3) + (cell_start_.capacity() + cell_items_.capacity() + cell_index_.capacity()) * 4;
+  size_t thread_pairs = 0;
+  for (const auto& t : thread_pairs_) thread_pairs += t.capacity() * 4;
+  return (offsets_.capacity() + spare_offsets_.capacity() + neighbors_.capacity() + spare_neighbors_.capacity()) * 4 +
+         (history_.capacity() + spare_history_.capacity()) * 8 + x_at_build_.capacity() * sizeof(Vec3) +
+         (cell_start_.capacity() + cell_items_.capacity() + cell_index_.capacity() + pair_count_.capacity()) * 4 + thread_pairs;
 }
 
 }  // namespace tillage::dem

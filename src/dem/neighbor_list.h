@@ -67,9 +67,9 @@ class NeighborList {
   // cell_index_); every pair within reach, as offsets and sorted neighbours; the history of the
   // pairs that were in the old list, carried to their new places.
   void bin_particles(const Particles& p, const Grid& g);
-  void find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets, std::vector<uint32_t>& neighbors) const;
-  std::vector<double> carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
-                                    const std::vector<uint32_t>* old_of_new) const;
+  void find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets, std::vector<uint32_t>& neighbors);
+  void carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
+                     const std::vector<uint32_t>* old_of_new, std::vector<double>& history) const;
 
   double skin_;
   PeriodicY periodic_;
@@ -80,8 +80,12 @@ class NeighborList {
   std::vector<uint32_t> offsets_, neighbors_;
   std::vector<double> history_;
   std::vector<Vec3> x_at_build_;
-  // scratch reused between builds
-  std::vector<uint32_t> cell_start_, cell_items_, cell_index_;
+  // scratch reused between builds: the cells, the pairs each thread found, and the arrays of the
+  // list before last (the next list is built in them)
+  std::vector<uint32_t> cell_start_, cell_items_, cell_index_, pair_count_;
+  std::vector<std::vector<uint32_t>> thread_pairs_;
+  std::vector<uint32_t> spare_offsets_, spare_neighbors_;
+  std::vector<double> spare_history_;
 };
 
 }  // namespace tillage::dem
