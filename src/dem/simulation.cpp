@@ -12,6 +12,12 @@ Simulation::Simulation(MaterialTable materials, SimulationConfig cfg)
   if (!cfg_.gravity.allFinite()) throw ConfigError("gravity must be finite");
   require_range("neighbor_skin", cfg_.neighbor_skin, 0.0, 1.0);
   guard_ = std::make_unique<StabilityGuard>(cfg_.guard);
+  integration_part_ = costs_.part("integration");
+  neighbors_part_ = costs_.part("neighbor_list");
+  pairs_part_ = costs_.part("pair_force");
+  walls_part_ = costs_.part("wall_force");
+  reduction_part_ = costs_.part("force_reduction");
+  guard_part_ = costs_.part("stability_guard");
 }
 
 BondEngine& Simulation::enable_bonds(const BondParameters& params) {
@@ -202,39 +208,72 @@ void Simulation::step() {
   // The force buffers are one a thread: after a change of the thread count since initialize()
   // (omp_set_num_threads by the caller) every thread needs its own before an engine writes.
   if (buffers_.threads() != omp_threads()) buffers_.resize(omp_threads(), particles_.size());
-  first_half_kick_drift();
-  update_neighbors();
+  {
+    const auto t = costs_.time(integration_part_);
+    first_half_kick_drift();
+  }
+  {
+    const auto t = costs_.time(neighbors_part_);
+    update_neighbors();
+  }
+  compute_forces();
+  {
+    const auto t = costs_.time(integration_part_);
+    second_half_kick();
+  }
+  time_ += dt_;
+  ++step_;
+  if (step_ % cfg_.guard.check_interval == 0) check_guard();
+}
+
+void Simulation::compute_forces() {
   Particles& p = particles_;
-  const long n = static_cast<long>(p.size());
-  const bool ext = !p.external_force.empty();
+  {
+    const auto t = costs_.time(integration_part_);
+    const long n = static_cast<long>(p.size());
+    const bool ext = !p.external_force.empty();
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    p.force[i] = (p.clump[i] >= 0 ? 0.0 : p.mass[i]) * cfg_.gravity;
-    if (ext) p.force[i] += p.external_force[i];
-    p.torque[i].setZero();
+    for (long i = 0; i < n; ++i) {
+      p.force[i] = (p.clump[i] >= 0 ? 0.0 : p.mass[i]) * cfg_.gravity;
+      if (ext) p.force[i] += p.external_force[i];
+      p.torque[i].setZero();
+    }
   }
   buffers_.begin_step(p);
   StepContext ctx{p, buffers_, dt_, time_, step_};
-  pair_engine_->compute(ctx);
-  if (wall_engine_) wall_engine_->compute(ctx);
-  for (auto& e : engines_) e->compute(ctx);
-  buffers_.reduce_into(p);
-  second_half_kick();
-  time_ += dt_;
-  ++step_;
-  if (step_ % cfg_.guard.check_interval == 0) {
-    ForceEngine::OverlapRecord worst = pair_engine_->take_max_overlap();
-    if (wall_engine_) {
-      const ForceEngine::OverlapRecord w = wall_engine_->take_max_overlap();
-      if (w.fraction > worst.fraction) worst = w;
-    }
-    for (auto& e : engines_) {  // tools and any added engine that records overlaps
-      const ForceEngine::OverlapRecord w = e->take_max_overlap();
-      if (w.fraction > worst.fraction) worst = w;
-    }
-    max_overlap_seen_ = std::max(max_overlap_seen_, worst.fraction);
-    guard_->check(p, clumps_, worst, time_, step_, dt_);
+  {
+    const auto t = costs_.time(pairs_part_);
+    pair_engine_->compute(ctx);
   }
+  if (wall_engine_) {
+    const auto t = costs_.time(walls_part_);
+    wall_engine_->compute(ctx);
+  }
+  if (engine_parts_.size() != engines_.size()) {
+    engine_parts_.clear();
+    for (const auto& e : engines_) engine_parts_.push_back(costs_.part(e->name()));
+  }
+  for (size_t k = 0; k < engines_.size(); ++k) {
+    const auto t = costs_.time(engine_parts_[k]);
+    engines_[k]->compute(ctx);
+  }
+  const auto t = costs_.time(reduction_part_);
+  buffers_.reduce_into(p);
+}
+
+void Simulation::check_guard() {
+  const auto t = costs_.time(guard_part_);
+  ForceEngine::OverlapRecord worst = pair_engine_->take_max_overlap();
+  if (wall_engine_) {
+    const ForceEngine::OverlapRecord w = wall_engine_->take_max_overlap();
+    if (w.fraction > worst.fraction) worst = w;
+  }
+  for (auto& e : engines_) {  // tools and any added engine that records overlaps
+    const ForceEngine::OverlapRecord w = e->take_max_overlap();
+    if (w.fraction > worst.fraction) worst = w;
+  }
+  max_overlap_seen_ = std::max(max_overlap_seen_, worst.fraction);
+  guard_->check(particles_, clumps_, worst, time_, step_, dt_);
 }
 
 void Simulation::run(long steps) {

@@ -11,6 +11,7 @@
 #include "dem/contact_model_spec.h"
 #include "dem/neighbor_list.h"
 #include "dem/stability_guard.h"
+#include "dem/step_costs.h"
 #include "dem/time_step.h"
 #include "dem/tool_contact.h"
 #include "dem/walls.h"
@@ -81,6 +82,9 @@ class Simulation {
   const NeighborList& neighbor_list() const { return *list_; }
   std::vector<std::string> active_engines() const;
   size_t bytes() const;
+  // Wall-clock seconds of each part of the steps since reset_step_costs() (not in checkpoints).
+  const std::vector<std::pair<std::string, double>>& step_costs() const { return costs_.seconds(); }
+  void reset_step_costs() { costs_.reset(); }
 
   // Checkpoints: everything the scene carries from one step to the next - particles (forces
   // included: the next step's first kick uses them), clumps, walls, bonds and their breaks, the
@@ -99,6 +103,8 @@ class Simulation {
   void first_half_kick_drift();
   void second_half_kick();
   void sync_clump_members();
+  void compute_forces();
+  void check_guard();
 
   MaterialTable materials_;
   SimulationConfig cfg_;
@@ -119,6 +125,10 @@ class Simulation {
   size_t n_known_ = 0;
   long rebuilds_since_sort_ = 0;
   bool initialized_ = false;
+  StepCosts costs_;
+  // Parts of costs_: fixed ones, then one per force engine (after pairs and walls, in engines_ order).
+  size_t integration_part_ = 0, neighbors_part_ = 0, pairs_part_ = 0, walls_part_ = 0, reduction_part_ = 0, guard_part_ = 0;
+  std::vector<size_t> engine_parts_;
 };
 
 // A checkpoint's particles alone (to size what is built around them before load_state).

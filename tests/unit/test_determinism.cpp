@@ -5,7 +5,9 @@
 
 #include <omp.h>
 
+#include <chrono>
 #include <cstring>
+#include <map>
 #include <random>
 
 #include "dem/neighbor_list.h"
@@ -103,6 +105,26 @@ TEST(Determinism, ForceBuffersAddThreadsInOrderAndClearAsTheyReduce) {
   b.force(0)[2] += dem::Vec3(3, 0, 0);
   b.reduce_into(p);
   EXPECT_EQ(p.force[2].x(), 4.0);
+}
+
+// The parts of a step are timed without overlap: on a bed with walls and no bonds or tools, each
+// part that runs has time, none that does not, and together they are no more than the wall time.
+TEST(Determinism, StepCostsSplitTheStepsWallTimeWithoutCountingTwice) {
+  Scenario s = load_scenario(std::string(TILLAGE_SOURCE_DIR) + "/tests/ros/fixtures/tiny_bed.yaml");
+  ScenarioRunner runner(s);
+  runner.prepare();
+  runner.simulation().reset_step_costs();
+  const auto t0 = std::chrono::steady_clock::now();
+  runner.simulation().run(200);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::map<std::string, double> cost(runner.simulation().step_costs().begin(), runner.simulation().step_costs().end());
+  double sum = 0.0;
+  for (const auto& [part, seconds] : cost) sum += seconds;
+  for (const char* part : {"integration", "neighbor_list", "pair_force", "wall_force", "force_reduction", "stability_guard"})
+    EXPECT_GT(cost[part], 0.0) << part;
+  EXPECT_EQ(cost.count("bonds") + cost.count("tool_force"), 0u);
+  EXPECT_LE(sum, wall);
+  EXPECT_GT(sum, 0.5 * wall);  // the steps are nearly all of run(): the loop adds a call each
 }
 
 // A scenario's run.threads holds inside each of the runner's calls (its steps run on 3 threads,
