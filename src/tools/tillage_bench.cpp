@@ -32,6 +32,16 @@ long peak_rss_bytes() {
   return -1;
 }
 
+// Seconds of each part of the timed steps (Simulation::step_costs), and the share of the whole.
+nlohmann::ordered_json step_costs(const tillage::dem::Simulation& sim) {
+  double total = 0.0;
+  for (const auto& [part, seconds] : sim.step_costs()) total += seconds;
+  nlohmann::ordered_json j;
+  for (const auto& [part, seconds] : sim.step_costs())
+    if (seconds > 0.0) j[part] = {{"s", seconds}, {"share_pct", total > 0.0 ? 100.0 * seconds / total : 0.0}};
+  return j;
+}
+
 tillage::scene::Scenario settled_bed_scene(int particles) {
   using namespace tillage;
   scene::Scenario s;
@@ -61,6 +71,7 @@ tillage::scene::Scenario settled_bed_scene(int particles) {
 struct ToolPassResult {
   double wall_s, tool_s, particle_steps_per_second;
   long contacts;
+  nlohmann::ordered_json step_costs;
 };
 
 ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad_phase, double surface, long steps) {
@@ -77,6 +88,7 @@ ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad
   sim.initialize();
   sim.run(200);  // blade enters the bed (untimed)
   tools.seconds_in_tools = 0.0;
+  sim.reset_step_costs();
   const auto t0 = std::chrono::steady_clock::now();
   long contacts = 0;
   for (long k = 0; k < steps; ++k) {
@@ -84,7 +96,8 @@ ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad
     contacts += tools.link(0).loads().contacts;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {wall, tools.seconds_in_tools, static_cast<double>(sim.particles().size()) * steps / wall, contacts / steps};
+  return {wall, tools.seconds_in_tools, static_cast<double>(sim.particles().size()) * steps / wall, contacts / steps,
+          step_costs(sim)};
 }
 
 // Scene "trimming": a scenario as written (only the sub-models it lists) against the same scenario
@@ -103,6 +116,7 @@ nlohmann::ordered_json time_run_part(const tillage::scene::Scenario& s, const st
   r.prepare();
   const double dt = r.simulation().dt();
   const long start_steps = r.simulation().step_count();
+  r.simulation().reset_step_costs();
   const auto t0 = std::chrono::steady_clock::now();
   r.advance_to(r.time() + static_cast<double>(steps) * dt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -114,6 +128,7 @@ nlohmann::ordered_json time_run_part(const tillage::scene::Scenario& s, const st
   j["wall_s"] = wall;
   j["particle_steps_per_second"] = static_cast<double>(r.simulation().particles().size()) * done / wall;
   j["core_bytes_per_particle"] = static_cast<double>(r.simulation().bytes()) / r.simulation().particles().size();
+  j["step_cost"] = step_costs(r.simulation());
   return j;
 }
 
@@ -149,7 +164,7 @@ nlohmann::ordered_json result_head(const std::string& scene, size_t particles, l
 
 int main(int argc, char** argv) {
   std::string scene_name = "settled_bed", broad_phase = "both", lammps_data, scenario_path, profile = "quick",
-              bed_cache = "results/bed_cache";
+              bed_cache = "results/bed_cache", bed_file;
   int particles = 50000, threads = 0;
   long steps = 1000;
   tillage::tools::Cli cli("tillage_bench", "Throughput benchmarks of the DEM core; prints one JSON object (make bench).");
@@ -164,6 +179,9 @@ int main(int argc, char** argv) {
   app.add_option("--broad-phase", broad_phase, "tool_pass: the tool broad phase timed")
       ->check(CLI::IsMember({"both", "bullet_bvh", "grid"}));
   app.add_option("--write-lammps-data", lammps_data, "settled_bed: also write the settled bed as a LAMMPS data file");
+  app.add_option("--bed", bed_file,
+                 "settled_bed, tool_pass: the settled bed from this file when it exists (else poured and written "
+                 "there), so that two builds time the same bed");
   app.add_option("--scenario", scenario_path, "trimming: the scenario YAML");
   app.add_option("--profile", profile, "trimming: the scenario's profile");
   app.add_option("--bed-cache", bed_cache, "trimming: folder of prepared beds ('' = none)");
@@ -186,8 +204,18 @@ int main(int argc, char** argv) {
     // Pour in batches of 25 lattice layers (0.27 m) so tall beds do not land at several m/s.
     auto sim = tillage::scene::build_empty_simulation(s);
     const auto t_settle = std::chrono::steady_clock::now();
-    const bool rested = tillage::scene::pour(*sim, s, 25);
-    const double settle_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
+    const bool reuse = !bed_file.empty() && std::ifstream(bed_file).good();
+    bool rested = true;
+    if (reuse) {
+      tillage::dem::load_bed(*sim, bed_file);
+      if (sim->particles().size() != static_cast<size_t>(particles))
+        throw tillage::dem::ConfigError("--bed " + bed_file + " holds " + std::to_string(sim->particles().size()) +
+                                        " particles, not the --particles " + std::to_string(particles) + " of this scene");
+    } else {
+      rested = tillage::scene::pour(*sim, s, 25);
+      if (!bed_file.empty()) tillage::dem::save_bed(*sim, bed_file);
+    }
+    const double settle_s = reuse ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
     if (scene_name == "tool_pass") {
       // Both broad phases on the same settled bed (saved once, loaded for each).
       const std::string bed = "/tmp/tillage_bench_tool_pass_" + std::to_string(::getpid()) + ".tsbed";
@@ -213,7 +241,8 @@ int main(int argc, char** argv) {
                  {"tool_s", r.tool_s},
                  {"tool_share_pct", 100.0 * r.tool_s / r.wall_s},
                  {"particle_steps_per_second", r.particle_steps_per_second},
-                 {"mean_tool_contacts", r.contacts}};
+                 {"mean_tool_contacts", r.contacts},
+                 {"step_cost", r.step_costs}};
       }
       std::remove(bed.c_str());
       j["peak_rss_bytes"] = peak_rss_bytes();
@@ -236,6 +265,7 @@ int main(int argc, char** argv) {
           << " " << p.x[i].x() << " " << p.x[i].y() << " " << p.x[i].z() << "\n";
     }
     const long builds0 = sim->neighbor_list().builds();
+    sim->reset_step_costs();
     const auto t0 = std::chrono::steady_clock::now();
     sim->run(steps);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -249,6 +279,7 @@ int main(int argc, char** argv) {
     j["settled"] = rested;
     j["settle_wall_s"] = settle_s;
     j["settle_sim_s"] = sim->time() - steps * sim->dt();
+    j["step_cost"] = step_costs(*sim);
     std::cout << j.dump() << std::endl;
     return 0;
   });
