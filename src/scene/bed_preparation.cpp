@@ -1,5 +1,6 @@
 #include "scene/bed_preparation.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <tuple>
 #include <vector>
@@ -260,10 +261,14 @@ void compact_bed(dem::Simulation& sim, const Scenario& s, double mass, BedReport
         sim.set_pair_parameters(a, b, slip);
       }
   sim.initialize();
+  // The plate moves at a constant speed: the share of its way to the height of the target density
+  // is the share of the stage done, so the time left at its pace is right from the start.
+  const double start_height = plate.point.z(), target_height = mass / (area * s.bed.target_bulk_density);
   while (true) {
     sim.run(50);
-    const double rho = mass / (area * sim.walls().wall(w).point.z());
-    if (progress) progress("compacting", std::min(1.0, rho / s.bed.target_bulk_density));
+    const double height = sim.walls().wall(w).point.z(), rho = mass / (area * height);
+    const double way = start_height - target_height;
+    if (progress) progress("compacting", way > 0.0 ? std::clamp((start_height - height) / way, 0.0, 1.0) : 1.0);
     if (rho >= s.bed.target_bulk_density) {
       rep.plate_bulk_density = rho;
       break;

@@ -100,7 +100,8 @@ std::string adopt_checkpoint(RunOptions& o, const CLI::App& app) {
 }
 
 // Prints the bed preparation as it goes: each stage when it starts, then every 10 s of wall time
-// with its share done and the time left at its pace so far.
+// with its share done and the time left at its pace so far, and how long the stage took when the
+// next one starts.
 tillage::scene::PrepareProgress bed_progress_printer() {
   struct State {
     std::string stage;
@@ -110,6 +111,8 @@ tillage::scene::PrepareProgress bed_progress_printer() {
   return [st](const std::string& stage, double done) {
     const auto now = std::chrono::steady_clock::now();
     const bool fresh = stage != st->stage;
+    if (fresh && !st->stage.empty())
+      std::printf("  bed: %s took %.0f s\n", st->stage.c_str(), std::chrono::duration<double>(now - st->stage_start).count());
     if (fresh) {
       st->stage = stage;
       st->stage_start = now;
@@ -218,8 +221,12 @@ int main(int argc, char** argv) {
     tillage::scene::ScenarioRunner runner(s, o.bed_cache);
     runner.set_source(o.path);
     if (!o.quiet) runner.set_prepare_progress(bed_progress_printer());
+    const auto prepare_start = std::chrono::steady_clock::now();
     if (resume_file.empty()) runner.prepare();
     else runner.resume(resume_file);
+    if (!o.quiet && resume_file.empty())
+      std::printf("tillage_run: bed %s in %.0f s\n", runner.bed().from_cache ? "loaded from the cache" : "prepared",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count());
     g_running = 1;
     if (!o.quiet)
       std::cout << "tillage_run: " << s.name << " (profile " << s.profile << "), " << runner.simulation().particles().size()
