@@ -211,6 +211,11 @@ int main(int argc, char** argv) {
       if (sim->particles().size() != static_cast<size_t>(particles))
         throw tillage::dem::ConfigError("--bed " + bed_file + " holds " + std::to_string(sim->particles().size()) +
                                         " particles, not the --particles " + std::to_string(particles) + " of this scene");
+      double x_max = 0.0;
+      for (const auto& x : sim->particles().x) x_max = std::max(x_max, x.x());
+      if (x_max < 0.9 * s.bin.length)  // a settled_bed bed (0.5 m) given to tool_pass (0.8 m)
+        throw tillage::dem::ConfigError("--bed " + bed_file + " fills its bin to x = " + std::to_string(x_max) +
+                                        " m, not this scene's " + std::to_string(s.bin.length) + " m: it is another scene's bed");
     } else {
       rested = tillage::scene::pour(*sim, s, 25);
       if (!bed_file.empty()) tillage::dem::save_bed(*sim, bed_file);
