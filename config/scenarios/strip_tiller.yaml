@@ -81,5 +81,9 @@ profiles:
   ci:                           # rostest size, no compaction (checks the plumbing, not the paper)
     bin: {length: 1.0}
     particles: {count: 2600, radius_mean: 0.02, radius_std: 0.002}
+    # 2600 grains of 20 mm under the rotor: a pass's deepest overlap swings between beds alike
+    # (28, 32, 35 and 55 % of a radius in four runs, docs/performance.md), so the guard here stops
+    # only a run that blows up.
+    guard: {max_overlap_fraction: 0.75}
     bed: {compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
     run: {tillage_time: 0.5}
