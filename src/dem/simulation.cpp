@@ -25,7 +25,7 @@ BondEngine& Simulation::enable_bonds(const BondParameters& params) {
     auto e = std::make_unique<BondEngine>(params);
     e->set_periodic(cfg_.periodic_y);
     bonds_ = e.get();
-    engines_.push_back(std::move(e));
+    add_engine(std::move(e));
   }
   return *bonds_;
 }
@@ -65,6 +65,7 @@ void Simulation::remove_particles(const std::vector<char>& remove) {
 
 void Simulation::add_engine(std::unique_ptr<ForceEngine> e) {
   e->on_resize(particles_.size());
+  engine_parts_.push_back(costs_.part(e->name()));
   engines_.push_back(std::move(e));
 }
 
@@ -248,10 +249,6 @@ void Simulation::compute_forces() {
   if (wall_engine_) {
     const auto t = costs_.time(walls_part_);
     wall_engine_->compute(ctx);
-  }
-  if (engine_parts_.size() != engines_.size()) {
-    engine_parts_.clear();
-    for (const auto& e : engines_) engine_parts_.push_back(costs_.part(e->name()));
   }
   for (size_t k = 0; k < engines_.size(); ++k) {
     const auto t = costs_.time(engine_parts_[k]);

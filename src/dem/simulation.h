@@ -126,7 +126,8 @@ class Simulation {
   long rebuilds_since_sort_ = 0;
   bool initialized_ = false;
   StepCosts costs_;
-  // Parts of costs_: fixed ones, then one per force engine (after pairs and walls, in engines_ order).
+  // Parts of costs_: fixed ones, then one per force engine (after pairs and walls, in engines_
+  // order, registered by add_engine).
   size_t integration_part_ = 0, neighbors_part_ = 0, pairs_part_ = 0, walls_part_ = 0, reduction_part_ = 0, guard_part_ = 0;
   std::vector<size_t> engine_parts_;
 };
