@@ -263,11 +263,10 @@ void compact_bed(dem::Simulation& sim, const Scenario& s, double mass, BedReport
   sim.initialize();
   // The plate moves at a constant speed: the share of its way to the height of the target density
   // is the share of the stage done, so the time left at its pace is right from the start.
-  const double start_height = plate.point.z(), target_height = mass / (area * s.bed.target_bulk_density);
+  const double start_height = plate.point.z(), way = start_height - mass / (area * s.bed.target_bulk_density);
   while (true) {
     sim.run(50);
     const double height = sim.walls().wall(w).point.z(), rho = mass / (area * height);
-    const double way = start_height - target_height;
     if (progress) progress("compacting", way > 0.0 ? std::clamp((start_height - height) / way, 0.0, 1.0) : 1.0);
     if (rho >= s.bed.target_bulk_density) {
       rep.plate_bulk_density = rho;
