@@ -1,6 +1,8 @@
 #include "scene/bed_preparation.h"
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 #include <cstdio>
 #include <tuple>
 #include <vector>
@@ -150,7 +152,7 @@ void plant_seedlings(dem::Simulation& sim, const Scenario& s, const std::functio
 std::string bed_cache_key(const Scenario& s) {
   std::ostringstream k;
   k.precision(17);
-  k << "v" << dem::kBedFormatVersion << ";law" << dem::kContactLawRevision << ";";
+  k << "v" << dem::kBedFormatVersion << ";law" << dem::kContactLawRevision << ";prep" << kBedPreparationRevision << ";";
   for (const auto& m : s.materials)
     k << m.material.name << "," << m.material.density << "," << m.material.shear_modulus << "," << m.material.poisson << ";";
   for (const auto& i : s.interactions) {
@@ -183,7 +185,7 @@ std::string bed_cache_key(const Scenario& s) {
       << m.plant_material << ",";
   }
   k
-    << s.bed.layers_per_batch << ";" << s.run.settle_time << "," << s.run.rest_kinetic_energy;
+    << s.bed.layers_per_batch << "," << s.bed.tiles << ";" << s.run.settle_time << "," << s.run.rest_kinetic_energy;
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(k.str())));
   return hex;
@@ -227,8 +229,9 @@ void load_cached_bed(dem::Simulation& sim, const Scenario& s, BedReport& rep) {
   rep.bulk_density = bulk_density(sim, s, rep.surface_height);
 }
 
-// A plate comes down from just above the surface until the bed under it is dense enough, then
-// withdraws and the bed relaxes under gravity.
+// A plate comes down from just above the surface until the bed under it is dense enough, holds
+// there until the bed under it has come to rest, then withdraws and the bed relaxes under gravity.
+// Held, the bed it leaves depends little on how fast it came down (docs/performance.md, "Beds").
 void compact_bed(dem::Simulation& sim, const Scenario& s, double mass, BedReport& rep, const PrepareProgress& progress) {
   const dem::Particles& p = sim.particles();
   const double area = s.bin.length * s.bin.width;
@@ -277,10 +280,56 @@ void compact_bed(dem::Simulation& sim, const Scenario& s, double mass, BedReport
                              " kg/m3 is not reached before the plate crushes the bed (plate at " +
                              std::to_string(sim.walls().wall(w).point.z()) + " m): lower the target");
   }
-  for (const auto& [a, b, pp] : saved) sim.set_pair_parameters(a, b, pp);
   sim.walls().wall(w).velocity = dem::Vec3::Zero();
+  rep.settled = settle(sim, s, settling(progress, s, "holding the plate")) && rep.settled;
+  for (const auto& [a, b, pp] : saved) sim.set_pair_parameters(a, b, pp);
   sim.walls().wall(w).point.z() = 1e3;
   rep.settled = settle(sim, s, settling(progress, s, "settling after compaction")) && rep.settled;
+}
+
+// The master block of a tiled bed: the bin's cross-section turned a quarter turn - its length the
+// bin's width between the same side walls, its width one tile of the bin's length, periodic - with
+// the tile's share of the particles, so that copies laid end to end along the bin meet seamlessly.
+// The bin's rear and front walls cut the grains whose centres lie within a radius of them (a mean
+// radius over the bin's length at each end, 2 r / L of the count) and those are left out: the bed
+// under the same surface holds the same packing, short of the grains a wall would have held.
+Scenario master_block(const Scenario& s) {
+  Scenario m = s;
+  m.bin.length = s.bin.width;
+  m.bin.width = s.bin.length / s.bed.tiles;
+  m.bin.periodic_y = true;
+  m.particles.count = static_cast<int>(std::lround(static_cast<double>(s.particles.count) / s.bed.tiles));
+  m.bed.tiles = 1;
+  return m;
+}
+
+// Pours (and compacts) the master block and lays bed.tiles copies of it along the bin, a quarter
+// turn back: block (x, y) goes to bin (c w + y - lo, W/2 - x) for copy c, block width w and lo
+// its periodic origin. A grain cut by the bin's rear or front wall, which the block does not have,
+// is left out. Then the whole bed relaxes. Returns whether every stage came to rest.
+bool pour_tiled(dem::Simulation& sim, const Scenario& s, BedReport& rep, const PrepareProgress& progress) {
+  const Scenario m = master_block(s);
+  std::unique_ptr<dem::Simulation> block = build_empty_simulation(m);
+  bool rested = pour(*block, m, m.bed.layers_per_batch, progress);
+  if (m.bed.target_bulk_density > 0.0) {
+    rep.settled = rested;
+    compact_bed(*block, m, bed_mass(*block), rep, progress);
+    rested = rep.settled;
+  }
+  const dem::Particles& b = block->particles();
+  const double w = m.bin.width, lo = -0.5 * w, half = 0.5 * s.bin.width;
+  dem::Particles& p = sim.particles();
+  p.reserve(static_cast<size_t>(s.bed.tiles) * b.size());
+  for (int c = 0; c < s.bed.tiles; ++c)
+    for (size_t i = 0; i < b.size(); ++i) {
+      const double along = c * w + (b.x[i].y() - lo - w * std::floor((b.x[i].y() - lo) / w));
+      const double r = b.radius[i];
+      if (along - r < 0.0 || along + r > s.bin.length) continue;
+      p.add_sphere(dem::Vec3(along, half - b.x[i].x(), b.x[i].z()), r, sim.materials().material(b.material[i]).density,
+                   b.material[i], 0);
+    }
+  sim.initialize();
+  return settle(sim, s, settling(progress, s, "relaxing the tiled bed")) && rested;
 }
 
 // Ridges, seedlings, layer tags and bonds on the poured (and compacted) bed.
@@ -321,9 +370,13 @@ BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string
       return rep;
     }
   }
-  rep.settled = pour(sim, s, s.bed.layers_per_batch, progress);
+  if (s.bed.tiles > 1) {
+    rep.settled = pour_tiled(sim, s, rep, progress);
+  } else {
+    rep.settled = pour(sim, s, s.bed.layers_per_batch, progress);
+    if (s.bed.target_bulk_density > 0.0) compact_bed(sim, s, bed_mass(sim), rep, progress);
+  }
   const double mass = bed_mass(sim);  // as poured (the density below is of these grains)
-  if (s.bed.target_bulk_density > 0.0) compact_bed(sim, s, mass, rep, progress);
   dem::Particles& p = sim.particles();
   rep.surface_height = surface(p, s.bin);
   rep.bulk_density = mass / (s.bin.length * s.bin.width * rep.surface_height);

@@ -21,6 +21,9 @@ struct BedReport {
   size_t bonds = 0;
 };
 
+// Raised whenever the preparation's procedure changes what bed it makes (2: batches land before
+// the next, the compaction plate holds before it withdraws), so no bed of an older procedure is reused.
+inline constexpr int kBedPreparationRevision = 2;
 // Key of everything the prepared bed depends on (materials, interactions, model, time step,
 // bin, particle mix, bed spec); hex string.
 std::string bed_cache_key(const Scenario& s);

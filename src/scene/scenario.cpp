@@ -296,6 +296,7 @@ void parse_bed(YamlReader& b, BedSpec& bed) {
   b.optional_child("ridges", [&](YamlReader& g) { parse_ridges(g, bed); });
   bed.cache = b.boolean("cache", true);
   bed.layers_per_batch = b.integer("layers_per_batch", 25, 1, 100000);
+  bed.tiles = b.integer("tiles", 1, 1, 64);
 }
 
 void parse_run(YamlReader& run, RunSpec& rs) {
@@ -403,6 +404,22 @@ void check_sections_agree(const Scenario& s, const std::string& source) {
                       "wider than the bin, which holds one section of it)");
   if (s.machine && !s.bin.periodic_y && s.machine->periodic_tools)
     throw ConfigError(source + ": machine.periodic_tools applies only with bin.periodic_y: true");
+  if (s.bed.tiles > 1) {
+    if (s.bin.periodic_y)
+      throw ConfigError(source + ": bed.tiles = " + std::to_string(s.bed.tiles) +
+                        " needs the bin's side walls (its master block is periodic along the bin); allowed with "
+                        "bin.periodic_y: true is 1");
+    for (const auto& sh : s.particles.shapes)
+      if (sh.shape != "sphere")
+        throw ConfigError(source + ": bed.tiles = " + std::to_string(s.bed.tiles) + " tiles spheres only; allowed with "
+                        "particles.shapes other than sphere is 1");
+    // A block shorter than ten grains would repeat its grains' arrangement every few grains.
+    const double block = s.bin.length / s.bed.tiles, least = 20.0 * s.particles.radius_mean;
+    if (block < least)
+      throw ConfigError(source + ": bed.tiles = " + std::to_string(s.bed.tiles) + " makes blocks " + std::to_string(block) +
+                        " m long, under ten grain diameters (" + std::to_string(least) + " m); allowed: 1 to " +
+                        std::to_string(std::max(1, static_cast<int>(s.bin.length / least))));
+  }
   if (s.metrics.inversion) {
     bool found = false;
     for (const auto& l : s.bed.layers) found = found || l.name == s.metrics.inversion_layer;

@@ -84,6 +84,9 @@ struct BedSpec {
   bool ridge_depth_from_crest = false;
   bool cache = true;                    // reuse a prepared bed with the same parameters
   int layers_per_batch = 25;            // pluviation batch height, lattice layers
+  // > 1: the bed is poured (and compacted) as one master block of 1/tiles of the bin's length and
+  // laid end to end that many times, then relaxed (bed_preparation.h); 1: poured whole.
+  int tiles = 1;
 };
 
 struct RunSpec {

@@ -122,20 +122,26 @@ bool pour(dem::Simulation& sim, const Scenario& s, int layers_per_batch, const P
       top = std::max(top, sim.particles().x[i].z() + sim.particles().radius[i]);
     source.insert(sim, layers_per_batch * source.per_layer(), top);
     sim.initialize();
-    rested = settle(sim, s) && rested;
+    const double energy = source.remaining() > 0 ? kLandedEnergyFactor * s.run.rest_kinetic_energy : s.run.rest_kinetic_energy;
+    rested = settle_below(sim, s, energy) && rested;
     if (progress) progress("pouring", 1.0 - static_cast<double>(source.remaining()) / std::max(1, s.particles.count));
   }
   return rested;
 }
 
 bool settle(dem::Simulation& sim, const Scenario& s, const std::function<void(double)>& progress) {
+  return settle_below(sim, s, s.run.rest_kinetic_energy, progress);
+}
+
+bool settle_below(dem::Simulation& sim, const Scenario& s, double kinetic_energy_per_particle,
+                  const std::function<void(double)>& progress) {
   const double n = static_cast<double>(sim.particles().size());
   bool rested = false;
   const double t0 = sim.time();
   sim.run_until(t0 + s.run.settle_time, [&] {
     if (progress) progress(sim.time() - t0);
     // Not at rest before the particles have had time to fall to the floor.
-    rested = sim.time() - t0 > 0.05 && sim.kinetic_energy() / n < s.run.rest_kinetic_energy;
+    rested = sim.time() - t0 > 0.05 && sim.kinetic_energy() / n < kinetic_energy_per_particle;
     return rested;
   });
   return rested;

@@ -42,12 +42,20 @@ void insert_particles(dem::Simulation& sim, const Scenario& s);
 // What a long preparation says as it goes: the stage ("pouring", "settling", ...) and the share
 // of it done, 0 to 1.
 using PrepareProgress = std::function<void(const std::string& stage, double done)>;
-// Pluviation: inserts layers_per_batch lattice layers just above the current bed, settles them,
-// and repeats, so no particle falls further than one batch height. Returns true if every batch
-// came to rest. `progress` hears the share of the particles poured after each batch.
+// Pluviation: inserts layers_per_batch lattice layers just above the current bed, lets them land,
+// and repeats, so no particle falls further than one batch height; the last batch settles to rest.
+// A batch has landed when the mean kinetic energy per particle is below kLandedEnergyFactor x
+// run.rest_kinetic_energy. Returns true if every batch landed and the last came to rest.
+// `progress` hears the share of the particles poured after each batch.
 bool pour(dem::Simulation& sim, const Scenario& s, int layers_per_batch, const PrepareProgress& progress = nullptr);
+// Its grains have stopped falling and bouncing; what is left is the slow creep of a pile finding
+// rest, which the next batch's landing would stir up again (docs/performance.md, "Beds").
+inline constexpr double kLandedEnergyFactor = 100.0;
 // Runs until the mean kinetic energy per particle drops below run.rest_kinetic_energy or
 // run.settle_time passes; returns true if the bed came to rest.
 bool settle(dem::Simulation& sim, const Scenario& s, const std::function<void(double)>& progress = nullptr);
+// The same with another energy per particle (J) for rest.
+bool settle_below(dem::Simulation& sim, const Scenario& s, double kinetic_energy_per_particle,
+                  const std::function<void(double)>& progress = nullptr);
 
 }  // namespace tillage::scene

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -285,7 +286,7 @@ TEST_F(BedTest, UnreachableCompactionIsRefusedWithTheLimit) {
 // The plate presses the poured bed to its target; and the preparation says what it does as it
 // goes: the pour's share of the particles after each batch (batches of layers_per_batch lattice
 // layers, all but the last as full), then the compaction's share of its target, then the
-// settling after it.
+// plate holding at the target, and the settling after it.
 TEST_F(BedTest, CompactionReachesTheTargetBulkDensity) {
   Scenario s = parse_scenario(kBed);
   s.bed.bonds = false;
@@ -313,12 +314,70 @@ TEST_F(BedTest, CompactionReachesTheTargetBulkDensity) {
       if (said[k].first == stage) return static_cast<long>(k);
     return -1L;
   };
-  const long compacting = first_of("compacting"), settling = first_of("settling after compaction");
+  const long compacting = first_of("compacting"), holding = first_of("holding the plate"),
+             settling = first_of("settling after compaction");
   ASSERT_GT(compacting, static_cast<long>(pour.size()) - 1);
-  ASSERT_GT(settling, compacting);
-  EXPECT_EQ(said[settling - 1].first, "compacting");
-  EXPECT_NEAR(said[settling - 1].second, std::min(1.0, r.plate_bulk_density / s.bed.target_bulk_density), 1e-12)
+  ASSERT_GT(holding, compacting);
+  ASSERT_GT(settling, holding);
+  EXPECT_EQ(said[holding - 1].first, "compacting");
+  EXPECT_NEAR(said[holding - 1].second, std::min(1.0, r.plate_bulk_density / s.bed.target_bulk_density), 1e-12)
       << "the plate stopped at its target";
+}
+
+
+// A tiled bed is one master block laid end to end: each tile's grains sit where the tile before it
+// has its own, one block further along, and the bin's rear and front walls cut the grains within
+// a radius of them, 2 r / L of the count on average. The bed slumps into those gaps over some ten
+// radii from each end wall as it relaxes (measured: under a tenth of a radius for 86-96 % of the
+// grains beyond 12 radii, for 3-45 % within 6), so the second tile is compared off both ends.
+TEST_F(BedTest, ATiledBedRepeatsItsBlockAndLosesTheGrainsTheEndWallsCut) {
+  std::string text = kBed;
+  text.replace(text.find("length: 0.1"), 11, "length: 0.24");
+  text.replace(text.find("count: 800"), 10, "count: 1920");
+  text.replace(text.find("bed:\n"), 5, "bed:\n  tiles: 2\n");
+  Scenario s = parse_scenario(text);
+  s.bed.bonds = false;
+  auto sim = build_empty_simulation(s);
+  const BedReport r = prepare_bed(*sim, s, "");
+  EXPECT_TRUE(r.settled);
+  const dem::Particles& p = sim->particles();
+  const double L = s.bin.length, w = L / 2, r_mean = s.particles.radius_mean;
+  const double cut = 2.0 * r_mean / L * s.particles.count;  // 48 expected
+  EXPECT_NEAR(static_cast<double>(s.particles.count) - static_cast<double>(p.size()), cut, 4.0 * std::sqrt(cut));
+  int interior = 0, repeated = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.x[i].x() < w + 12 * r_mean || p.x[i].x() > L - 12 * r_mean) continue;  // the second tile, off both ends
+    ++interior;
+    for (size_t j = 0; j < p.size(); ++j)
+      if ((p.x[j] - p.x[i] + dem::Vec3(w, 0, 0)).norm() < 0.1 * p.radius[i]) {
+        ++repeated;
+        break;
+      }
+  }
+  ASSERT_GT(interior, 300);
+  EXPECT_GE(repeated, 0.85 * interior) << repeated << " of " << interior;
+}
+
+TEST(BedTiles, ABinPeriodicAcrossOrABlockUnderTenGrainsIsRefusedWithTheAllowedTiles) {
+  std::string periodic = kBed;
+  periodic.replace(periodic.find("depth: 0.2}"), 11, "depth: 0.2, periodic_y: true}");
+  periodic.replace(periodic.find("bed:\n"), 5, "bed:\n  tiles: 2\n");
+  try {
+    parse_scenario(periodic);
+    FAIL() << "tiled a bin without side walls";
+  } catch (const dem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bed.tiles = 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("periodic_y"), std::string::npos) << e.what();
+  }
+  std::string short_blocks = kBed;  // 0.1 m in 3 blocks of 33 mm, under 10 grains of 6 mm
+  short_blocks.replace(short_blocks.find("bed:\n"), 5, "bed:\n  tiles: 3\n");
+  try {
+    parse_scenario(short_blocks);
+    FAIL() << "tiled blocks shorter than ten grains";
+  } catch (const dem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bed.tiles = 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("allowed: 1 to 1"), std::string::npos) << e.what();
+  }
 }
 
 
