@@ -34,8 +34,11 @@ bed:
   layers:
     - {name: topsoil, material: soil, depth: [0.0, 0.15]}
     - {name: subsoil, material: soil, depth: [0.15, 1.0]}
+  # Poured and compacted as one 0.3 m block of the bin's length, laid six times end to end
+  # (docs/performance.md, "Beds"); the plate holds at the target before it withdraws.
   layers_per_batch: 6
-  compaction: {target_bulk_density: 1540, plate_speed: 0.01}
+  tiles: 6
+  compaction: {target_bulk_density: 1540, plate_speed: 0.1}
   # Seed 001's bond as printed, read as EDEM does: it ends with its contact, found at 1.05 times
   # the touching distance (the ratio chosen for the subsoiler-roller; see
   # config/scenarios/subsoiler_roller.yaml): read by stress alone the printed bond barely breaks. A
@@ -77,6 +80,7 @@ run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.8, control_
 profiles:
   quick:
     particles: {count: 17100, radius_mean: 0.0125, radius_std: 0.00125}
+    bed: {tiles: 4}             # blocks of 0.45 m: ten grains long up to 22 mm radius
   standard: {}
   fine:
     particles: {count: 135000, radius_mean: 0.0063, radius_std: 0.00063}
@@ -84,5 +88,5 @@ profiles:
     bin: {length: 1.0}
     # 16 mm grains: at 20 mm the blades press a grain thrown behind the bin past the guard
     particles: {count: 5000, radius_mean: 0.016, radius_std: 0.0016}
-    bed: {compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
+    bed: {tiles: 1, compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
     run: {tillage_time: 1.0}   # the rotor, 0.5 m behind the subsoilers' place, enters the bin at 0.5 s

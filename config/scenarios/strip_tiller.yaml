@@ -35,8 +35,11 @@ bed:
   layers:
     - {name: topsoil, material: soil, depth: [0.0, 0.15]}
     - {name: subsoil, material: soil, depth: [0.15, 1.0]}
+  # Poured and compacted as one 0.3 m block of the bin's length, laid six times end to end
+  # (docs/performance.md, "Beds"); the plate holds at the target before it withdraws.
   layers_per_batch: 6
-  compaction: {target_bulk_density: 1540, plate_speed: 0.01}
+  tiles: 6
+  compaction: {target_bulk_density: 1540, plate_speed: 0.1}
   # Seed 001's bond as printed, read as EDEM does: it ends with its contact, found at 1.05 times
   # the touching distance (the ratio chosen for the subsoiler-roller; see
   # config/scenarios/subsoiler_roller.yaml): read by stress alone the printed bond barely breaks. A
@@ -75,6 +78,7 @@ run: {settle_time: 1.5, rest_kinetic_energy: 1.0e-6, tillage_time: 1.8, control_
 profiles:
   quick:
     particles: {count: 17100, radius_mean: 0.0125, radius_std: 0.00125}
+    bed: {tiles: 4}             # blocks of 0.45 m: ten grains long up to 22 mm radius
   standard: {}
   fine:
     particles: {count: 135000, radius_mean: 0.0063, radius_std: 0.00063}
@@ -85,5 +89,5 @@ profiles:
     # (28, 32, 35 and 55 % of a radius in four runs, docs/performance.md), so the guard here stops
     # only a run that blows up.
     guard: {max_overlap_fraction: 0.75}
-    bed: {compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
+    bed: {tiles: 1, compaction: {target_bulk_density: 1300}}   # below the poured density: no pressing
     run: {tillage_time: 0.5}
