@@ -17,6 +17,10 @@ for sc in in_situ_plough subsoiler_roller; do
   "$bin/tillage_bench" --scene trimming --scenario "$root/config/scenarios/$sc.yaml" --profile quick --steps 2000 \
     --threads 2 --bed-cache "$root/results/bed_cache"
 done | tee "$root/bench/results/trimming.json"
+echo "== beds: each tillage scenario's standard bed prepared from nothing, stage by stage (target <= 180 s)"
+for sc in in_situ_plough plough_draft_control subsoiler_roller strip_tiller strip_rotor disc_cultivator single_tooth_crushing; do
+  "$bin/tillage_bench" --scene bed_preparation --scenario "$root/config/scenarios/$sc.yaml" --profile standard --threads 2
+done | tee "$root/bench/results/beds.json"
 echo "== scaling of tillage_sim, 2 threads"
 for n in 10000 50000 200000; do
   "$bin/tillage_bench" --scene settled_bed --particles "$n" --steps 500 --threads 2

@@ -150,6 +150,47 @@ int trimming(const std::string& path, const std::string& profile, const std::str
   return 0;
 }
 
+// Scene "bed_preparation": a scenario's bed prepared from nothing (no cache), each stage timed as
+// the preparation names it to its progress line (a stage met again adds to its time).
+int bed_preparation(const std::string& path, const std::string& profile, int threads) {
+  using Clock = std::chrono::steady_clock;
+  const tillage::scene::Scenario s = tillage::scene::load_scenario(path, profile);
+  nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+  std::string current;
+  const auto t0 = Clock::now();
+  auto since = t0;
+  const auto close_stage = [&](Clock::time_point now) {
+    if (current.empty()) return;
+    const double took = std::chrono::duration<double>(now - since).count();
+    stages[current] = stages.value(current, 0.0) + took;
+  };
+  const auto progress = [&](const std::string& stage, double) {
+    if (stage == current) return;
+    const auto now = Clock::now();
+    close_stage(now);
+    if (!current.empty()) since = now;  // the first stage runs from the start
+    current = stage;
+  };
+  const tillage::scene::SceneWithBed bed = tillage::scene::scene_with_bed(s, "", progress);
+  const auto end = Clock::now();
+  close_stage(end);
+  nlohmann::ordered_json j;
+  j["scene"] = "bed_preparation";
+  j["scenario"] = s.name;
+  j["profile"] = s.profile;
+  j["particles"] = bed.sim->particles().size();
+  j["threads"] = threads;
+  j["wall_s"] = std::chrono::duration<double>(end - t0).count();
+  j["stages_s"] = stages;
+  j["settled"] = bed.report.settled;
+  j["surface_height_mm"] = 1e3 * bed.report.surface_height;
+  j["bulk_density_kg_m3"] = bed.report.bulk_density;
+  j["bonds"] = bed.report.bonds;
+  j["peak_rss_bytes"] = peak_rss_bytes();
+  std::cout << j.dump() << std::endl;
+  return 0;
+}
+
 // The fields every benchmark result starts with, in this order (bench/run_bench.sh reads them).
 nlohmann::ordered_json result_head(const std::string& scene, size_t particles, long steps, int threads) {
   nlohmann::ordered_json j;
@@ -171,8 +212,8 @@ int main(int argc, char** argv) {
   CLI::App& app = cli.app();
   app.add_option("--scene", scene_name,
                  "settled_bed: monodisperse bed in a box; tool_pass: a blade through it; trimming: --scenario as written "
-                 "against every sub-model on")
-      ->check(CLI::IsMember({"settled_bed", "tool_pass", "trimming"}));
+                 "against every sub-model on; bed_preparation: --scenario's bed prepared from nothing, stage by stage")
+      ->check(CLI::IsMember({"settled_bed", "tool_pass", "trimming", "bed_preparation"}));
   app.add_option("--particles", particles, "spheres of the settled_bed and tool_pass scenes")->check(CLI::Range(1, 50000000));
   app.add_option("--steps", steps, "timed steps")->check(CLI::Range(1L, 1000000000L));
   app.add_option("--threads", threads, "OpenMP threads (0: all)")->check(CLI::Range(0, 1024));
@@ -182,12 +223,13 @@ int main(int argc, char** argv) {
   app.add_option("--bed", bed_file,
                  "settled_bed, tool_pass: the settled bed from this file when it exists (else poured and written "
                  "there), so that two builds time the same bed");
-  app.add_option("--scenario", scenario_path, "trimming: the scenario YAML");
-  app.add_option("--profile", profile, "trimming: the scenario's profile");
+  app.add_option("--scenario", scenario_path, "trimming, bed_preparation: the scenario YAML");
+  app.add_option("--profile", profile, "trimming, bed_preparation: the scenario's profile");
   app.add_option("--bed-cache", bed_cache, "trimming: folder of prepared beds ('' = none)");
   if (const auto code = cli.parse(argc, argv)) return *code;
-  if ((scene_name == "trimming") != !scenario_path.empty())
-    return cli.usage_error("--scenario FILE goes with --scene trimming (and only with it)");
+  const bool of_scenario = scene_name == "trimming" || scene_name == "bed_preparation";
+  if (of_scenario != !scenario_path.empty())
+    return cli.usage_error("--scenario FILE goes with --scene trimming or bed_preparation (and only with them)");
 #ifdef _OPENMP
   if (threads > 0) omp_set_num_threads(threads);
   threads = omp_get_max_threads();
@@ -196,6 +238,7 @@ int main(int argc, char** argv) {
 #endif
   return cli.run([&]() {
     if (scene_name == "trimming") return trimming(scenario_path, profile, bed_cache, steps, threads);
+    if (scene_name == "bed_preparation") return bed_preparation(scenario_path, profile, threads);
     tillage::scene::Scenario s = settled_bed_scene(particles);
     if (scene_name == "tool_pass") {
       s.bin.length = 0.8;

@@ -81,7 +81,8 @@ TEST(Cli, ABadOrMissingOptionIsAUsageErrorInOneStyle) {
   expect_usage_error("tillage_doe optimize", "--data a --factors b --goal y:target=high", "'high' is not a number");
   expect_usage_error("tillage_doe run", "--scenario s --factors f --design d --response r --out o --jobs 0", "--jobs");
   expect_usage_error("tillage_bench", "--scene bogus", "--scene");
-  expect_usage_error("tillage_bench", "--scene trimming", "--scenario FILE goes with --scene trimming");
+  expect_usage_error("tillage_bench", "--scene trimming", "--scenario FILE goes with --scene trimming or bed_preparation");
+  expect_usage_error("tillage_bench", "--scene bed_preparation", "--scenario FILE goes with --scene trimming or bed_preparation");
   expect_usage_error("tillage_implement_gen", "", "params is required");
   expect_usage_error("tillage_stability", "--bogus", "--bogus");
 }
