@@ -163,8 +163,13 @@ why_missed:
     they are not compared. The double helix breaks every bond of the zone (100 %): the zone's rate
     saturates.
   strip_flatness: >-
-    [From build 0229b8b6, before 2026-12-17's conventions (EDEM's gamma and rolling torque) and
-    metric changes; not re-run on this build.]
+    Re-run 2026-12-24 on the tiled bed (docs/performance.md, "Beds"; an 85 s bed): 23.8 +-2.1 mm,
+    against 21.4 +-3.1 mm from build 0229b8b6, before 2026-12-17's conventions (EDEM's gamma and
+    rolling torque, which doubled epsd's cap) and the bonds' break ratio; across the same change of
+    build and bed the draft rose from 327 to 653 N and the torque from 127 to 169 N m. On one build
+    the tiled bed and the bed poured whole give the same loads and flatness within their scatter
+    between beds (quick, two seeds each, docs/performance.md), so the rise is the build's. The
+    figures below are of that older build.
     The flatness is the standard deviation of the top of the soil resting on the bed along the
     worked strip behind the rotor. Since 2026-12-16 grains still in flight are left out: the rotor
     throws some grains 2 m high, and one over a station stood for the surface (with the bonds ending, more
@@ -201,8 +206,12 @@ why_missed:
     11-56 %); the paper counted over its whole test strip, and a fair comparison needs a longer bin
     or more passes.
   strip_width: >-
-    [From build 0229b8b6, before 2026-12-17's conventions (EDEM's gamma and rolling torque) and
-    metric changes; not re-run on this build.]
+    Re-run 2026-12-24 (tiled bed): no station read a wall. The reading since 2026-12-18 takes a
+    grain at half the rotor's depth as worked when it moved more than two radii or lost a bond, and
+    70 % of all the bin's bonds end in this pass (bonds end with their contact), so grains lost a
+    bond across the whole 0.6 m pitch and no side of any station was unworked. Until the reading is
+    mended, the 324 mm below (the half-maximum span of the surface soil's motion, build 0229b8b6)
+    is the last width this scene gave.
     Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
     that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
     heave). It narrows with the grain size (434, 374, 350, 324, 320 mm at 19, 12.5, 9, 7, 6.3 mm,
