@@ -18,8 +18,10 @@ for sc in in_situ_plough subsoiler_roller; do
     --threads 2 --bed-cache "$root/results/bed_cache"
 done | tee "$root/bench/results/trimming.json"
 echo "== beds: each tillage scenario's standard bed prepared from nothing, stage by stage (target <= 180 s)"
-for sc in in_situ_plough plough_draft_control subsoiler_roller strip_tiller strip_rotor disc_cultivator single_tooth_crushing; do
-  "$bin/tillage_bench" --scene bed_preparation --scenario "$root/config/scenarios/$sc.yaml" --profile standard --threads 2
+# plough_draft_control has no standard profile: its base is the run.
+for sc in in_situ_plough:standard plough_draft_control: subsoiler_roller:standard strip_tiller:standard \
+          strip_rotor:standard disc_cultivator:standard single_tooth_crushing:standard; do
+  "$bin/tillage_bench" --scene bed_preparation --scenario "$root/config/scenarios/${sc%%:*}.yaml" --profile "${sc#*:}" --threads 2
 done | tee "$root/bench/results/beds.json"
 echo "== scaling of tillage_sim, 2 threads"
 for n in 10000 50000 200000; do
