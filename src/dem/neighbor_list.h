@@ -20,6 +20,8 @@ struct PeriodicY {
   double lo = 0.0, width = 0.0;
   // Nearest-image correction of a y difference.
   double wrap(double dy) const { return enabled ? dy - width * std::nearbyint(dy / width) : dy; }
+  // The image of a y position inside [lo, lo + width) (enabled or not: the caller decides).
+  double inside(double y) const { return y - width * std::floor((y - lo) / width); }
 };
 
 class NeighborList {

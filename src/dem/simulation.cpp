@@ -147,12 +147,12 @@ void Simulation::first_half_kick_drift() {
   if (per.enabled) {
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
-      if (p.clump[i] < 0) p.x[i].y() -= per.width * std::floor((p.x[i].y() - per.lo) / per.width);
+      if (p.clump[i] < 0) p.x[i].y() = per.inside(p.x[i].y());
   }
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < nc; ++k) {
     c.x[k] += dt_ * c.v[k];
-    if (per.enabled) c.x[k].y() -= per.width * std::floor((c.x[k].y() - per.lo) / per.width);
+    if (per.enabled) c.x[k].y() = per.inside(c.x[k].y());
     // Rotate by the mid-step angular velocity (exact exponential map for that velocity).
     const double w = c.omega[k].norm();
     if (w > 0.0) c.q[k] = (Quat(Eigen::AngleAxisd(w * dt_, c.omega[k] / w)) * c.q[k]).normalized();

@@ -303,33 +303,36 @@ Scenario master_block(const Scenario& s) {
   return m;
 }
 
+// Pours the bin of `s` and, with a target density, compacts it; rep.settled says whether every
+// stage came to rest.
+void pour_and_compact(dem::Simulation& sim, const Scenario& s, BedReport& rep, const PrepareProgress& progress) {
+  rep.settled = pour(sim, s, s.bed.layers_per_batch, progress);
+  if (s.bed.target_bulk_density > 0.0) compact_bed(sim, s, bed_mass(sim), rep, progress);
+}
+
 // Pours (and compacts) the master block and lays bed.tiles copies of it along the bin, a quarter
 // turn back: block (x, y) goes to bin (c w + y - lo, W/2 - x) for copy c, block width w and lo
 // its periodic origin. A grain cut by the bin's rear or front wall, which the block does not have,
-// is left out. Then the whole bed relaxes. Returns whether every stage came to rest.
-bool pour_tiled(dem::Simulation& sim, const Scenario& s, BedReport& rep, const PrepareProgress& progress) {
+// is left out. Then the whole bed relaxes.
+void pour_tiled(dem::Simulation& sim, const Scenario& s, BedReport& rep, const PrepareProgress& progress) {
   const Scenario m = master_block(s);
   std::unique_ptr<dem::Simulation> block = build_empty_simulation(m);
-  bool rested = pour(*block, m, m.bed.layers_per_batch, progress);
-  if (m.bed.target_bulk_density > 0.0) {
-    rep.settled = rested;
-    compact_bed(*block, m, bed_mass(*block), rep, progress);
-    rested = rep.settled;
-  }
+  pour_and_compact(*block, m, rep, progress);
   const dem::Particles& b = block->particles();
-  const double w = m.bin.width, lo = -0.5 * w, half = 0.5 * s.bin.width;
+  const dem::PeriodicY& period = block->config().periodic_y;
+  const double half = 0.5 * s.bin.width;
   dem::Particles& p = sim.particles();
   p.reserve(static_cast<size_t>(s.bed.tiles) * b.size());
   for (int c = 0; c < s.bed.tiles; ++c)
     for (size_t i = 0; i < b.size(); ++i) {
-      const double along = c * w + (b.x[i].y() - lo - w * std::floor((b.x[i].y() - lo) / w));
+      const double along = c * period.width + (period.inside(b.x[i].y()) - period.lo);
       const double r = b.radius[i];
       if (along - r < 0.0 || along + r > s.bin.length) continue;
       p.add_sphere(dem::Vec3(along, half - b.x[i].x(), b.x[i].z()), r, sim.materials().material(b.material[i]).density,
                    b.material[i], 0);
     }
   sim.initialize();
-  return settle(sim, s, settling(progress, s, "relaxing the tiled bed")) && rested;
+  rep.settled = settle(sim, s, settling(progress, s, "relaxing the tiled bed")) && rep.settled;
 }
 
 // Ridges, seedlings, layer tags and bonds on the poured (and compacted) bed.
@@ -370,12 +373,8 @@ BedReport prepare_bed(dem::Simulation& sim, const Scenario& s, const std::string
       return rep;
     }
   }
-  if (s.bed.tiles > 1) {
-    rep.settled = pour_tiled(sim, s, rep, progress);
-  } else {
-    rep.settled = pour(sim, s, s.bed.layers_per_batch, progress);
-    if (s.bed.target_bulk_density > 0.0) compact_bed(sim, s, bed_mass(sim), rep, progress);
-  }
+  if (s.bed.tiles > 1) pour_tiled(sim, s, rep, progress);
+  else pour_and_compact(sim, s, rep, progress);
   const double mass = bed_mass(sim);  // as poured (the density below is of these grains)
   dem::Particles& p = sim.particles();
   rep.surface_height = surface(p, s.bin);
