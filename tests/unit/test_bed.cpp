@@ -358,28 +358,5 @@ TEST_F(BedTest, ATiledBedRepeatsItsBlockAndLosesTheGrainsTheEndWallsCut) {
   EXPECT_GE(repeated, 0.85 * interior) << repeated << " of " << interior;
 }
 
-TEST(BedTiles, ABinPeriodicAcrossOrABlockUnderTenGrainsIsRefusedWithTheAllowedTiles) {
-  std::string periodic = kBed;
-  periodic.replace(periodic.find("depth: 0.2}"), 11, "depth: 0.2, periodic_y: true}");
-  periodic.replace(periodic.find("bed:\n"), 5, "bed:\n  tiles: 2\n");
-  try {
-    parse_scenario(periodic);
-    FAIL() << "tiled a bin without side walls";
-  } catch (const dem::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("bed.tiles = 2"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("periodic_y"), std::string::npos) << e.what();
-  }
-  std::string short_blocks = kBed;  // 0.1 m in 3 blocks of 33 mm, under 10 grains of 6 mm
-  short_blocks.replace(short_blocks.find("bed:\n"), 5, "bed:\n  tiles: 3\n");
-  try {
-    parse_scenario(short_blocks);
-    FAIL() << "tiled blocks shorter than ten grains";
-  } catch (const dem::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("bed.tiles = 3"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("allowed: 1 to 1"), std::string::npos) << e.what();
-  }
-}
-
-
 }  // namespace
 }  // namespace tillage::scene

@@ -46,6 +46,25 @@ std::string expect_config_error_from(const std::string& yaml, const std::string&
   return "";
 }
 
+// Tiles need side walls, spheres, and blocks of ten grain diameters (20 x 5 mm = 0.1 m: this
+// 0.1 m bin allows one).
+TEST(Scenario, BedTilesAreRefusedWithoutSideWallsForClumpsOrUnderTenGrainsWithTheAllowedValue) {
+  const std::string base = std::string(kMinimal) + "bed: {tiles: 2}\n";
+  std::string periodic = base;
+  periodic.replace(periodic.find("depth: 0.1}"), 11, "depth: 0.1, periodic_y: true}");
+  const std::string across = expect_config_error(periodic);
+  EXPECT_NE(across.find("bed.tiles = 2"), std::string::npos) << across;
+  EXPECT_NE(across.find("periodic_y"), std::string::npos) << across;
+  std::string clumps = base;
+  clumps.replace(clumps.find("radius_mean: 0.005}"), 19,
+                 "radius_mean: 0.005, shapes: [{shape: sphere, share: 0.5}, {shape: cube, share: 0.5}]}");
+  const std::string shapes = expect_config_error(clumps);
+  EXPECT_NE(shapes.find("bed.tiles = 2 tiles spheres only"), std::string::npos) << shapes;
+  const std::string short_blocks = expect_config_error(base);
+  EXPECT_NE(short_blocks.find("bed.tiles = 2 makes blocks"), std::string::npos) << short_blocks;
+  EXPECT_NE(short_blocks.find("allowed: 1 to 1"), std::string::npos) << short_blocks;
+}
+
 TEST(Scenario, ShippedScenarioAndProfilesParse) {
   const Scenario base = load_scenario(kRoot + "/config/scenarios/settled_bed.yaml");
   EXPECT_EQ(base.particles.count, 10000);
