@@ -361,13 +361,23 @@ std::string markers_csv(const TillagePass& pass, const dem::Simulation& sim) {
 }
 }  // namespace
 
-void write_particles_csv(const std::string& dir, const dem::Particles& p) {
+void write_particles_csv(const std::string& dir, const ScenarioRunner& runner) {
+  const dem::Particles& p = runner.simulation().particles();
+  // The bonds each grain lost in the pass (EDEM's broken-bond export), where the scene has bonds.
+  std::vector<int> lost;
+  if (runner.pass() && runner.simulation().bonds()) {
+    lost.assign(p.size(), 0);
+    for (const metrics::IndexPair& b : runner.pass()->bonds_broken_in_pass(p)) ++lost[b.first], ++lost[b.second];
+  }
   std::filesystem::create_directories(dir);
   std::ostringstream csv;
-  csv << std::setprecision(9) << "id,x,y,z,x0,y0,z0,radius,layer\n";
-  for (size_t i = 0; i < p.size(); ++i)
+  csv << std::setprecision(9) << "id,x,y,z,x0,y0,z0,radius,layer" << (lost.empty() ? "" : ",bonds_lost") << "\n";
+  for (size_t i = 0; i < p.size(); ++i) {
     csv << p.id[i] << "," << p.x[i].x() << "," << p.x[i].y() << "," << p.x[i].z() << "," << p.x0[i].x() << "," << p.x0[i].y()
-        << "," << p.x0[i].z() << "," << p.radius[i] << "," << int(p.layer[i]) << "\n";
+        << "," << p.x0[i].z() << "," << p.radius[i] << "," << int(p.layer[i]);
+    if (!lost.empty()) csv << "," << lost[i];
+    csv << "\n";
+  }
   dem::write_file_atomically(std::filesystem::path(dir) / "particles.csv", csv.str());
 }
 

@@ -120,7 +120,8 @@ std::string inputs_fingerprint(const std::string& scenario_path, const Scenario&
 // run leaves no complete-looking file.
 // `metrics` is runner.metrics(), computed once by the caller (it samples the bed, not free).
 void write_run_outputs(const std::string& dir, const ScenarioRunner& runner, const std::vector<Metric>& metrics);
-// particles.csv: id, position, initial position, radius, layer tag of every sphere (post-processing).
-void write_particles_csv(const std::string& dir, const dem::Particles& p);
+// particles.csv: id, position, initial position, radius, layer tag of every sphere (post-processing),
+// and in a tillage scene with bonds the number of bonds each lost in the pass (bonds_lost).
+void write_particles_csv(const std::string& dir, const ScenarioRunner& runner);
 
 }  // namespace tillage::scene

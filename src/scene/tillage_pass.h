@@ -101,6 +101,8 @@ class TillagePass {
   // and every accumulator the metrics read (listed once, in carry_state, for both directions).
   void save_state(dem::StateWriter& w) const;
   void load_state(const dem::StateReader& r);
+  // The bonds the pass broke (particle indices now; the scene must have bonds).
+  std::vector<metrics::IndexPair> bonds_broken_in_pass(const dem::Particles& p) const;
 
  private:
   template <class Archive>
@@ -117,8 +119,7 @@ class TillagePass {
   std::vector<Metric> rest_metrics() const;
   std::vector<Metric> inversion_metrics(const dem::Particles& p) const;
   std::vector<Metric> crushing_metrics(const dem::Particles& p) const;
-  // The bonds the pass broke (particle indices now), and which particles lost one.
-  std::vector<metrics::IndexPair> bonds_broken_in_pass(const dem::Particles& p) const;
+  // Which particles lost a bond in the pass.
   std::vector<char> lost_bond_in_pass(const dem::Particles& p, const std::vector<metrics::IndexPair>& broken) const;
   std::vector<char> lost_bond_in_pass(const dem::Particles& p) const;
   std::vector<Metric> surface_metrics(const dem::Particles& p, const std::vector<char>& on_bed) const;

@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "output folder (metrics.json, timeseries.csv, ...)");
   app.add_option("--threads", o.threads, "OpenMP threads (0: the scenario's run.threads, else all)")->check(CLI::Range(0, 1024));
   app.add_option("--bed-cache", o.bed_cache, "folder of prepared beds reused across runs ('' = prepare every time)");
-  app.add_flag("--particles", o.particles, "also write particles.csv (every sphere's position, initial position, radius, layer)");
+  app.add_flag("--particles", o.particles, "also write particles.csv (every sphere's position, initial position, radius, layer; bonds lost in the pass)");
   app.add_flag("--vtk", o.vtk, "also write ParaView frames (vtk/*.vtp: particles, tools, bin) and their collection run.pvd");
   CLI::Option* every = app.add_option("--vtk-every", o.vtk_every, "s of simulated time between ParaView frames (implies --vtk)")
                            ->check(CLI::Range(1e-6, 1e3));
@@ -239,7 +239,7 @@ int main(int argc, char** argv) {
     if (const int stopped = run_to_end(runner, o, checkpoint_file, frames ? &*frames : nullptr)) return stopped;
     const auto metrics = runner.metrics();
     if (frames) frames->finish();
-    if (o.particles) tillage::scene::write_particles_csv(o.out, runner.simulation().particles());
+    if (o.particles) tillage::scene::write_particles_csv(o.out, runner);
     tillage::scene::write_run_outputs(o.out, runner, metrics);
     std::filesystem::remove(checkpoint_file);  // the run is complete: nothing is left to resume
     if (!o.quiet)

@@ -130,6 +130,18 @@ TEST(RunFigures, TheTillagePicturesShowWhatTheMetricsMeasured) {
   const fs::path dir = fs::temp_directory_path() / ("tillage_figures_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   write_run_outputs(dir.string(), run, metrics);
+  // particles.csv: each bond the pass broke is lost by both its grains.
+  write_particles_csv(dir.string(), run);
+  std::ifstream csv(dir / "particles.csv");
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.substr(line.rfind(',') + 1), "bonds_lost");
+  double lost = 0.0;
+  size_t rows = 0;
+  while (std::getline(csv, line)) lost += std::stod(line.substr(line.rfind(',') + 1)), ++rows;
+  EXPECT_EQ(rows, run.simulation().particles().size());
+  EXPECT_EQ(lost, 2.0 * m.at("bonds_broken"));
+  EXPECT_GT(lost, 0.0);
   std::ofstream(dir / "heap.png") << "left by an earlier run";
   std::string log;
   ASSERT_EQ(render_run_figures(dir.string(), &log), 0) << log;
