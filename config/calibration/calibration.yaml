@@ -38,22 +38,48 @@ studies:
   # pass's time, so nothing but the bed's own settling acts; the share of the bed's bonds that end.
   tooth_bond_survival:
     why: >-
-      The single-tooth bin's bonds (formed at 1.05 x the touching distance): the break ratio is the
-      smallest at which the untouched bed loses at most 1 % of its bonds.
+      The single-tooth bin's bonds (formed at 1.05 x the touching distance): the smallest break
+      ratio at which the untouched bed loses at most 1 % of its bonds, a lower bound on the ratio
+      tooth_bond_stretch chooses (1.19 is swept to show that the chosen bond survives).
     scenario: single_tooth_crushing
     profile: standard
     set: {machine.speed_kmh: 0.0, run.open_rear_wall: false}
-    sweep: {key: bed.bonds.break_ratio, values: [1.05, 1.1]}
+    sweep: {key: bed.bonds.break_ratio, values: [1.05, 1.19]}
     metric: bonds_broken_in_bin_pct
     columns: [bonds_formed, bonds_broken]
     rule: {at_most: 1.0}
     round: 3
+  # The breaking stretch itself. A bond this soft (4000 N/m3 over its 7 mm disc: 0.6 N/m) holds a
+  # grain's weight only at centimetres of stretch, so what ends it is the contact's end, and the
+  # crushing rate is the share of the work zone's bonds whose pair parted beyond the ratio. The
+  # survival control above only bounds the ratio from below; the crushing rate at table 5's centre
+  # point (32 deg, 25 mm, 1.6 m/s; its five runs read 96.69-98.03 %, mean 97.39 %) chooses it.
+  tooth_bond_stretch:
+    why: >-
+      The single tooth at seed 001's centre point (tilt 32 deg, edge 25 mm, 1.6 m/s over the pass
+      scaled to end where the 1.26 m/s pass ends): the break ratio at which the work zone's bonds
+      broken read the mean of table 5's five centre runs, 97.39 %. A run at 1.5 stopped at the
+      stability guard (a grain at the tooth pressed to 62 % of its radius, guard 60 %, at 0.71 s).
+    scenario: single_tooth_crushing
+    profile: standard
+    set: {machine.speed_kmh: 5.76, run.tillage_time: 0.79}
+    # 1.5 stopped at the stability guard (a grain at the tooth pressed to 62 % of its radius, guard
+    # 60 %, 0.71 s): the longer-reaching bonds hold the soil together against the tooth.
+    sweep: {key: bed.bonds.break_ratio, values: [1.1, 1.2, 2.0]}
+    metric: crushing_rate_pct
+    columns: [bonds_broken_in_bin_pct, grains_with_broken_bond_pct, clod_mass_under_50mm_pct]
+    rule: {target: {value: 97.39, tolerance: 3.0}}
+    round: 2
     used_by:
       - {scenario: single_tooth_crushing, key: bed.bonds.break_ratio}
+      - {scenario: subsoiler_roller, key: bed.bonds.break_ratio}
+      - {scenario: strip_rotor, key: bed.bonds.break_ratio}
+      - {scenario: strip_tiller, key: bed.bonds.break_ratio}
   rotor_bond_survival:
     why: >-
       The strip tiller's bonded paddy soil (compacted to 1.54 g/cm3, bonds at 1.05 x the touching
-      distance), the same control in the rotor-only scene's bin.
+      distance), the same control in the rotor-only scene's bin: a lower bound on the break ratio
+      the strip scenes carry from seed 001's tooth.
     scenario: strip_rotor
     profile: standard
     set: {machine.speed_kmh: 0.0, run.open_rear_wall: false}
@@ -62,6 +88,3 @@ studies:
     columns: [bonds_formed, bonds_broken]
     rule: {at_most: 1.0}
     round: 3
-    used_by:
-      - {scenario: strip_rotor, key: bed.bonds.break_ratio}
-      - {scenario: strip_tiller, key: bed.bonds.break_ratio}

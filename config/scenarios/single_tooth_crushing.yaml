@@ -31,10 +31,15 @@ bed:
     - {name: subsoil, material: soil, depth: [0.14, 1.0]}
   layers_per_batch: 6
   # A bond ends by stress or once its pair parts beyond break_ratio x (ri + rj); the paper prints no
-  # contact radius or breaking stretch, so break_ratio is chosen by the control with no tool in the
-  # bin (docs/calibration.md): the smallest ratio at which the untouched bed keeps 99 % of its bonds.
+  # contact radius or breaking stretch. Formed at 1.05 x the touching distance (below that, settling
+  # alone parts touching pairs). The breaking stretch is chosen by make calibrate
+  # (config/calibration/calibration.yaml, docs/calibration.md): the ratio at which this tooth at
+  # table 5's centre point (32 deg, 25 mm, 1.6 m/s) breaks the zone's bonds at the mean of the paper's
+  # five centre runs, 97.39 %. Swept at the standard profile (2026-12-24): 99.1 +-0.9 % at 1.1,
+  # 97.2 +-2.2 % at 1.2, 78.4 +-9.0 % at 2.0 (1.5 stopped at the overlap guard); crossing at 1.19.
+  # The control with no tool in the bin bounds it from below (tooth_bond_survival).
   bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
-          formation_ratio: 1.05, ends_with_contact: true, break_ratio: 1.05}
+          formation_ratio: 1.05, ends_with_contact: true, break_ratio: 1.19}
 
 machine:
   tractor: ../machine/tractor.yaml

@@ -40,12 +40,14 @@ bed:
   tiles: 6
   compaction: {target_bulk_density: 1540, plate_speed: 0.1}
   # Seed 001's bond as printed, read as EDEM does: it ends with its contact, found at 1.05 times
-  # the touching distance (the ratio chosen for the subsoiler-roller; see
-  # config/scenarios/subsoiler_roller.yaml): read by stress alone the printed bond barely breaks. A
-  # control with no tool in the bin checks that this denser bed loses bonds only at its rear face,
-  # outside the crushing zone (docs/scenarios.md, "What runs found").
+  # the touching distance (config/scenarios/subsoiler_roller.yaml): read by stress alone the
+  # printed bond barely breaks. Its breaking stretch is seed 001's too: the ratio its single tooth
+  # needs to read table 5's centre point (config/scenarios/single_tooth_crushing.yaml), carried
+  # unchanged - the rotor's crushing rate is then a prediction, not a fit. A control with no tool in
+  # the bin checks that this denser bed loses bonds only at its rear face, outside the crushing zone
+  # (docs/scenarios.md, "What runs found").
   bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
-          formation_ratio: 1.05, ends_with_contact: true, break_ratio: 1.05}   # break_ratio: docs/calibration.md
+          formation_ratio: 1.05, ends_with_contact: true, break_ratio: 1.19}   # break_ratio: docs/calibration.md
 
 machine:
   tractor: ../machine/tractor.yaml

@@ -45,9 +45,11 @@ bed:
   # radius, so it is chosen by a control with no tool in the bin, not by the crushing rate: the
   # smallest formation_ratio at which the untouched bed (rear wall shut) loses bonds only where its
   # surface grains rattle - below it touching pairs creep apart as the bed settles. The pass's
-  # crushing does not depend on the choice (docs/scenarios.md, "What runs found").
+  # crushing does not depend on the choice (docs/scenarios.md, "What runs found"). The pair parts
+  # for good at break_ratio x the touching distance, the ratio this paper's single tooth needs to
+  # read its table 5 centre point (config/scenarios/single_tooth_crushing.yaml, docs/calibration.md).
   bonds: {normal_stiffness: 4000, shear_stiffness: 5500, critical_normal_stress: 4000, critical_shear_stress: 9000, disc_radius: 0.007,
-          formation_ratio: 1.05, ends_with_contact: true}
+          formation_ratio: 1.05, ends_with_contact: true, break_ratio: 1.19}
 
 machine:
   tractor: ../machine/tractor.yaml
