@@ -25,8 +25,10 @@ interactions:
 contact_model: {normal: hertz, cohesion: none, damping: hertz_mindlin, tangential: mindlin, rolling: epsd}
 time_step: {max_impact_speed: 7.0}   # blade tips: 240 r/min x 0.25 m = 6.3 m/s
 # The rotor throws grains into the soil face at 6 m/s tip speed and presses some deep for a step or
-# two (docs/scenarios.md, "What runs found"); the guard, there for a run that blows up, stops beyond 50 %.
-guard: {max_overlap_fraction: 0.5}
+# two (docs/scenarios.md, "What runs found"). The guard, there for a run that blows up, stops beyond
+# 75 %, as the strip tiller's with the same rotor: with seed 001's breaking stretch (1.19) the blades
+# pressed a grain to 50.4 % at standard and 53.6-54.3 % at quick, past the 50 % it had.
+guard: {max_overlap_fraction: 0.75}
 
 bin: {length: 1.8, width: 0.6, depth: 0.4, wall_material: steel}
 particles: {material: soil, count: 103300, radius_mean: 0.007, radius_std: 0.0007, seed: 17}
