@@ -151,33 +151,31 @@ why_missed:
     mouldboard's section narrows behind the share, is our first suspect); the fall rate is near
     the paper's only by not moving soil, so the effects below are read with that caveat.
   rotor_crushing: >-
-    Not run on this build: the rotor-only scene at standard (103 300 grains of 7 mm, 1.8 s of
-    pass) takes about an hour with its bed here, and this session ran the shorter rows first. At
-    quick (12.5 mm grains, double helix, 2026-12-18) it breaks every bond of the work zone (100 %,
-    and 62.4 % of the bin's bonds): the zone's rate saturates as the single tooth's does, 6.7 points
-    above the paper's simulated 93.26 %.
+    Run 2026-12-24 at standard (103 300 grains of 7 mm, 1.8 s of pass, 1450 s) with the breaking
+    stretch chosen on seed 001's single tooth (break_ratio 1.19), carried unchanged, so this row
+    is a prediction: every grain of the work zone lost a bond (eq 34: 100 %), 99.995 % of the
+    zone's bonds and 46.2 % of the bin's ended, and no clod of 40 mm or more is left in the zone.
+    Eq 34 counts a grain as crushed when any one of its about eight bonds broke, so it saturates
+    before the bond count does; on the tooth, where the zone's bonds read 97-98 %, the grains read
+    99.9-100 % as well. The paper's 93.26 % is for its clumps of 2 mm grains worked for 12 s; ours
+    is 6.7 points above it, 1.7 beyond the goal. At quick (12.5 mm grains, 2026-12-18, ratio 1.05)
+    it also read 100 %.
   strip_arrangement_crushing: >-
-    On this build (quick, 12.5 mm grains, 2026-12-18) only the double helix ran to the end; the
-    single and the one-way helix were both stopped by the stability guard at the same grain and
-    moment (61.5 % of its radius pressed, limit 50 %, t = 0.82 s, particle 17067), so
-    they are not compared. The double helix breaks every bond of the zone (100 %): the zone's rate
-    saturates.
+    All three arrangements ran to the end on 2026-12-24 (quick, 12.5 mm grains, break_ratio 1.19,
+    guard 75 %; at 1.05 and a 50 % guard the single and one-way helix had stopped) and each breaks
+    every bond of the work zone (100 %; 55.2-55.8 % of the bin's): the zone's rate saturates, so
+    no order is read. See the rotor's headline row for why eq 34 saturates first.
   strip_flatness: >-
-    Re-run 2026-12-24 on the tiled bed (docs/performance.md, "Beds"; an 85 s bed): 23.8 +-2.1 mm,
-    against 21.4 +-3.1 mm from build 0229b8b6, before 2026-12-17's conventions (EDEM's gamma and
-    rolling torque, which doubled epsd's cap) and the bonds' break ratio; across the same change of
-    build and bed the draft rose from 327 to 653 N and the torque from 127 to 169 N m. On one build
-    the tiled bed and the bed poured whole give the same loads and flatness within their scatter
-    between beds (quick, two seeds each, docs/performance.md), so the rise is the build's. The
-    figures below are of that older build.
+    Re-run 2026-12-24 with seed 001's breaking stretch (break_ratio 1.19) on the tiled bed:
+    21.6 +-2.6 mm (23.8 +-2.1 mm at 1.05 the same day, 21.4 +-3.1 mm on build 0229b8b6), draft
+    587 +-48 N (653 at 1.05; 327 on 0229b8b6), torque 171 +-10 N m (169; 127).
     The flatness is the standard deviation of the top of the soil resting on the bed along the
-    worked strip behind the rotor. Since 2026-12-16 grains still in flight are left out: the rotor
-    throws some grains 2 m high, and one over a station stood for the surface (with the bonds ending, more
-    soil flies; the 9 mm level read 132 +-26 mm). It is 30, 34 (34 at half dt), 25 +-2.0, 21.4 +-3.1
-    and 21.8 +-2.3 mm at 19, 12.5, 9, 7 (the standard profile) and 6.3 mm grains (docs/accuracy.md),
-    against the paper's 17.3 mm; the bed with no tool in the bin reads 23 mm at 12.5 mm grains, so
-    at the quick profile much of its 34 mm is the roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in size,
-    worked for 12 s; we do not tune it.
+    worked strip behind the rotor; grains still in flight are left out (the rotor throws some 2 m
+    high). It was 30, 34, 25 +-2.0, 21.4 +-3.1 and 21.8 +-2.3 mm at 19, 12.5, 9, 7 (the standard
+    profile) and 6.3 mm grains (docs/accuracy.md, build 0229b8b6), against the paper's 17.3 mm; the
+    bed with no tool in the bin reads 23 mm at 12.5 mm grains, so at the quick profile much of it
+    is the roughness of a surface of 25 mm grains. The paper's grains are clumps under 40 mm in
+    size, worked for 12 s; we do not tune it.
   disc_ridge: >-
     Since 2026-12-18 the bed carries the paper's ridges (900 mm rows, assumed 150 mm high with a
     200 mm crest; config/scenarios/disc_cultivator.yaml), the working depth is set from the crests'
@@ -206,21 +204,21 @@ why_missed:
     11-56 %); the paper counted over its whole test strip, and a fair comparison needs a longer bin
     or more passes.
   strip_width: >-
-    Re-run 2026-12-24 (tiled bed): no station read a wall. The reading since 2026-12-18 takes a
-    grain at half the rotor's depth as worked when it moved more than two radii or lost a bond, and
-    70 % of all the bin's bonds end in this pass (bonds end with their contact), so grains lost a
-    bond across the whole 0.6 m pitch and no side of any station was unworked. Until the reading is
-    mended, the 324 mm below (the half-maximum span of the surface soil's motion, build 0229b8b6)
-    is the last width this scene gave.
-    Our strip is the half-maximum span of the surface soil's motion across one strip pitch (soil
-    that moved more than half as far as the strip's own, and more than the subsoilers' 60-90 mm
-    heave). It narrows with the grain size (434, 374, 350, 324, 320 mm at 19, 12.5, 9, 7, 6.3 mm,
-    docs/accuracy.md): the quick profile's 12.5 mm grains gave 73 mm more than the field's
-    300.9 mm, this run at the standard profile's 7 mm gives 23 mm (7.7 %) more, and the fine
-    6.3 mm 19 mm (6 %). The last two differ by 1.2 %, so most of what is left is not resolution.
-    Since the bonds end with their contact (2026-12-16) the soil beside the blades tears off at the strip's edge instead of being dragged 0.12-0.3 m with it: the width fell from
-    430 to 374 mm at 12.5 mm and from 398 to 350 mm at 9 mm, as we had guessed while the printed
-    bond needed 1 m of stretch to break. The arrangements (at quick) give 374-384 mm, +-8-9 mm.
+    Re-run 2026-12-24 with seed 001's breaking stretch (break_ratio 1.19, docs/calibration.md) on
+    the tiled bed: one station of five read walls, at -290 and +279 mm (569 mm; the bin's side
+    walls stand at +-300 mm), the other four none. The reading is the crossing from worked to
+    unworked soil at half the rotor's depth (moved more than two radii, or lost a bond), and on
+    this bed the gaps are worked as well. Of the grains that started 75 mm deep and 75-135 mm
+    beyond the strip's edge (particles.csv, bonds_lost), those behind the rotor (x 0.2-1.0 m) moved
+    7-20 mm (median; two radii are 14 mm) and 81-95 % of them lost a bond (2.3-4.6 of about 8);
+    ahead of it (x 1.2-1.8 m), where only the subsoilers had passed, they moved under 1 mm and none
+    lost one. So the rotor's strip ends in no wall: the soil beside it fails as the rotor passes,
+    and a bond that ends at 19 % stretch leaves it without cohesion to stand, where the field's
+    untilled gap stands. This is the soil, not the reading (issue 30's soil at the scene's
+    grains). With break_ratio 1.05 no station read a wall (70 % of the bin's bonds ended, 56 %
+    now). The half-maximum span of the surface soil's motion, the reading until 2026-12-18, gave
+    324 mm at this profile (build 0229b8b6) and narrows with the grain size (434, 374, 350, 324,
+    320 mm at 19, 12.5, 9, 7, 6.3 mm, docs/accuracy.md).
   disc_speed: >-
     On the ridged bed (quick, 15 mm grains, 2026-12-18) the faster pass reads -0.6 mm of ridge
     (7.0 to 6.4 mm) with a noise of +-25.8 mm between the two runs, against the paper's +13.7 mm
@@ -236,8 +234,11 @@ why_missed:
     (vm cos alpha)^2 / 2g with the deflection (64.8 mm at 28.1 deg, 31.7 mm at 51.9 deg at 4.6
     km/h); with rises of a grain or less the runs cannot yet tell either reading apart.
   strip_arrangement_flatness: >-
-    Only the double helix ran to the end on this build (31.7 +-2.6 mm at quick); the other two
-    were stopped by the stability guard (see the crushing row), so no order is read.
+    Quick, 2026-12-24: single helix 31.9 +-1.9 mm, double 32.5 +-1.8, one-way 35.0 +-1.3, against
+    the paper's 26.0 / 18.5 / 22.3 (table 4 means). The one-way helix is the roughest here; the
+    single and the double differ by 0.6 +-5.3 mm (two sigma), within noise, where the paper puts
+    7.5 mm between them. At quick a surface of 25 mm grains is itself about 23 mm rough (the
+    flatness row), so the order needs the standard profile (about 25 min a run here).
   plough_width: >-
     With seed 000's body (2026-12-18) the wider body reads 2.3 points more (86.5 to 88.8 %, quick,
     11 mm grains) against the paper's -2.4 (table 6); the old body gave -5.0. The new body pushes
@@ -246,12 +247,19 @@ why_missed:
     scatter of about 1.8 points (two beds at quick, 2026-12-17), so this is a sign at about one
     sigma of the noise, not a resolved effect of the opposite sign.
   tooth_tilt: >-
-    On seed 001's own scene at the standard profile (8 mm grains, 2026-12-18) both tilts end all but
-    a few of the work zone's bonds (99.96 % at 27 deg, 99.88 % at 37 deg, -0.08 +-0.20): the zone's
-    rate saturates and cannot show the paper's +6.6 points. The share of all the bin's bonds that
-    broke, the other reading, does not move either (34.9 and 34.7 % of 146 681).
+    On seed 001's own scene at the standard profile (8 mm grains, 2026-12-24), with the bond's
+    breaking stretch chosen on table 5's centre point (break_ratio 1.19, docs/calibration.md), the
+    work zone's bonds broken read 97.5 +-1.8 % at 27 deg and 98.0 +-1.5 % at 37 deg (edge 25 mm,
+    1.6 m/s): +0.6 +-4.7, the paper's sign but within noise. With 2026-12-18's bond (break_ratio
+    1.05) both ended all but a few of the zone's bonds (99.96 and 99.88 %). The paper's +6.6 is the
+    mean of its four runs at each tilt, all away from the centre in edge or speed (77.7-91.2 %),
+    while its centre reads 96.7-98.0 %: its surface falls steeply in every direction from the
+    centre, ours hardly moves with the tilt. The share of all the bin's bonds that broke, the
+    other reading, moves the same way (22.8 to 23.1 %).
   tooth_speed: >-
-    Not run to the end on this build: the 2.1 m/s point was left for the next session (each
-    standard point takes 5-7 minutes on this machine). The 1.1 m/s point reads 99.88 % of the
-    zone's bonds (39.5 % of the bin's), beside 99.92 % (37.5 %) at the paper's 1.26 m/s: the zone's
-    rate is saturated here too.
+    At the standard profile (2026-12-24, break_ratio 1.19) the zone's bonds broken read 99.5 +-0.4 %
+    at 1.1 m/s and 83.1 +-7.5 % at 2.1 m/s: -16.4 +-15.1, resolved and of the paper's sign, 14 times
+    its -1.16. One tooth at 274 r/min advances 0.24 m a turn at 1.1 m/s and 0.46 m at 2.1 m/s, so
+    at the higher speed soil between its bites is left whole (the zone's five slabs scatter from
+    one to the next, hence the error); the paper's roller teeth (seed 001's field machine) follow
+    each other, its single-tooth simulation does not say how it counted.

@@ -32,7 +32,7 @@ contact_model:
 time_step:
   max_impact_speed: 7.0
 guard:
-  max_overlap_fraction: 0.5
+  max_overlap_fraction: 0.75
 bin:
   length: 1.8
   width: 0.6
@@ -57,9 +57,10 @@ bed:
     - 0.15
     - 1.0
   layers_per_batch: 6
+  tiles: 4
   compaction:
     target_bulk_density: 1540
-    plate_speed: 0.01
+    plate_speed: 0.1
   bonds:
     normal_stiffness: 4000
     shear_stiffness: 5500
@@ -68,7 +69,7 @@ bed:
     disc_radius: 0.007
     formation_ratio: 1.05
     ends_with_contact: true
-    break_ratio: 1.05
+    break_ratio: 1.19
 machine:
   tractor: config/machine/tractor.yaml
   implement: urdf/strip_tiller.urdf

@@ -69,7 +69,7 @@ bed:
     disc_radius: 0.007
     formation_ratio: 1.05
     ends_with_contact: true
-    break_ratio: 1.05
+    break_ratio: 1.19
 machine:
   tractor: config/machine/tractor.yaml
   implement: urdf/strip_tiller.urdf
