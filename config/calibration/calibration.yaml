@@ -63,8 +63,6 @@ studies:
     scenario: single_tooth_crushing
     profile: standard
     set: {machine.speed_kmh: 5.76, run.tillage_time: 0.79}
-    # 1.5 stopped at the stability guard (a grain at the tooth pressed to 62 % of its radius, guard
-    # 60 %, 0.71 s): the longer-reaching bonds hold the soil together against the tooth.
     sweep: {key: bed.bonds.break_ratio, values: [1.1, 1.2, 2.0]}
     metric: crushing_rate_pct
     columns: [bonds_broken_in_bin_pct, grains_with_broken_bond_pct, clod_mass_under_50mm_pct]
