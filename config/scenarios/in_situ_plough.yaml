@@ -32,13 +32,16 @@ time_step: {max_impact_speed: 3.0}
 # reports the deepest overlap of the pass (max_overlap_pct).
 guard: {max_overlap_fraction: 0.75}
 
-# Soil bin: 2.6 m long so the pass is steady over the furrow box (seed 000's grid bin group): the
-# box starts more than a body length (0.91 m from the share's tip to the wing's end) from where the
-# tool enters through the rear wall (x = 0), runs 0.5 m, and the whole body passes over it before
-# the pass ends short of the front wall.
-bin: {length: 2.6, width: 0.7, depth: 0.4, wall_material: steel}
+# Soil bin: 2.6 m long: the furrow box (seed 000's grid bin group) starts more than a body length
+# (0.91 m from the share's tip to the wing's end) from where the tool enters through the rear wall
+# (x = 0), runs 0.5 m, and the whole body passes over it before the pass ends short of the front
+# wall. 1.2 m wide: the body reaches 0.24 m to the landside of the furrow's centre, and side walls
+# at +-0.35 m held the soil it pushes aside (quick, one bed each, 2026-12-24: draft 1706 / 1488 /
+# 1497 / 1497 N and fall rate 89.7 / 81.2 / 76.7 / 80.5 % in bins 0.7 / 1.2 / 1.6 / 2.2 m wide):
+# from 1.2 m on the draft holds within 1 %.
+bin: {length: 2.6, width: 1.2, depth: 0.4, wall_material: steel}
 
-particles: {material: soil, count: 125500, radius_mean: 0.008, radius_std: 0.0008, seed: 11}
+particles: {material: soil, count: 215100, radius_mean: 0.008, radius_std: 0.0008, seed: 11}
 
 bed:
   layers:
@@ -46,6 +49,7 @@ bed:
     - {name: subsoil, material: soil, depth: [0.1, 0.2]}
     - {name: base, material: soil, depth: [0.2, 1.0]}
   layers_per_batch: 6           # short drops: the soft soil (G = 1 MPa) must not land hard
+  tiles: 4                      # poured as one 0.65 m block, laid four times (docs/performance.md, "Beds")
 
 machine:
   tractor: ../machine/tractor.yaml
@@ -78,13 +82,14 @@ run:
   output_interval: 0.01
 
 profiles:
-  quick:                        # 48 300 spheres of 11 mm
-    particles: {count: 48300, radius_mean: 0.011, radius_std: 0.0011}
+  quick:                        # 82 800 spheres of 11 mm
+    particles: {count: 82800, radius_mean: 0.011, radius_std: 0.0011}
   standard: {}
   fine:
-    particles: {count: 297000, radius_mean: 0.006, radius_std: 0.0006}
-  ci:                           # rostest size: 40 mm grains in a 1.4 m bin, a shorter pass (checks the plumbing, not the paper)
-    bin: {length: 1.4}
+    particles: {count: 509100, radius_mean: 0.006, radius_std: 0.0006}
+  ci:                           # rostest size: 40 mm grains in a 1.4 x 0.7 m bin, a shorter pass (checks the plumbing, not the paper)
+    bin: {length: 1.4, width: 0.7}
+    bed: {tiles: 1}
     particles: {count: 3600, radius_mean: 0.02, radius_std: 0.002}
     run: {tillage_time: 0.6, rest_after_pass: {min_time: 0.05, max_time: 0.2}}
     metrics:
