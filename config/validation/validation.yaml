@@ -135,21 +135,6 @@ why_missed:
     over 29 runs; `tillage_doe calibrate-repose` builds that design); it needs a grain size at which
     the angle stops moving first (73 min a run at 0.9 mm), and is a job of its own, not a hand step
     per number.
-  plough_fall_rate: >-
-    Since 2026-12-18 the body is seed 000's (the share's cutting angle in the transverse section,
-    the untwisting neck, the chest cutting plate and the soil-discharge plate, 584 mm;
-    docs/implements.md) and the rate is read in the paper's box: the bed only (0-200 mm below the
-    original surface), x 0.95-1.45 m of a 2.6 m bin, after the soil has come to rest. The standard
-    run (8 mm grains) reads 91.1 %, 9.9 points above the paper's simulated 81.17 % (the 400 mm deep
-    box of the earlier reading: 92.0 %); the old body read 59.8 %. The slice is not turned: inversion
-    0.07 % (22.6 % with the old body). In this run the grains that started in the box moved on
-    average 0.44 m forward and 92 mm up (topsoil), 0.40 m and 77 mm (the subsoil above the working
-    depth), and even the base below the working depth moved 0.13 m forward (particles.csv of the
-    record, x - x0 by layer): the body pushes the slice ahead along the furrow instead of carrying it
-    up and over its curl, and the soil stays in the box because little of it is thrown aside. We
-    have not yet found what in the new body's surfaces holds the soil (the neck, where the
-    mouldboard's section narrows behind the share, is our first suspect); the fall rate is near
-    the paper's only by not moving soil, so the effects below are read with that caveat.
   rotor_crushing: >-
     Run 2026-12-24 at standard (103 300 grains of 7 mm, 1.8 s of pass, 1450 s) with the breaking
     stretch chosen on seed 001's single tooth (break_ratio 1.19), carried unchanged, so this row
@@ -239,13 +224,6 @@ why_missed:
     single and the double differ by 0.6 +-5.3 mm (two sigma), within noise, where the paper puts
     7.5 mm between them. At quick a surface of 25 mm grains is itself about 23 mm rough (the
     flatness row), so the order needs the standard profile (about 25 min a run here).
-  plough_width: >-
-    With seed 000's body (2026-12-18) the wider body reads 2.3 points more (86.5 to 88.8 %, quick,
-    11 mm grains) against the paper's -2.4 (table 6); the old body gave -5.0. The new body pushes
-    the slice ahead instead of turning it (see the fall rate), so what the width changes is how
-    much soil is pushed, not how much is thrown aside; one run per level, whose difference has a
-    scatter of about 1.8 points (two beds at quick, 2026-12-17), so this is a sign at about one
-    sigma of the noise, not a resolved effect of the opposite sign.
   tooth_tilt: >-
     On seed 001's own scene at the standard profile (8 mm grains, 2026-12-24), with the bond's
     breaking stretch chosen on table 5's centre point (break_ratio 1.19, docs/calibration.md), the
@@ -263,3 +241,34 @@ why_missed:
     at the higher speed soil between its bites is left whole (the zone's five slabs scatter from
     one to the next, hence the error); the paper's roller teeth (seed 001's field machine) follow
     each other, its single-tooth simulation does not say how it counted.
+
+# Notes on goals met, where the reading needs a caveat (printed under the misses).
+notes:
+  plough_fall_rate: >-
+    Met since 2026-12-24, by the box's reading, not by a steady pass. The standard run (8 mm
+    grains, 214 000 spheres in a 1.2 m wide bin, the bed poured as four tiles in 78 s, the pass
+    700 s) reads 84.3 % (the 400 mm deep box: 82.9 %), draft 1344 +-8 N, inversion 0.07 %. In the
+    0.7 m bin it read 91.1 % (draft 1509 N): the side walls, 0.11 m from the body's chest cutting
+    plate, held the soil the body pushes aside (quick, one bed each: 89.7 / 81.2 / 76.7 / 80.5 %
+    and 1706 / 1488 / 1497 / 1497 N in bins 0.7 / 1.2 / 1.6 / 2.2 m wide; the bin is the narrowest
+    whose draft holds within 1 %, config/scenarios/in_situ_plough.yaml). The slice is not turned:
+    ParaView frames every 0.1 s of a quick pass show the share lifting it and the chest carrying it
+    up and over the board's lower edge, not round with the board, into a heap that rides over the
+    body up to 150 mm above the surface; under the wing the furrow is open, and behind the body the
+    heap slumps back in its original order. The heap grows along the whole pass: the draft climbs
+    while the body is fully in the soil (quick: 1166 N at 0.8-1.0 s to 1790 N at 1.6-1.8 s;
+    standard: a rise of 451 N over the load window), and the share of the furrow bed's volume left
+    in place, in 0.2 m windows behind the body, climbs from 0.56 at x 0.3-0.5 m to 0.67, 0.70, 0.73
+    and 0.79 at 1.1-1.3 m (standard). So the box's 84 % depends on where the box lies on that climb;
+    a steady fall rate needs a body that releases what it gathers. Why it gathers is not yet
+    measured: a slice of this soil, whose grains' pull-off is about their weight (0.8 at 11 mm, 1.1
+    at 8 mm), may flow instead of turning as a block (issue 30's soil at the scene's grains), or the
+    chest's landside edge, 145 mm above the surface, may hold the heap.
+  plough_effects: >-
+    The three effects of seed 000's table 6 in the 1.2 m bin (quick, one run per level,
+    2026-12-24): width 228 -> 312 mm 85.0 -> 81.2 % (-3.8; paper -2.4), share angle 35 -> 45 deg
+    86.7 -> 81.2 % (-5.4; -2.75), cutting angle 25 -> 30 deg 80.1 -> 75.3 % (-4.8; -2.2): the paper's
+    signs, each about twice the paper's size. The difference of two runs scatters by about 1.8
+    points (two beds at quick, 2026-12-17), so the width's effect is a sign at about two sigma. In
+    the 0.7 m bin the width's effect had the opposite sign (+2.3): the walls' hold on the pushed
+    soil changes with the body's width.

@@ -37,12 +37,12 @@ guard:
   max_overlap_fraction: 0.75
 bin:
   length: 2.6
-  width: 0.7
+  width: 1.2
   depth: 0.4
   wall_material: steel
 particles:
   material: soil
-  count: 48300
+  count: 82800
   radius_mean: 0.011
   radius_std: 0.0011
   seed: 11
@@ -64,6 +64,7 @@ bed:
     - 0.2
     - 1.0
   layers_per_batch: 6
+  tiles: 4
 machine:
   tractor: config/machine/tractor.yaml
   implement: urdf/in_situ_plough.urdf
