@@ -260,10 +260,13 @@ notes:
     standard: a rise of 451 N over the load window), and the share of the furrow bed's volume left
     in place, in 0.2 m windows behind the body, climbs from 0.56 at x 0.3-0.5 m to 0.67, 0.70, 0.73
     and 0.79 at 1.1-1.3 m (standard). So the box's 84 % depends on where the box lies on that climb;
-    a steady fall rate needs a body that releases what it gathers. Why it gathers is not yet
-    measured: a slice of this soil, whose grains' pull-off is about their weight (0.8 at 11 mm, 1.1
-    at 8 mm), may flow instead of turning as a block (issue 30's soil at the scene's grains), or the
-    chest's landside edge, 145 mm above the surface, may hold the heap.
+    a steady fall rate needs a body that releases what it gathers. Why it gathers is not found.
+    Two suspects were ruled out at quick on the same bed (2026-12-24): four times the surface
+    energy (a grain's pull-off 3.3 times its weight instead of 0.8) and the lowest lift angle of
+    table 4 (19.52 deg: the chest's landside edge 105 mm above the surface instead of 145) leave
+    the climb as it was (window shares 0.51-0.78 and 0.54-0.81 against 0.50-0.77; draft 1211 ->
+    1868 and 1136 -> 1827 N from 0.8 to 1.6 s against 1166 -> 1790 N; fall rate 83.2 and 85.1 %
+    against 81.7 %).
   plough_effects: >-
     The three effects of seed 000's table 6 in the 1.2 m bin (quick, one run per level,
     2026-12-24): width 228 -> 312 mm 85.0 -> 81.2 % (-3.8; paper -2.4), share angle 35 -> 45 deg
