@@ -13,7 +13,9 @@ materials:
   - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
 
 interactions:
-  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.5,
+# The plough scene's loam. surface_energy is EDEM's JKR gamma: this file still carried 0.5, the work
+# of adhesion of before 2026-12-18's conversion (new = old / 2), until 2026-12-24.
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.25,
      surface_energy_radius: 0.0012}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 
@@ -22,16 +24,18 @@ time_step: {max_impact_speed: 3.0}
 guard: {max_overlap_fraction: 0.75}
 
 # A longer bin than the plough scene's: the 584 mm body takes about 0.6 s to enter the soil, the
-# controller then needs about a second to settle, and the step needs room to follow.
-bin: {length: 3.0, width: 0.7, depth: 0.4, wall_material: steel}
+# controller then needs about a second to settle, and the step needs room to follow. As wide as the
+# plough scene's (1.2 m): narrower side walls hold the soil the body pushes aside.
+bin: {length: 3.0, width: 1.2, depth: 0.4, wall_material: steel}
 
-particles: {material: soil, count: 144900, radius_mean: 0.008, radius_std: 0.0008, seed: 11}
+particles: {material: soil, count: 248400, radius_mean: 0.008, radius_std: 0.0008, seed: 11}
 
 bed:
   layers:
     - {name: topsoil, material: soil, depth: [0.0, 0.1]}
     - {name: subsoil, material: soil, depth: [0.1, 1.0]}
   layers_per_batch: 6
+  tiles: 4                      # poured as one 0.75 m block, laid four times
 
 machine:
   tractor: ../machine/tractor.yaml
@@ -62,5 +66,7 @@ run:
   output_interval: 0.01
 
 profiles:
-  ci:                           # rostest size: 40 mm grains (tests/ros/draft_control.test)
+  ci:                           # rostest size: 40 mm grains in a 3.0 x 0.7 m bin (tests/ros/draft_control.test)
+    bin: {width: 0.7}
+    bed: {tiles: 1}
     particles: {count: 7725, radius_mean: 0.02, radius_std: 0.002}
