@@ -266,7 +266,9 @@ notes:
     table 4 (19.52 deg: the chest's landside edge 105 mm above the surface instead of 145) leave
     the climb as it was (window shares 0.51-0.78 and 0.54-0.81 against 0.50-0.77; draft 1211 ->
     1868 and 1136 -> 1827 N from 0.8 to 1.6 s against 1166 -> 1790 N; fall rate 83.2 and 85.1 %
-    against 81.7 %).
+    against 81.7 %). The soil-steel friction takes part: at 0.2 instead of the printed 0.5 (a bed
+    of its own, the walls being steel) the shares start higher and still climb (0.65-0.83), the
+    draft climbs from 930 to 1464 N, the fall rate reads 86.8 % and the inversion 2.8 %.
   plough_effects: >-
     The three effects of seed 000's table 6 in the 1.2 m bin (quick, one run per level,
     2026-12-24): width 228 -> 312 mm 85.0 -> 81.2 % (-3.8; paper -2.4), share angle 35 -> 45 deg
