@@ -35,8 +35,8 @@ guard: {max_overlap_fraction: 0.75}
 # Soil bin: 2.6 m long: the furrow box (seed 000's grid bin group) starts more than a body length
 # (0.91 m from the share's tip to the wing's end) from where the tool enters through the rear wall
 # (x = 0), runs 0.5 m, and the whole body passes over it before the pass ends short of the front
-# wall. 1.2 m wide: the body reaches 0.24 m to the landside of the furrow's centre, and side walls
-# at +-0.35 m held the soil it pushes aside (quick, one bed each, 2026-12-24: draft 1706 / 1488 /
+# wall. 1.2 m wide: the body reaches 0.28 m to the landside of the furrow's centre (0.24 m from the
+# bin's), and side walls at +-0.35 m held the soil it pushes aside (quick, one bed each, 2026-12-24: draft 1706 / 1488 /
 # 1497 / 1497 N and fall rate 89.7 / 81.2 / 76.7 / 80.5 % in bins 0.7 / 1.2 / 1.6 / 2.2 m wide):
 # from 1.2 m on the draft holds within 1 %.
 bin: {length: 2.6, width: 1.2, depth: 0.4, wall_material: steel}
