@@ -35,10 +35,8 @@ guard: {max_overlap_fraction: 0.75}
 # Soil bin: 2.6 m long: the furrow box (seed 000's grid bin group) starts more than a body length
 # (0.91 m from the share's tip to the wing's end) from where the tool enters through the rear wall
 # (x = 0), runs 0.5 m, and the whole body passes over it before the pass ends short of the front
-# wall. 1.2 m wide: the body reaches 0.28 m to the landside of the furrow's centre (0.24 m from the
-# bin's), and side walls at +-0.35 m held the soil it pushes aside (quick, one bed each, 2026-12-24: draft 1706 / 1488 /
-# 1497 / 1497 N and fall rate 89.7 / 81.2 / 76.7 / 80.5 % in bins 0.7 / 1.2 / 1.6 / 2.2 m wide):
-# from 1.2 m on the draft holds within 1 %.
+# wall. 1.2 m wide: side walls at +-0.35 m, 0.11 m from the body's chest cutting plate, held the
+# soil the body pushes aside; from 1.2 m on the draft holds within 1 % (the sweep: docs/scenarios.md).
 bin: {length: 2.6, width: 1.2, depth: 0.4, wall_material: steel}
 
 particles: {material: soil, count: 215100, radius_mean: 0.008, radius_std: 0.0008, seed: 11}

@@ -251,7 +251,7 @@ notes:
     0.7 m bin it read 91.1 % (draft 1509 N): the side walls, 0.11 m from the body's chest cutting
     plate, held the soil the body pushes aside (quick, one bed each: 89.7 / 81.2 / 76.7 / 80.5 %
     and 1706 / 1488 / 1497 / 1497 N in bins 0.7 / 1.2 / 1.6 / 2.2 m wide; the bin is the narrowest
-    whose draft holds within 1 %, config/scenarios/in_situ_plough.yaml). The slice is not turned:
+    whose draft holds within 1 %, docs/scenarios.md). The slice is not turned:
     ParaView frames every 0.1 s of a quick pass show the share lifting it and the chest carrying it
     up and over the board's lower edge, not round with the board, into a heap that rides over the
     body up to 150 mm above the surface; under the wing the furrow is open, and behind the body the

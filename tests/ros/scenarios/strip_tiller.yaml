@@ -21,7 +21,7 @@ metric_ranges:
   surface_flatness_mm: [0, 300]
   # At this size (20 mm grains, the rotor 0.5 s in the bin) whether a station reads the strip's
   # walls depends on the bond and the run (none of five at break_ratio 1.05; one and four at 1.19,
-  # headless on one thread and through the node set): the key is checked
-  # here, the wall reading by test_strip_walls, its values by make validate.
+  # headless on one thread and through the node set): the key is checked here, the wall reading by
+  # test_strip_walls, its values by make validate.
   strip_width_stations_unread: [0, 5]
   shaft_torque_Nm_mean: [-1.0e+4, 1.0e+4]
