@@ -8,6 +8,8 @@ bin=$root/catkin_ws/devel/lib/tillage_sim
 mkdir -p "$root/bench/results"
 echo "== settled bed, tillage_sim vs LIGGGHTS 3.8 (2 threads vs 2 MPI ranks)"
 bash "$root/bench/liggghts/run_compare.sh" 50000 | tee "$root/bench/results/compare_50k.json"
+echo "== tool pass, tillage_sim vs LIGGGHTS 3.8 on the same bed and blade (2 threads vs 2 MPI ranks)"
+bash "$root/bench/liggghts/run_tool_pass.sh" 50000 | tee "$root/bench/results/compare_tool_pass_50k.json"
 echo "== tool pass: 0.3 m blade 100 mm deep at 1.6 m/s, 50 000 spheres; Bullet BVH vs our grid"
 "$bin/tillage_bench" --scene tool_pass --particles 50000 --steps 1000 --threads 2 | tee "$root/bench/results/tool_pass_50k.json"
 echo "== tool broad phase on the plough pass (quick profile): Bullet BVH vs our grid, medians of 3"

@@ -1,13 +1,14 @@
 // Throughput benchmark of the DEM core (a benchmark, never a timed test). Options: tillage_bench
 // --help (docs/cli.md).
 // Scene "settled_bed": monodisperse spheres d = 10 mm, 2650 kg/m3, G = 1e6 Pa, nu = 0.3, e = 0.3,
-// mu = 0.6, no rolling friction, no cohesion, gravity, a 0.5 x 0.25 m box with side and bottom
-// walls, dt = 1e-4 s. The bed is settled untimed first, then `--steps` steps are timed.
+// mu = 0.6, no rolling friction, no cohesion, gravity, a 0.5 x 0.25 m box with steel side and
+// bottom walls (e and mu as between spheres), dt = 1e-4 s. The bed is settled untimed first, then `--steps` steps are timed.
 // Prints one JSON object.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "dem/bed_file.h"
+#include "dem/mesh.h"
 #include "scene/runner.h"
 #include "tools/cli.h"
 
@@ -67,10 +69,25 @@ tillage::scene::Scenario settled_bed_scene(int particles) {
 }
 
 // Scene "tool_pass": the settled-bed material in a 0.8 x 0.4 m bin (50 000 spheres make a bed
-// about 0.14 m deep); a flat blade 0.3 m wide, 10 mm thick, 100 mm into the bed, pulled at 1.6 m/s.
+// about 0.14 m deep); a flat blade 0.3 m wide, 10 mm thick, 100 mm into the bed, pulled at 1.6 m/s,
+// steel (bench/liggghts/tool_pass.in runs the same blade in LIGGGHTS).
+const tillage::dem::Vec3 kBladeSize(0.01, 0.3, 0.15);
+const tillage::dem::Vec3 kBladeVelocity(1.6, 0.0, 0.0);
+constexpr double kBladeDepth = 0.1;
+constexpr long kBladeEntrySteps = 200;  // untimed: the blade enters the bed
+
+// The blade's pose at the start: its front face just behind the bin's rear wall (x = 0), its bottom
+// edge kBladeDepth under the bed's surface.
+Eigen::Isometry3d blade_start(double surface) {
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  start.translation() = tillage::dem::Vec3(-0.6 * kBladeSize.x(), 0.0, surface - kBladeDepth + 0.5 * kBladeSize.z());
+  return start;
+}
+
 struct ToolPassResult {
   double wall_s, tool_s, particle_steps_per_second;
   long contacts;
+  double mean_draft_n;  // the soil's force against the pull, mean over the timed steps
   nlohmann::ordered_json step_costs;
 };
 
@@ -80,24 +97,24 @@ ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad
   tools.set_query_cell(0.012);
   dem::ToolLinkSpec blade;
   blade.name = "blade";
-  blade.mesh = dem::make_box(dem::Vec3(0.01, 0.3, 0.15));
+  blade.mesh = dem::make_box(kBladeSize);
   blade.material = sim.materials().index_of("steel");
-  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
-  start.translation() = dem::Vec3(-0.006, 0.0, surface - 0.1 + 0.075);  // bottom edge 100 mm deep
-  tools.add(blade, std::make_shared<dem::LinearTrajectory>(start, dem::Vec3(1.6, 0, 0), 0.0));
+  tools.add(blade, std::make_shared<dem::LinearTrajectory>(blade_start(surface), kBladeVelocity, 0.0));
   sim.initialize();
-  sim.run(200);  // blade enters the bed (untimed)
+  sim.run(kBladeEntrySteps);
   tools.seconds_in_tools = 0.0;
   sim.reset_step_costs();
   const auto t0 = std::chrono::steady_clock::now();
   long contacts = 0;
+  double draft = 0.0;
   for (long k = 0; k < steps; ++k) {
     sim.step();
     contacts += tools.link(0).loads().contacts;
+    draft -= tools.link(0).loads().force.x();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {wall, tools.seconds_in_tools, static_cast<double>(sim.particles().size()) * steps / wall, contacts / steps,
-          step_costs(sim)};
+          draft / static_cast<double>(steps), step_costs(sim)};
 }
 
 // Scene "trimming": a scenario as written (only the sub-models it lists) against the same scenario
@@ -191,6 +208,23 @@ int bed_preparation(const std::string& path, const std::string& profile, int thr
   return 0;
 }
 
+// A bed as a LAMMPS/LIGGGHTS data file (atom_style granular: id type diameter density x y z), all
+// spheres type 1, so the peer code times exactly the same configuration; type 2, declared with no
+// atoms, is the walls' and the tool's steel. The box spans lo..hi.
+void write_lammps_data(const tillage::dem::Simulation& sim, const std::string& path, const tillage::dem::Vec3& lo,
+                       const tillage::dem::Vec3& hi) {
+  std::ofstream f(path);
+  f.precision(17);
+  const auto& p = sim.particles();
+  f << "tillage_bench bed\n\n" << p.size() << " atoms\n2 atom types\n\n"
+    << lo.x() << " " << hi.x() << " xlo xhi\n" << lo.y() << " " << hi.y() << " ylo yhi\n"
+    << lo.z() << " " << hi.z() << " zlo zhi\n\nAtoms\n\n";
+  for (size_t i = 0; i < p.size(); ++i)
+    f << i + 1 << " 1 " << 2 * p.radius[i] << " " << p.mass[i] / (4.0 / 3.0 * tillage::dem::kPi * std::pow(p.radius[i], 3))
+      << " " << p.x[i].x() << " " << p.x[i].y() << " " << p.x[i].z() << "\n";
+  if (!f) throw std::runtime_error("could not write " + path);
+}
+
 // The fields every benchmark result starts with, in this order (bench/run_bench.sh reads them).
 nlohmann::ordered_json result_head(const std::string& scene, size_t particles, long steps, int threads) {
   nlohmann::ordered_json j;
@@ -219,7 +253,9 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "OpenMP threads (0: all)")->check(CLI::Range(0, 1024));
   app.add_option("--broad-phase", broad_phase, "tool_pass: the tool broad phase timed")
       ->check(CLI::IsMember({"both", "bullet_bvh", "grid"}));
-  app.add_option("--write-lammps-data", lammps_data, "settled_bed: also write the settled bed as a LAMMPS data file");
+  app.add_option("--write-lammps-data", lammps_data,
+                 "settled_bed, tool_pass: also write the settled bed as a LAMMPS data file (tool_pass: and the blade "
+                 "at its start as FILE.blade.stl)");
   app.add_option("--bed", bed_file,
                  "settled_bed, tool_pass: the settled bed from this file when it exists (else poured and written "
                  "there), so that two builds time the same bed");
@@ -279,6 +315,20 @@ int main(int argc, char** argv) {
       }
       nlohmann::ordered_json j = result_head(scene_name, sim->particles().size(), steps, threads);
       j["bed_surface_m"] = top;
+      j["bin"] = {{"length_m", s.bin.length}, {"width_m", s.bin.width}};
+      const Eigen::Isometry3d start = blade_start(top);
+      j["blade"] = {{"start_x_m", start.translation().x()}, {"bottom_z_m", top - kBladeDepth},
+                    {"speed_m_s", kBladeVelocity.x()}, {"entry_steps", kBladeEntrySteps}};
+      if (!lammps_data.empty()) {
+        // The bed, and the blade at its start as an ASCII STL (LIGGGHTS' fix mesh/surface reads it):
+        // type 2 is steel, the walls' and the blade's material. The box holds the blade's travel.
+        const double z_lo = std::min(0.0, top - kBladeDepth - kBladeSize.x());  // a bed shallower than the blade's depth
+        write_lammps_data(*sim, lammps_data, tillage::dem::Vec3(-2.0 * kBladeSize.x(), -0.5 * s.bin.width, z_lo),
+                          tillage::dem::Vec3(s.bin.length, 0.5 * s.bin.width, top + kBladeSize.z()));
+        tillage::dem::TriangleMesh mesh = tillage::dem::make_box(kBladeSize);
+        for (auto& v : mesh.vertices) v = start * v;
+        tillage::dem::save_stl_ascii(mesh, lammps_data + ".blade.stl", "blade");
+      }
       std::vector<std::string> phases =
           broad_phase == "both" ? std::vector<std::string>{"bullet_bvh", "grid"} : std::vector<std::string>{broad_phase};
       for (const auto& bp : phases) {
@@ -290,6 +340,7 @@ int main(int argc, char** argv) {
                  {"tool_share_pct", 100.0 * r.tool_s / r.wall_s},
                  {"particle_steps_per_second", r.particle_steps_per_second},
                  {"mean_tool_contacts", r.contacts},
+                 {"mean_draft_N", r.mean_draft_n},
                  {"step_cost", r.step_costs}};
       }
       std::remove(bed.c_str());
@@ -298,19 +349,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!lammps_data.empty()) {
-      // The settled bed as a LAMMPS/LIGGGHTS data file (atom_style granular: id type diameter
-      // density x y z), so the peer code times exactly the same configuration.
-      std::ofstream f(lammps_data);
-      f.precision(17);
-      const auto& p = sim->particles();
       double zmax = 0.0;
-      for (size_t i = 0; i < p.size(); ++i) zmax = std::max(zmax, p.x[i].z() + p.radius[i]);
-      f << "tillage_bench settled bed\n\n" << p.size() << " atoms\n1 atom types\n\n"
-        << "0 " << s.bin.length << " xlo xhi\n" << -0.5 * s.bin.width << " " << 0.5 * s.bin.width << " ylo yhi\n"
-        << "0 " << zmax + 0.05 << " zlo zhi\n\nAtoms\n\n";
-      for (size_t i = 0; i < p.size(); ++i)
-        f << i + 1 << " 1 " << 2 * p.radius[i] << " " << p.mass[i] / (4.0 / 3.0 * tillage::dem::kPi * std::pow(p.radius[i], 3))
-          << " " << p.x[i].x() << " " << p.x[i].y() << " " << p.x[i].z() << "\n";
+      for (size_t i = 0; i < sim->particles().size(); ++i)
+        zmax = std::max(zmax, sim->particles().x[i].z() + sim->particles().radius[i]);
+      write_lammps_data(*sim, lammps_data, tillage::dem::Vec3(0.0, -0.5 * s.bin.width, 0.0),
+                        tillage::dem::Vec3(s.bin.length, 0.5 * s.bin.width, zmax + 0.05));
     }
     const long builds0 = sim->neighbor_list().builds();
     sim->reset_step_costs();
