@@ -118,16 +118,20 @@ bool ReposeRig::after_step() {
   return rested_;
 }
 
-// The heap: what left the funnel (below its outlet); the rest stayed in it (arched or cohesive).
-// Too little soil came out to stand as a heap (it arched or stuck in the funnel): no measurement.
-std::optional<metrics::ReposeMeasurement> ReposeRig::measure() const {
-  const dem::Particles heap = heap_grains();
+std::optional<metrics::ReposeMeasurement> read_heap(const dem::Particles& heap, size_t filled, const dem::Vec3& axis,
+                                                    double gravity, int azimuths) {
+  if (heap.size() < 50 || static_cast<double>(heap.size()) < kMinDischargedShare * static_cast<double>(filled))
+    return std::nullopt;
   try {
-    if (heap.size() < 50) throw dem::ConfigError("fewer than 50 grains left the funnel");
-    return metrics::measure_repose(heap, axis_, 0.0, sim_.config().gravity.norm(), s_.funnel.azimuths);
+    return metrics::measure_repose(heap, axis, 0.0, gravity, azimuths);
   } catch (const dem::ConfigError&) {
     return std::nullopt;
   }
+}
+
+// The heap: what left the funnel (below its outlet); the rest stayed in it (arched or cohesive).
+std::optional<metrics::ReposeMeasurement> ReposeRig::measure() const {
+  return read_heap(heap_grains(), filled_, axis_, sim_.config().gravity.norm(), s_.funnel.azimuths);
 }
 
 dem::Particles ReposeRig::heap_grains() const {
@@ -147,8 +151,8 @@ std::vector<Metric> ReposeRig::metrics() const {
                         {"gate_open_time_s", opened_at_},
                         {"heap_rested", rested_ ? 1.0 : 0.0},
                         {"rig_scale", s_.funnel.scale}};
-  // Too little soil came out to stand as a heap (it arched or stuck in the funnel): the run still
-  // reports what happened, with no angle.
+  // Too little soil came out to stand as the rig's heap (it arched or stuck in the funnel): the run
+  // still reports what happened, with no angle.
   const std::optional<metrics::ReposeMeasurement> r = measure();
   if (!r) {
     m.push_back({"angle_of_repose_deg", std::nan("")});

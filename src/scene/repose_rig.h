@@ -20,7 +20,7 @@ class ReposeRig {
   bool after_step();
   double end_time() const;
   std::vector<Metric> metrics() const;
-  // The heap's slopes as metrics() reports them; nothing when too little soil left the funnel.
+  // The heap's slopes as metrics() reports them (read_heap).
   std::optional<metrics::ReposeMeasurement> measure() const;
   dem::Vec3 axis() const { return axis_; }
   // Checkpoints: when the gate opened and whether the heap has rested.
@@ -37,6 +37,16 @@ class ReposeRig {
   size_t filled_ = 0;
   dem::Particles heap_grains() const;  // the grains below the outlet, with their velocities
 };
+
+// The least share of the filling whose heap is read: an outlet that arches holds most of the soil
+// in the funnel and lets a trickle build a small steep cone under it (1-3 % of the filling in the
+// arched runs of docs/validation.md, one of which read 53 deg from 3 %).
+constexpr double kMinDischargedShare = 0.5;
+
+// The heap's slopes, or nothing when fewer than 50 grains, or less than kMinDischargedShare of the
+// `filled` grains, make it (or no slope fits them).
+std::optional<metrics::ReposeMeasurement> read_heap(const dem::Particles& heap, size_t filled, const dem::Vec3& axis,
+                                                    double gravity, int azimuths);
 
 // Funnel wall: an open frustum about +z, outlet radius at z = 0 and top radius at z = height,
 // `segments` facets round and cut into `rings` bands up its height. The bands change no facet

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "metrics/repose.h"
+#include "scene/repose_rig.h"
 
 namespace tillage::metrics {
 namespace {
@@ -103,6 +104,17 @@ TEST(ReposeMetric, TooSmallAHeapIsRefused) {
   dem::Particles p;
   p.add_sphere(dem::Vec3::Zero(), 0.002, 2650, 0);
   EXPECT_THROW(measure_repose(p, dem::Vec3::Zero(), -0.002, kG, 3), dem::ConfigError);
+}
+
+// The rig reads a heap only when it is most of the filling: the same 35 deg cone is the heap of a
+// funnel that emptied, and a trickle under an arched outlet when the filling was three times it.
+TEST(ReposeMetric, TheRigReadsNoHeapUnderAnArchedOutlet) {
+  const dem::Particles p = cone_heap(35.0, 0.15, 0.002, 7);
+  const auto emptied = scene::read_heap(p, p.size(), dem::Vec3::Zero(), kG, 3);
+  ASSERT_TRUE(emptied.has_value());
+  EXPECT_NEAR(emptied->angle_deg, 35.0, 1.5);
+  EXPECT_TRUE(scene::read_heap(p, 2 * p.size(), dem::Vec3::Zero(), kG, 3).has_value());  // half: the bound
+  EXPECT_FALSE(scene::read_heap(p, 3 * p.size(), dem::Vec3::Zero(), kG, 3).has_value());
 }
 
 }  // namespace
