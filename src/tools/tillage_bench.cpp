@@ -2,8 +2,8 @@
 // --help (docs/cli.md).
 // Scene "settled_bed": monodisperse spheres d = 10 mm, 2650 kg/m3, G = 1e6 Pa, nu = 0.3, e = 0.3,
 // mu = 0.6, no rolling friction, no cohesion, gravity, a 0.5 x 0.25 m box with steel side and
-// bottom walls (e and mu as between spheres), dt = 1e-4 s. The bed is settled untimed first, then `--steps` steps are timed.
-// Prints one JSON object.
+// bottom walls (e and mu as between spheres), dt = 1e-4 s. The bed is settled untimed first, then
+// `--steps` steps are timed. Prints one JSON object.
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -320,9 +320,10 @@ int main(int argc, char** argv) {
       j["blade"] = {{"start_x_m", start.translation().x()}, {"bottom_z_m", top - kBladeDepth},
                     {"speed_m_s", kBladeVelocity.x()}, {"entry_steps", kBladeEntrySteps}};
       if (!lammps_data.empty()) {
-        // The bed, and the blade at its start as an ASCII STL (LIGGGHTS' fix mesh/surface reads it):
-        // type 2 is steel, the walls' and the blade's material. The box holds the blade's travel.
-        const double z_lo = std::min(0.0, top - kBladeDepth - kBladeSize.x());  // a bed shallower than the blade's depth
+        // The bed, and the blade at its start as an ASCII STL (LIGGGHTS' fix mesh/surface reads it).
+        // LIGGGHTS refuses a mesh outside its box: the box holds the blade's travel, and reaches
+        // below the floor when the bed is shallower than the blade's depth.
+        const double z_lo = std::min(0.0, top - kBladeDepth - kBladeSize.x());
         write_lammps_data(*sim, lammps_data, tillage::dem::Vec3(-2.0 * kBladeSize.x(), -0.5 * s.bin.width, z_lo),
                           tillage::dem::Vec3(s.bin.length, 0.5 * s.bin.width, top + kBladeSize.z()));
         tillage::dem::TriangleMesh mesh = tillage::dem::make_box(kBladeSize);
