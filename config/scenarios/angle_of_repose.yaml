@@ -13,14 +13,15 @@ materials:
 
 interactions:
 # Seed 000 printed 4.19 J/m2 for EDEM's grains, whose size it does not give; at the grains this
-# outlet passes half of it already holds the soil in the funnel (docs/validation.md). The surface energy below is
-# ours, from a sweep on this rig at its standard profile (1.2 mm grains) toward the paper's
-# measured 39 deg, everything else as printed at first. Surface energy alone does not reach it
-# before the outlet arches, so the soil-soil rolling friction was raised from the printed 0.051 to
-# 0.1, the top of seed 000's calibration range (0.05-0.1); the sweep's angles are in
-# docs/scenarios.md ("What runs found") and docs/validation.md. surface_energy_radius carries the
-# surface energy to other grain sizes. surface_energy is EDEM's JKR gamma.
-  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.25,
+# outlet passes a twentieth of it (0.2 J/m2) already arches the outlet (docs/validation.md). The
+# rolling friction is the printed 0.051 (EDEM's constant torque on each grain's own spin is our
+# constant_torque since 2026-12-18); the surface energy is ours, from a sweep on this rig at its
+# standard profile (1.2 mm grains) on those laws: the most cohesive soil swept that flows out
+# (docs/scenarios.md, "What runs found"): 36.9 deg against the measured 39 deg. The soil
+# calibrated on the old rolling law (0.25 J/m2, rolling friction 0.1) arches this outlet on the
+# new one. surface_energy_radius carries the surface energy to other grain sizes; surface_energy
+# is EDEM's JKR gamma.
+  - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 0.15,
      surface_energy_radius: 0.0012}
   - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
 

@@ -14,10 +14,12 @@ materials:
   - {name: steel, density: 7850, shear_modulus: 7.9e10, poisson: 0.3}
 
 interactions:
-# Seed 000's loam as calibrated on its repose rig here (config/scenarios/angle_of_repose.yaml): the
-# printed 4.19 J/m2 holds the soil in the rig's funnel at grains its outlet passes; the rig gives
+# Seed 000's loam as calibrated on its repose rig here on the rolling law before 2026-12-18: the
+# printed 4.19 J/m2 holds the soil in the rig's funnel at grains its outlet passes; the rig gave
 # 0.25 J/m2 at 1.2 mm grains, carried to this scene's grains by surface_energy_radius, and rolling
-# friction 0.1 (docs/validation.md). surface_energy is EDEM's JKR gamma (docs/scenarios.md, "What
+# friction 0.1 (docs/validation.md). On the present law that soil arches the rig's outlet, and the
+# rig's soil is 0.15 J/m2 with the printed 0.051 (config/scenarios/angle_of_repose.yaml); this
+# scene keeps the soil its validation records ran on until it is re-run with the new one. surface_energy is EDEM's JKR gamma (docs/scenarios.md, "What
 # runs found", for the change from the work of adhesion).
   - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.1, surface_energy: 0.25,
      surface_energy_radius: 0.0012}
