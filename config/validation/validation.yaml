@@ -112,9 +112,9 @@ why_missed:
     J/m2 and 0.051 it flows out and reads 34.1 deg at rest (azimuths 34.7 / 35.4 / 32.2), and at
     0.15 J/m2, the scenario's soil since, 36.9 deg at rest at 8.0 s (azimuths 37.2 / 36.2 / 37.2):
     one filling, 2.1 deg short of the measured 39 and 0.9 short of the paper's EDEM 37.75.
-    The torque that follows each grain's own spin resists the grains turning past each other in
-    the outlet where the old law, on the pair's relative rolling, let grains rolling together
-    pass, so a coefficient holds the outlet more. The five fillings of the goal have not yet run
+    Why the new law holds the outlet more is not measured; a likely reason: the torque follows
+    each grain's own spin, so it resists grains turning together as they pass the outlet, which
+    the old law, on the pair's relative rolling, left free. The five fillings of the goal have not yet run
     on the new soil (about 16-25 min each on 2 cores). The rest of this entry is the calibration on the old law.
     Seed 000's 4.19 J/m2 was for EDEM's grains, whose size it does not give; at the grains this
     18 mm outlet passes it holds the soil in the funnel (JKR pull-off 28 times a 1.8 mm grain's
