@@ -159,6 +159,13 @@ void NeighborList::bin_particles(const Particles& p, const Grid& g) {
   cell_items_.resize(n);
   std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t i = 0; i < n; ++i) cell_items_[fill[cell_index_[i]]++] = static_cast<uint32_t>(i);
+  make_room(cell_spheres_, n);
+  cell_spheres_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < static_cast<long>(n); ++k) {
+    const uint32_t j = cell_items_[k];
+    cell_spheres_[k] = {p.x[j].x(), p.x[j].y(), p.x[j].z(), p.radius[j]};
+  }
 }
 
 void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets,
@@ -179,6 +186,11 @@ void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uin
       const uint32_t i = static_cast<uint32_t>(li);
       const int c = static_cast<int>(cell_index_[i]);
       const int ix = c % g.nx, iy = (c / g.nx) % g.ny, iz = c / (g.nx * g.ny);
+      // The cells x-1, x, x+1 of a row follow each other in cell order: one run of items each row.
+      const int x_lo = std::max(ix - 1, 0), x_hi = std::min(ix + 1, g.nx - 1);
+      const Vec3& xi = p.x[i];
+      const double ri_reach = p.radius[i] + reach;
+      const int32_t clump_i = p.clump[i];
       const size_t before = out.size();
       for (int dz = -1; dz <= 1; ++dz) {
         const int z = iz + dz;
@@ -187,21 +199,17 @@ void NeighborList::find_pairs(const Particles& p, const Grid& g, std::vector<uin
           int y = iy + dy;
           if (periodic_.enabled) y = (y + g.ny) % g.ny;
           else if (y < 0 || y >= g.ny) continue;
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int x = ix + dx;
-            if (x < 0 || x >= g.nx) continue;
-            const int cc = (z * g.ny + y) * g.nx + x;
-            // A cell's items are in index order: one whose last is not above i holds no pair of i's.
-            if (cell_start_[cc] == cell_start_[cc + 1] || cell_items_[cell_start_[cc + 1] - 1] <= i) continue;
-            for (uint32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
-              const uint32_t j = cell_items_[k];
-              if (j <= i) continue;
-              if (p.clump[i] >= 0 && p.clump[i] == p.clump[j]) continue;  // rigid: no internal contacts
-              const double cut = p.radius[i] + p.radius[j] + reach;
-              Vec3 d = p.x[j] - p.x[i];
-              d.y() = periodic_.wrap(d.y());
-              if (d.squaredNorm() < cut * cut) out.push_back(j);
-            }
+          const int row = (z * g.ny + y) * g.nx;
+          const uint32_t end = cell_start_[row + x_hi + 1];
+          for (uint32_t k = cell_start_[row + x_lo]; k < end; ++k) {
+            const uint32_t j = cell_items_[k];
+            if (j <= i) continue;
+            const CellSphere& s = cell_spheres_[k];
+            const double cut = ri_reach + s.r;
+            const double dxx = s.x - xi.x(), dyy = periodic_.wrap(s.y - xi.y()), dzz = s.z - xi.z();
+            if (dxx * dxx + dyy * dyy + dzz * dzz >= cut * cut) continue;
+            if (clump_i >= 0 && clump_i == p.clump[j]) continue;  // rigid: no internal contacts
+            out.push_back(j);
           }
         }
       }
@@ -288,7 +296,8 @@ size_t NeighborList::bytes() const {
   for (const auto& t : thread_pairs_) thread_pairs += t.capacity() * 4;
   return (offsets_.capacity() + spare_offsets_.capacity() + neighbors_.capacity() + spare_neighbors_.capacity()) * 4 +
          (history_.capacity() + spare_history_.capacity()) * 8 + x_at_build_.capacity() * sizeof(Vec3) +
-         (cell_start_.capacity() + cell_items_.capacity() + cell_index_.capacity() + pair_count_.capacity()) * 4 + thread_pairs;
+         (cell_start_.capacity() + cell_items_.capacity() + cell_index_.capacity() + pair_count_.capacity()) * 4 +
+         cell_spheres_.capacity() * sizeof(CellSphere) + thread_pairs;
 }
 
 }  // namespace tillage::dem

@@ -66,8 +66,8 @@ class NeighborList {
   // cells a particle (a sparse, spread-out scene must not ask for a grid the size of its box).
   Grid make_grid(const Particles& p, double cells_per_particle) const;
   // The steps of build(): the particles sorted into the grid's cells (cell_start_, cell_items_,
-  // cell_index_); every pair within reach, as offsets and sorted neighbours; the history of the
-  // pairs that were in the old list, carried to their new places.
+  // cell_index_, cell_spheres_); every pair within reach, as offsets and sorted neighbours; the
+  // history of the pairs that were in the old list, carried to their new places.
   void bin_particles(const Particles& p, const Grid& g);
   void find_pairs(const Particles& p, const Grid& g, std::vector<uint32_t>& offsets, std::vector<uint32_t>& neighbors);
   void carry_history(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& neighbors,
@@ -85,6 +85,12 @@ class NeighborList {
   // scratch reused between builds: the cells, the pairs each thread found, and the arrays of the
   // list before last (the next list is built in them)
   std::vector<uint32_t> cell_start_, cell_items_, cell_index_, pair_count_;
+  // Each cell item's centre and radius beside it, in cell order: the pair search reads a row of
+  // three cells as one run of memory instead of gathering x, radius and clump from the particles.
+  struct CellSphere {
+    double x, y, z, r;
+  };
+  std::vector<CellSphere> cell_spheres_;
   std::vector<std::vector<uint32_t>> thread_pairs_;
   std::vector<uint32_t> spare_offsets_, spare_neighbors_;
   std::vector<double> spare_history_;
