@@ -69,6 +69,8 @@ ToolLink::ToolLink(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier)
   if (!carrier_) throw ConfigError("tool link " + spec_.name + ": needs a carrier trajectory");
   if (spec_.mesh.size() == 0) throw ConfigError("tool link " + spec_.name + ": empty mesh");
   if (spec_.mesh.normals.size() != spec_.mesh.size()) spec_.mesh.finalize();
+  mesh_lower_ = spec_.mesh.lower();
+  mesh_upper_ = spec_.mesh.upper();
   const double n = spec_.axis.norm();
   if (!(n > 0)) throw ConfigError("tool link " + spec_.name + ": joint axis must be non-zero");
   spec_.axis /= n;

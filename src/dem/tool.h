@@ -92,6 +92,9 @@ class ToolLink {
   ToolLink(ToolLinkSpec spec, std::shared_ptr<const Trajectory> carrier);
   const ToolLinkSpec& spec() const { return spec_; }
   const std::string& name() const { return spec_.name; }
+  // The mesh's bounding box in the link frame (the mesh is rigid: worked out once).
+  const Vec3& mesh_lower() const { return mesh_lower_; }
+  const Vec3& mesh_upper() const { return mesh_upper_; }
   // Link frame and twist at time t for the current joint angle and rate.
   Pose pose(double t) const;
   double angle() const { return angle_; }
@@ -110,6 +113,7 @@ class ToolLink {
  private:
   ToolLinkSpec spec_;
   std::shared_ptr<const Trajectory> carrier_;
+  Vec3 mesh_lower_, mesh_upper_;
   double angle_ = 0.0, rate_ = 0.0;
   LinkLoads loads_;
   std::deque<std::pair<double, LinkLoads>> history_;

@@ -129,6 +129,36 @@ class ToolForceEngine final : public ForceEngine {
     uint32_t index;
     uint8_t images;  // bit k: image k lies in the link's padded world box
   };
+  // One sphere image's triangle look-up, made over a box wider than its reach by a slack: the mesh
+  // is rigid, so while the sphere stays inside that box less its reach (in the link frame), the
+  // triangles it can touch are among the ones found, and the tree need not be walked again.
+  struct Lookup {
+    uint32_t index;
+    int image;
+    Vec3 at;            // the sphere's centre in the link frame when looked up
+    double reach;       // the sphere's reach it was made for
+    double half_width;  // of the box looked up around `at`
+    uint32_t first, count;  // its triangles in LookupCache::triangles
+  };
+  // One thread's look-ups for one link, in sphere order (its static share of the spheres): each
+  // step reads the last step's and writes the next.
+  struct LookupCache {
+    std::vector<Lookup> lookups, next_lookups;
+    std::vector<uint32_t> triangles, next_triangles;
+    size_t cursor = 0;
+    long made = 0, reused = 0;  // this step's
+    void start_step(bool reuse) {
+      next_lookups.clear();
+      next_triangles.clear();
+      if (!reuse) lookups.clear();
+      cursor = 0;
+      made = reused = 0;
+    }
+    void end_step() {
+      lookups.swap(next_lookups);
+      triangles.swap(next_triangles);
+    }
+  };
 
  public:
   using Coefficients = typename Model::Coefficients;
@@ -195,6 +225,18 @@ class ToolForceEngine final : public ForceEngine {
     worst_ = load_overlap(r, prefix + ".worst");
   }
 
+  // Look-ups are by sphere index and thread share: a new order or count starts them afresh.
+  void on_permute(const std::vector<uint32_t>&, const std::vector<uint32_t>&) override { lookups_.clear(); }
+  void on_resize(size_t) override { lookups_.clear(); }
+  size_t bytes() const override {
+    size_t b = 0;
+    for (const auto& link : lookups_)
+      for (const LookupCache& c : link)
+        b += (c.lookups.capacity() + c.next_lookups.capacity()) * sizeof(Lookup) +
+             (c.triangles.capacity() + c.next_triangles.capacity()) * sizeof(uint32_t);
+    return b;
+  }
+
   void compute(StepContext& ctx) override {
     const auto start = std::chrono::steady_clock::now();
     Particles& p = ctx.particles;
@@ -205,6 +247,8 @@ class ToolForceEngine final : public ForceEngine {
     if (tools_.record_contacts) tools_.last_contacts.clear();
     const Coefficients* table = coefficients_.refresh();
     const int nt = omp_threads();
+    if (lookups_.size() != tools_.size() || (!lookups_.empty() && static_cast<int>(lookups_[0].size()) != nt))
+      lookups_.assign(tools_.size(), std::vector<LookupCache>(nt));
     for (size_t li = 0; li < tools_.size(); ++li) {
       const LinkFrame f = frame(li, t, r_max, table);
       std::vector<ThreadSums> sums(nt);
@@ -217,6 +261,8 @@ class ToolForceEngine final : public ForceEngine {
         std::vector<NearSphere>& near = near_[th];
         broad_phase(p, f, near);
         Scratch scratch;
+        scratch.lookups = &lookups_[li][th];
+        scratch.lookups->start_step(tools_.reuse_lookups);
         for (const NearSphere& ns : near) {
           const size_t i = ns.index;
           const Coefficients& pc = table[p.material[i] * f.materials + f.tool_material];
@@ -226,6 +272,11 @@ class ToolForceEngine final : public ForceEngine {
           apply_forces(p, i, f, pc, ctx.dt, now, sums[th]);
           sums[th].fresh.emplace_back(p.id[i], now);
         }
+        scratch.lookups->end_step();
+      }
+      for (const LookupCache& c : lookups_[li]) {
+        tools_.lookups_made += c.made;
+        tools_.lookups_reused += c.reused;
       }
       finish_link(li, f, sums, t, ctx.dt);
     }
@@ -258,6 +309,7 @@ class ToolForceEngine final : public ForceEngine {
   struct Scratch {  // reused across the spheres of one thread
     std::vector<uint32_t> cand;
     std::vector<ClosestPoint> hits, acc;
+    LookupCache* lookups = nullptr;
   };
 
   LinkFrame frame(size_t li, double t, double r_max, const Coefficients* table) const {
@@ -287,8 +339,8 @@ class ToolForceEngine final : public ForceEngine {
     // No sphere reaches further than margin, so the box tests only skip spheres that would find
     // no triangle within reach; the exact reach is worked out for the few left.
     const double margin = r_max + reach_extra;
-    f.lo = f.mesh->lower() - Vec3::Constant(margin);
-    f.hi = f.mesh->upper() + Vec3::Constant(margin);
+    f.lo = link.mesh_lower() - Vec3::Constant(margin);
+    f.hi = link.mesh_upper() + Vec3::Constant(margin);
     // The world box needs no transform to test, so a tight first pass over all spheres keeps only
     // the few near the link, and the costly per-image work runs on those alone.
     f.world_lo = Vec3::Constant(std::numeric_limits<double>::infinity());
@@ -346,8 +398,7 @@ class ToolForceEngine final : public ForceEngine {
         if constexpr (Model::kReachesBeyondContact) reach += Model::reach(pc, ri);
       }
       if (f.section && (xi.y() < f.section_lo - reach || xi.y() > f.section_hi + reach)) continue;
-      s.cand.clear();
-      query.query(xl - Vec3::Constant(reach), xl + Vec3::Constant(reach), s.cand);
+      triangles_near(query, *f.mesh, static_cast<uint32_t>(i), image, xl, reach, ri, *s.lookups, s.cand);
       // Closest point on every nearby triangle, within reach (and within a section: the
       // tool's part outside it is another section's).
       s.hits.clear();
@@ -363,6 +414,41 @@ class ToolForceEngine final : public ForceEngine {
       one_per_feature(*f.mesh, image_y, s, now);
     }
     return now;
+  }
+
+  // Into out, every triangle within reach of xl, and maybe some more: the last step's look-up of
+  // this sphere image if its box still holds the sphere's reach, else a new look-up over a box
+  // wider all round by a slack of half a radius. A look-up keeps the triangles within reach plus
+  // twice the slack (more than the root of 3 the box's corners allow); the closest-point test that
+  // follows keeps the same triangles in the same order as a look-up of its own would (a wider box
+  // walks the same tree in the same order).
+  static void triangles_near(const TriangleQuery& query, const TriangleMesh& mesh, uint32_t i, int image, const Vec3& xl,
+                             double reach, double radius, LookupCache& c, std::vector<uint32_t>& out) {
+    out.clear();
+    const std::vector<Lookup>& old = c.lookups;
+    while (c.cursor < old.size() && (old[c.cursor].index < i || (old[c.cursor].index == i && old[c.cursor].image < image)))
+      ++c.cursor;
+    Lookup next;
+    if (c.cursor < old.size() && old[c.cursor].index == i && old[c.cursor].image == image && old[c.cursor].reach == reach &&
+        (xl - old[c.cursor].at).cwiseAbs().maxCoeff() + reach <= old[c.cursor].half_width) {
+      next = old[c.cursor];
+      out.assign(c.triangles.begin() + next.first, c.triangles.begin() + next.first + next.count);
+      ++c.reused;
+    } else {
+      ++c.made;
+      const double slack = 0.5 * radius, keep = reach + 2.0 * slack;
+      next = {i, image, xl, reach, reach + slack, 0, 0};
+      query.query(xl - Vec3::Constant(next.half_width), xl + Vec3::Constant(next.half_width), out);
+      out.erase(std::remove_if(out.begin(), out.end(),
+                               [&](uint32_t tri) {
+                                 return (closest_point_on_triangle(mesh, tri, xl).point - xl).squaredNorm() >= keep * keep;
+                               }),
+                out.end());
+    }
+    next.first = static_cast<uint32_t>(c.next_triangles.size());
+    next.count = static_cast<uint32_t>(out.size());
+    c.next_triangles.insert(c.next_triangles.end(), out.begin(), out.end());
+    c.next_lookups.push_back(next);
   }
 
   // One contact per feature: faces first; an edge only if neither of its triangles has a face
@@ -489,6 +575,7 @@ class ToolForceEngine final : public ForceEngine {
   PeriodicY periodic_;
   std::vector<std::unordered_map<uint32_t, Contacts>> history_;  // per link, keyed by particle id
   std::vector<std::vector<NearSphere>> near_;                     // per thread, reused across links and steps
+  std::vector<std::vector<LookupCache>> lookups_;                 // per link and thread
   OverlapRecord worst_;
 };
 

@@ -51,6 +51,11 @@ class ToolSet {
   PeriodicTools periodic_tools = PeriodicTools::repeat;
   std::vector<ToolContactRecord> last_contacts;
   double seconds_in_tools = 0.0;  // wall time spent in the tool engine
+  // A sphere's triangle look-up is kept from step to step while it stays within a slack of where
+  // it was made (the tool engine's Lookup); false: every step walks the tree afresh (the look-ups'
+  // reference, in the tests and benches). The counts are the look-ups made and kept since the start.
+  bool reuse_lookups = true;
+  long lookups_made = 0, lookups_reused = 0;
   // Checkpoints: every link's joint and loads (the links themselves come from the scene).
   void save_state(StateWriter& w) const;
   void load_state(const StateReader& r);

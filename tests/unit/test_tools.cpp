@@ -325,6 +325,56 @@ TEST(Mesh, FunnelBandsKeepTheFacetsAndShrinkTheTriangles) {
   EXPECT_THROW(scene::make_funnel(r0, r1, h, n, 0), dem::ConfigError);
 }
 
+// Grains falling through seed 000's funnel, once with each sphere's triangle look-up kept from
+// step to step (while the sphere stays within its slack) and once walking the tree every step:
+// the look-ups only save work, so every position, velocity and spin must come out bit for bit the
+// same, and the kept run must have reused most of its look-ups.
+dem::ToolSet* funnel_pour(dem::Simulation& sim, bool reuse) {
+  auto& p = sim.particles();
+  const double r = 0.0025, r0 = 0.009, r1 = 0.060, h = 0.133;
+  for (double z = 0.03; z < 0.07; z += 2.2 * r)
+    for (double x = -0.05; x < 0.05; x += 2.2 * r)
+      for (double y = -0.05; y < 0.05; y += 2.2 * r)
+        if (std::hypot(x, y) < r0 + (r1 - r0) * z / h - 1.6 * r) p.add_sphere(Vec3(x, y, z), r, kRho, 0);
+  dem::ToolSet& tools = sim.enable_tools();
+  dem::ToolLinkSpec s;
+  s.name = "funnel";
+  s.mesh = scene::make_funnel(r0, r1, h, 24, scene::funnel_rings(r1, h, 24));
+  s.material = 1;
+  tools.add(s, moving(Vec3::Zero(), Vec3::Zero()));
+  tools.reuse_lookups = reuse;
+  sim.initialize();
+  return &tools;
+}
+
+TEST(ToolContact, KeptTriangleLookupsGiveTheSameRunAsFreshOnes) {
+  dem::PairParameters pp;
+  pp.set("restitution", 0.3);
+  pp.set("friction", 0.5);
+  const auto materials = one_material(kG, kNu, kRho, pp, true);
+  const auto cfg = config("hertz_mindlin", "mindlin", 1e-5, Vec3(0, 0, -9.81));
+  dem::Simulation kept(materials, cfg), fresh(materials, cfg);
+  dem::ToolSet* kept_tools = funnel_pour(kept, true);
+  dem::ToolSet* fresh_tools = funnel_pour(fresh, false);
+  ASSERT_GT(kept.particles().size(), 200u);
+  int most_contacts = 0;
+  for (int k = 0; k < 4000; ++k) {
+    kept.step();
+    fresh.step();
+    most_contacts = std::max(most_contacts, kept_tools->link(0).loads().contacts);
+  }
+  EXPECT_GT(most_contacts, 20);  // the grains lean on the funnel wall
+  const auto& a = kept.particles();
+  const auto& b = fresh.particles();
+  for (size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]) << "sphere " << i;
+    ASSERT_EQ(a.v[i], b.v[i]) << "sphere " << i;
+    ASSERT_EQ(a.omega[i], b.omega[i]) << "sphere " << i;
+  }
+  EXPECT_EQ(fresh_tools->lookups_reused, 0);
+  EXPECT_GT(kept_tools->lookups_reused, 10 * kept_tools->lookups_made);
+}
+
 }  // namespace
 }  // namespace tillage::test
 
