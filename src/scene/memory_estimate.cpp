@@ -81,13 +81,14 @@ MemoryEstimate estimate_memory(const Scenario& s, int threads) {
                                        n * (4 + sizeof(dem::Vec3)));
   // The list at a rebuild: old and new offsets, neighbours and histories side by side, the
   // per-thread lists the new one is gathered from, the positions of the last build, and the
-  // cell grid (at most 64 cells a sphere, fewer when the bin is smaller than that).
+  // cell grid (at most 64 cells a sphere, fewer when the bin is smaller than that) with each
+  // sphere's centre and radius in cell order.
   const double cell = 2.0 * r_max + range + skin;
   const double bin_cells = s.bin.length * s.bin.width * std::max(s.bin.depth, s.funnel.outlet_height + s.funnel.height) /
                            (cell * cell * cell);
   const double cells = std::min(64.0 * n + 64.0, bin_cells);
   e.parts.emplace_back("neighbour list", 2.0 * (4.0 * n + entries * (4.0 + 8.0 * stride)) + 4.0 * entries + 4.0 * n +
-                                             n * sizeof(dem::Vec3) + 4.0 * (cells + 2.0 * n));
+                                             n * sizeof(dem::Vec3) + 4.0 * (cells + 2.0 * n) + n * 4.0 * sizeof(double));
   // Thread 0 adds into the particles' own force and torque: the other threads have buffers.
   e.parts.emplace_back("force buffers", (T - 1.0) * n * 2.0 * sizeof(dem::Vec3));
   // Walls keep the spheres within reach of them (floor and sides of the bed), with history.
