@@ -88,6 +88,7 @@ struct ToolPassResult {
   double wall_s, tool_s, particle_steps_per_second;
   long contacts;
   double mean_draft_n;  // the soil's force against the pull, mean over the timed steps
+  long neighbor_rebuilds;  // in the timed steps
   nlohmann::ordered_json step_costs;
 };
 
@@ -104,6 +105,7 @@ ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad
   sim.run(kBladeEntrySteps);
   tools.seconds_in_tools = 0.0;
   sim.reset_step_costs();
+  const long builds0 = sim.neighbor_list().builds();
   const auto t0 = std::chrono::steady_clock::now();
   long contacts = 0;
   double draft = 0.0;
@@ -114,7 +116,7 @@ ToolPassResult tool_pass(tillage::dem::Simulation& sim, const std::string& broad
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {wall, tools.seconds_in_tools, static_cast<double>(sim.particles().size()) * steps / wall, contacts / steps,
-          draft / static_cast<double>(steps), step_costs(sim)};
+          draft / static_cast<double>(steps), sim.neighbor_list().builds() - builds0, step_costs(sim)};
 }
 
 // Scene "trimming": a scenario as written (only the sub-models it lists) against the same scenario
@@ -342,6 +344,7 @@ int main(int argc, char** argv) {
                  {"particle_steps_per_second", r.particle_steps_per_second},
                  {"mean_tool_contacts", r.contacts},
                  {"mean_draft_N", r.mean_draft_n},
+                 {"neighbor_rebuilds", r.neighbor_rebuilds},
                  {"step_cost", r.step_costs}};
       }
       std::remove(bed.c_str());
