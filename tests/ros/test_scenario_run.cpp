@@ -1,8 +1,10 @@
 // rostest of one scenario through the node set (tests/ros/scenario_run.launch): /clock advances,
 // the TF tree reaches every listed frame, a wrench per tool link arrives at every control tick and
 // the soil state at its cloud period, the run ends by itself, metrics.json holds every expected key
-// with a finite value in its physically possible range, metrics_node wrote its files, and the bag
-// holds the recorded topics. Expectations: tests/ros/scenarios/<scenario>.yaml.
+// with a finite value (metric_keys: values checked elsewhere, by the unit tests and make validate)
+// and every bounded one inside bounds the scene sets (metric_ranges: the depth the hitch or the
+// wheels hold, the sign of a draft), metrics_node wrote its files, and the bag holds the recorded
+// topics. Expectations: tests/ros/scenarios/<scenario>.yaml.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
@@ -91,6 +93,7 @@ void check_scenario_run() {
   const auto links = string_list(pnh, "wrench_links");
   const auto recorded = string_list(pnh, "bag_topics");
   const auto expected = ranges(pnh);
+  const auto present = string_list(pnh, "metric_keys");
 
   tf2_ros::Buffer tf(ros::Duration(100.0));
   tf2_ros::TransformListener listener(tf);
@@ -122,6 +125,10 @@ void check_scenario_run() {
 
   const auto j = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   const auto& m = j.at("metrics");
+  for (const auto& key : present) {
+    ASSERT_TRUE(m.contains(key)) << scenario << ": metrics.json lacks " << key;
+    EXPECT_TRUE(m[key].is_number() && std::isfinite(m[key].get<double>())) << scenario << ": " << key << " is not finite (" << m[key] << ")";
+  }
   for (const auto& [key, range] : expected) {
     ASSERT_TRUE(m.contains(key)) << scenario << ": metrics.json lacks " << key;
     ASSERT_TRUE(m[key].is_number()) << scenario << ": " << key << " is not finite (" << m[key] << ")";

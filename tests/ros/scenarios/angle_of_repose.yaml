@@ -5,11 +5,8 @@ control_period: 0.01
 frames: []
 wrench_links: []
 bag_topics: [/clock, /soil/height_map, /soil_dem/metrics]
+# Present and finite; their values are checked by the unit tests and make validate.
+metric_keys: [particles, steps, sim_time_s, wall_time_s, real_time_factor, angle_of_repose_deg]
+# A bound the rig sets: the soil flows out of the funnel.
 metric_ranges:
-  particles: [100, 1.0e+7]
-  steps: [1, 1.0e+9]
-  sim_time_s: [0.1, 100]
-  wall_time_s: [0, 1.0e+4]
-  real_time_factor: [0, 1.0e+3]
   discharged_pct: [1, 100]            # cohesionless at CI size: the soil must flow out
-  angle_of_repose_deg: [0, 90]

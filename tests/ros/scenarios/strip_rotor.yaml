@@ -4,19 +4,8 @@ control_period: 0.005   # the scenario's run.control_period: one wrench per tick
 frames: [base_link, implement_hitch, rotor]
 wrench_links: [rotor]
 bag_topics: [/clock, /tf, /tf_static, /joint_states, /implement/draft, /soil/height_map, /metrics/online, /soil_dem/metrics, /soil_dem/wrench/rotor]
-# Every tillage run (issue 6): the keys and what is physically possible for them at CI size.
+# Present and finite; their values are checked by the unit tests and make validate.
+metric_keys: [particles, steps, sim_time_s, wall_time_s, real_time_factor, draft_force_N_mean, vertical_force_N_mean, lateral_force_N_mean, tillage_depth_stability_pct, power_kW_mean, crushing_rate_pct, clod_mass_under_40mm_pct, shaft_torque_Nm_mean]
+# A bound the scene sets: the depth its hitch holds (a turning tool may push or pull, so no sign).
 metric_ranges:
-  particles: [100, 1.0e+7]
-  steps: [1, 1.0e+9]
-  sim_time_s: [0.1, 10]
-  wall_time_s: [0, 1.0e+4]
-  real_time_factor: [0, 1.0e+3]
-  draft_force_N_mean: [-2.0e+4, 2.0e+4]   # a forward-turning rotor may push the machine along
-  vertical_force_N_mean: [-2.0e+4, 2.0e+4]
-  lateral_force_N_mean: [-2.0e+4, 2.0e+4]
   tillage_depth_mm_mean: [219, 221]   # the depth reference (the subsoilers' tips) at 220 mm
-  tillage_depth_stability_pct: [0, 100]
-  power_kW_mean: [-200, 200]
-  crushing_rate_pct: [0, 100]
-  clod_mass_under_40mm_pct: [0, 100]
-  shaft_torque_Nm_mean: [-1.0e+4, 1.0e+4]
