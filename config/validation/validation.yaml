@@ -103,19 +103,20 @@ best_of:
 # Why we think a goal is missed, printed only next to a miss (docs/validation.md says which).
 why_missed:
   repose_angle: >-
-    [The record is from build 0229b8b6, before 2026-12-18's contact laws (EDEM's gamma, and the
-    constant rolling torque on each grain's own spin); on those laws its soil arches the outlet.]
-    On this build (standard, 2026-12-24) the recorded soil (0.25 J/m2, rolling friction 0.1)
-    arches: 1.45, 1.18 and 2.25 % of the soil left the funnel for seeds 21-23 before the flow
-    stopped, so there is no heap. With the printed rolling friction 0.051 it arches as well (3.0 %
-    out, and 25 % at 0.2 J/m2); without rolling friction it flows out and reads 24.7 deg; at 0.1
-    J/m2 and 0.051 it flows out and reads 34.1 deg at rest (azimuths 34.7 / 35.4 / 32.2), and at
-    0.15 J/m2, the scenario's soil since, 36.9 deg at rest at 8.0 s (azimuths 37.2 / 36.2 / 37.2):
-    one filling, 2.1 deg short of the measured 39 and 0.9 short of the paper's EDEM 37.75.
+    [The record holds the fillings run so far on this build; the five of the goal are seeds 21-25,
+    about 21 min each on 2 cores (seed 21: 1278 s).]
+    On 2026-12-18's contact laws (EDEM's gamma, and the constant rolling torque on each grain's
+    own spin) the soil calibrated on the old law (0.25 J/m2, rolling friction 0.1, build 0229b8b6)
+    arches the outlet: 1.45, 1.18 and 2.25 % of the soil left the funnel for seeds 21-23 before
+    the flow stopped, so there is no heap. With the printed rolling friction 0.051 it arches as
+    well (3.0 % out, and 25 % at 0.2 J/m2); without rolling friction it flows out and reads 24.7
+    deg; at 0.1 J/m2 and 0.051 it flows out and reads 34.1 deg at rest (azimuths 34.7 / 35.4 /
+    32.2), and at 0.15 J/m2, the scenario's soil since, seed 21 reads 36.87 deg at rest at 8.0 s
+    (azimuths 37.2 / 36.2 / 37.2; the same to the last digit on this build and the one before it),
+    2.1 deg short of the measured 39 and 0.9 short of the paper's EDEM 37.75.
     Why the new law holds the outlet more is not measured; a likely reason: the torque follows
     each grain's own spin, so it resists grains turning together as they pass the outlet, which
-    the old law, on the pair's relative rolling, left free. The five fillings of the goal have not yet run
-    on the new soil (about 16-25 min each on 2 cores). The rest of this entry is the calibration on the old law.
+    the old law, on the pair's relative rolling, left free. The rest of this entry is the calibration on the old law.
     Seed 000's 4.19 J/m2 was for EDEM's grains, whose size it does not give; at the grains this
     18 mm outlet passes it holds the soil in the funnel (JKR pull-off 28 times a 1.8 mm grain's
     weight), and at the quick profile's five diameters the outlet nearly jams even without

@@ -16,8 +16,8 @@ interactions:
   - soil
   restitution: 0.282
   friction: 0.629
-  rolling_friction: 0.1
-  surface_energy: 0.5
+  rolling_friction: 0.051
+  surface_energy: 0.15
   surface_energy_radius: 0.0012
 - pair:
   - soil
