@@ -125,15 +125,16 @@ void check_scenario_run() {
 
   const auto j = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   const auto& m = j.at("metrics");
-  for (const auto& key : present) {
+  // Every listed metric is there and finite; the bounded ones inside their bounds.
+  std::vector<std::string> listed = present;
+  for (const auto& [key, range] : expected) listed.push_back(key);
+  for (const auto& key : listed) {
     ASSERT_TRUE(m.contains(key)) << scenario << ": metrics.json lacks " << key;
-    EXPECT_TRUE(m[key].is_number() && std::isfinite(m[key].get<double>())) << scenario << ": " << key << " is not finite (" << m[key] << ")";
+    ASSERT_TRUE(m[key].is_number() && std::isfinite(m[key].get<double>())) << scenario << ": " << key << " is not finite (" << m[key] << ")";
   }
   for (const auto& [key, range] : expected) {
-    ASSERT_TRUE(m.contains(key)) << scenario << ": metrics.json lacks " << key;
-    ASSERT_TRUE(m[key].is_number()) << scenario << ": " << key << " is not finite (" << m[key] << ")";
     const double v = m[key].get<double>();
-    EXPECT_TRUE(std::isfinite(v) && v >= range[0] && v <= range[1])
+    EXPECT_TRUE(v >= range[0] && v <= range[1])
         << scenario << ": " << key << " = " << v << " outside [" << range[0] << ", " << range[1] << "]";
   }
   EXPECT_FALSE(j.at("active_modules").empty());
