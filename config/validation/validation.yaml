@@ -102,51 +102,6 @@ best_of:
 
 # Why we think a goal is missed, printed only next to a miss (docs/validation.md says which).
 why_missed:
-  repose_angle: >-
-    [The record holds the fillings run so far on this build; the five of the goal are seeds 21-25,
-    about 21 min each on 2 cores (seed 21: 1278 s).]
-    On 2026-12-18's contact laws (EDEM's gamma, and the constant rolling torque on each grain's
-    own spin) the soil calibrated on the old law (0.25 J/m2, rolling friction 0.1, build 0229b8b6)
-    arches the outlet: 1.45, 1.18 and 2.25 % of the soil left the funnel for seeds 21-23 before
-    the flow stopped, so there is no heap. With the printed rolling friction 0.051 it arches as
-    well (3.0 % out, and 25 % at 0.2 J/m2); without rolling friction it flows out and reads 24.7
-    deg; at 0.1 J/m2 and 0.051 it flows out and reads 34.1 deg at rest (azimuths 34.7 / 35.4 /
-    32.2), and at 0.15 J/m2, the scenario's soil since, seed 21 reads 36.87 deg at rest at 8.0 s
-    (azimuths 37.2 / 36.2 / 37.2; the same to the last digit on this build and the one before it),
-    2.1 deg short of the measured 39 and 0.9 short of the paper's EDEM 37.75.
-    Why the new law holds the outlet more is not measured; a likely reason: the torque follows
-    each grain's own spin, so it resists grains turning together as they pass the outlet, which
-    the old law, on the pair's relative rolling, left free. The rest of this entry is the calibration on the old law.
-    Seed 000's 4.19 J/m2 was for EDEM's grains, whose size it does not give; at the grains this
-    18 mm outlet passes it holds the soil in the funnel (JKR pull-off 28 times a 1.8 mm grain's
-    weight), and at the quick profile's five diameters the outlet nearly jams even without
-    cohesion. So this run is at the rig's standard profile (12 000 grains of 1.2 mm, 7.5
-    diameters), where we swept the soil-soil surface energy alone, everything else as printed,
-    one run each (2026-12-17): 20.7 / 25.5 / 33.7 / 35.7 / 35.2 deg at 0 / 0.2 / 0.4 / 0.5 / 0.54
-    J/m2, each heap at rest, and at 0.6 the outlet arches: 0.9 % of the soil leaves the funnel and
-    there is no heap (0.55 read 40.2 deg on a heap still being fed, 96 % out, which the goal's
-    `heap_rested` condition now refuses). The scenario carries 0.5, the most cohesive soil swept
-    that still flows. The surface energy alone stops near 36 deg, so the second parameter was the
-    rolling friction, raised from the printed 0.051 to 0.1, the top of the paper's range: 36.3 deg
-    at rest (azimuths 39.0 / 35.8 / 34.2; the heap read 39.6 deg at 8.5 s while it was still
-    slumping, and rested at 8.9 s). That is 2.7 deg short of the measured 39 deg and 1.4 deg short
-    of the paper's own EDEM 37.75 deg, with a spread of 4.8 deg between the azimuths of one heap
-    (the paper took 3 azimuths of 5 repeats). Much of the miss is resolution: the rig's grain-size
-    ladder (docs/accuracy.md), one heap volume with the soil carried by surface_energy_radius,
-    reads 30.7 / 36.3 / 39.7 / 42.2 deg at 1.4 / 1.2 / 1.0 / 0.9 mm, every heap but the coarsest at
-    rest, and it does not settle: 1.0 mm is still 5.9 % below 0.9 mm, a step of 2.5 deg against
-    azimuth spreads of 1.8 deg. So a calibration at 1.2 mm fits the grain size as much as the soil,
-    and no grain size here is the soil's own; the goal stays judged at the rig the soil was
-    calibrated on, not at the size that happens to read 39. The climb is not the surface-energy
-    scaling: scaled to keep each grain's pull-off against its weight, the 1.0 mm heap reads 39.6
-    deg, as with surface_energy_radius. Nor is the time step converged: at half the default step
-    the 1.2 mm outlet arches and no heap forms (3.3 % out), where two fillings at the default step
-    flow out and read 36.3 and 35.8 deg. The calibration is of the soil and the default step
-    together; a finer grain or step needs its own. The paper calibrated four
-    parameters together (surface energy, restitution, rolling and static friction, Box-Behnken
-    over 29 runs; `tillage_doe calibrate-repose` builds that design); it needs a grain size at which
-    the angle stops moving first (73 min a run at 0.9 mm), and is a job of its own, not a hand step
-    per number.
   rotor_crushing: >-
     Run 2026-12-24 at standard (103 300 grains of 7 mm, 1.8 s of pass, 1450 s) with the breaking
     stretch chosen on seed 001's single tooth (break_ratio 1.19), carried unchanged, so this row
@@ -256,6 +211,21 @@ why_missed:
 
 # Notes on goals met, where the reading needs a caveat (printed under the misses).
 notes:
+  repose_angle: >-
+    Met since 2026-12-25 on the five fillings of the goal (seeds 21-25, the rig's standard profile:
+    12 000 grains of 1.2 mm, soil 0.15 J/m2 with the printed rolling friction 0.051, every heap at
+    rest, all of the soil out): 36.87, 40.15, 41.85, 40.79 and 38.36 deg, the 15 azimuth readings
+    pooled 39.60 deg against the measured 39 (the paper's EDEM 37.75). The goal is met by 0.6 deg,
+    less than the fillings' own standard error (their standard deviation 1.99 deg over the root of
+    5: 0.89; the readings' pooled error 0.64 counts a heap's three azimuths as independent, which
+    they are not): one filling, as the record held before, cannot tell 37 from 41 deg. Each filling
+    took 1016-1725 s on 2 cores (1278 s with the machine otherwise idle). How the soil was chosen
+    (the surface energy swept on this rig, on the contact laws of 2026-12-18; 0.2 J/m2 arches the
+    outlet, 0.1 reads 34.1 deg) is in docs/scenarios.md, "What runs found". Two limits stay: the
+    angle was not converged in grain size on the old laws (docs/accuracy.md: the rig's ladder of
+    2026-12-17 climbs 2.5 deg a step below 1.2 mm; not re-run on these), so the calibration is of
+    the soil at this grain size and the default step together; and only the surface energy was calibrated, where the paper fitted four parameters
+    together (Box-Behnken over 29 runs; `tillage_doe calibrate-repose` builds that design).
   plough_fall_rate: >-
     Met since 2026-12-24, by the box's reading, not by a steady pass. The standard run (8 mm
     grains, 214 000 spheres in a 1.2 m wide bin, the bed poured as four tiles in 78 s, the pass
