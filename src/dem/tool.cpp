@@ -38,6 +38,18 @@ void SampledTrajectory::add(double t, const Eigen::Isometry3d& pose) {
   poses_.push_back(pose);
 }
 
+void SampledTrajectory::drop_after(double t) {
+  const size_t keep = static_cast<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
+  times_.resize(keep);
+  poses_.resize(keep);
+}
+
+double SampledTrajectory::first_time_after(double t) const {
+  if (times_.empty()) throw ConfigError("sampled trajectory has no samples");
+  const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+  return it == times_.end() ? times_.back() : *it;
+}
+
 Pose SampledTrajectory::at(double t) const {
   if (times_.empty()) throw ConfigError("sampled trajectory has no samples");
   Pose p;

@@ -47,6 +47,10 @@ class LinearTrajectory final : public Trajectory {
 class SampledTrajectory final : public Trajectory {
  public:
   void add(double t, const Eigen::Isometry3d& pose);  // times strictly increasing
+  // The samples later than t are dropped (a machine that stops before the poses it was sent).
+  void drop_after(double t);
+  // The time of the first sample later than t; the last sample's when none is.
+  double first_time_after(double t) const;
   Pose at(double t) const override;
   bool empty() const { return times_.empty(); }
   // Checkpoints: every sample (the poses are kept bit for bit, as 4 x 4 matrices).

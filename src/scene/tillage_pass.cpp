@@ -290,12 +290,17 @@ bool TillagePass::resting() const {
   return scenario_.run.rest_max_time > 0.0 && sim_.time() >= pass_end_time() - 0.5 * sim_.dt();
 }
 
-// The machine stops where it is: the implement is held at its newest pose (one more sample of the
-// same pose a control period later, so the carrier's last segment has no twist) and the driven
-// rotors stop; passive ones run down on their bearings.
+// The machine stops where it is: the implement is held at the pose the pass's last step moved
+// towards (one more sample of the same pose a control period later, so the carrier's last segment
+// has no twist) and the driven rotors stop; passive ones run down on their bearings. With its own
+// kinematics that pose is the newest the pass added; a node hands in each tick's pose before the
+// DEM steps to it, so it may already have sent the next one, which is then not driven to - else
+// the implement would move a tick further through the node set than headless.
 void TillagePass::stop_machine() {
-  const dem::Pose held = carrier_->at(t0_ + last_pose_time_);
-  carrier_->add(t0_ + last_pose_time_ + scenario_.run.control_period, held.transform);
+  const double held_t = external_ ? carrier_->first_time_after(sim_.time() - 0.5 * sim_.dt()) : t0_ + last_pose_time_;
+  carrier_->drop_after(held_t);
+  const dem::Pose held = carrier_->at(held_t);
+  carrier_->add(held_t + scenario_.run.control_period, held.transform);
   dem::ToolSet& tools = *sim_.tools();
   for (size_t i = 0; i < tools.size(); ++i)
     if (tools.link(i).spec().joint == dem::JointKind::driven) tools.link(i).set_drive_speed(0.0);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 
+#include "machine/machine_kinematics.h"
 #include "metrics/tillage_metrics.h"
 #include "scene/runner.h"
 
@@ -90,6 +91,52 @@ TEST(TillagePass, AfterThePassTheMachineStopsAndTheSoilComesToRest) {
   ASSERT_TRUE(m.count("soil_at_rest"));
   if (m.at("soil_at_rest") == 1.0) {
     EXPECT_LT(rested, 0.1);  // came to rest before the longest rest
+  }
+}
+
+// The node set hands soil_dem_node each tick's pose before the DEM steps to that tick, so when the
+// pass ends the pose of the tick after the last one driven to has often arrived already. The
+// machine must stop where the pass's own kinematics stop it: a run on poses handed in that way
+// (the same kinematics, as tractor_hitch_node computes them) ends bit for bit like a headless one,
+// blade, soil and metrics (before, its blade went on for one more tick, 5 mm, and the soil
+// metrics read after the rest differed: the plough's fall rate 97.0 against 100.0 % at ci).
+TEST(TillagePass, PosesHandedInTickByTickStopTheMachineWhereItsOwnKinematicsDo) {
+  Scenario s = load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml");
+  s.run.rest_min_time = 0.02;
+  s.run.rest_max_time = 0.04;
+  ScenarioRunner headless(s);
+  headless.prepare();
+  while (headless.advance_to(headless.end_time())) {
+  }
+
+  machine::MachineKinematics kinematics = machine::MachineKinematics::load(machine::resolve_start(*s.machine));
+  ScenarioRunner fed(s);
+  fed.use_external_hitch([&]() { return machine::hitch_pose_of(kinematics.state()); });
+  fed.prepare();
+  const int64_t period_ns = machine::period_nanoseconds(s.run.control_period);
+  bool more = true;
+  for (int64_t k = 1; more; ++k) {
+    const double t = machine::tick_seconds(k, period_ns);
+    kinematics.advance(t);
+    fed.add_hitch_pose(t, machine::hitch_pose_of(kinematics.state()));
+    more = fed.advance_to(fed.start_time() + t);
+  }
+
+  ASSERT_EQ(fed.time(), headless.time());
+  const dem::ToolLink &blade_h = headless.simulation().tools()->link(0), &blade_f = fed.simulation().tools()->link(0);
+  EXPECT_EQ(blade_f.pose(fed.time()).transform.translation().x(), blade_h.pose(headless.time()).transform.translation().x());
+  const dem::Particles &ph = headless.simulation().particles(), &pf = fed.simulation().particles();
+  ASSERT_EQ(pf.size(), ph.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < ph.size(); ++i) differ += pf.x[i] != ph.x[i];
+  EXPECT_EQ(differ, 0u) << "of " << ph.size() << " spheres";
+  std::map<std::string, double> mh, mf;
+  for (const auto& x : headless.metrics()) mh[x.key] = x.value;
+  for (const auto& x : fed.metrics()) mf[x.key] = x.value;
+  for (const auto& [key, value] : mh) {
+    if (key.find("wall") == std::string::npos && key != "real_time_factor" && key != "tool_time_s") {
+      EXPECT_EQ(mf.at(key), value) << key;
+    }
   }
 }
 
