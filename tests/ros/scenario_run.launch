@@ -17,7 +17,7 @@
     <arg name="cloud_period" value="$(arg cloud_period)"/>
     <arg name="stop_when_done" value="false"/>
   </include>
-  <test test-name="scenario_run_$(arg scenario)" pkg="tillage_sim" type="test_scenario_run" time-limit="300">
+  <test test-name="scenario_run_$(arg scenario)" pkg="tillage_sim" type="test_scenario_run" time-limit="600">
     <rosparam command="load" file="$(find tillage_sim)/tests/ros/scenarios/$(arg scenario).yaml"/>
     <param name="out" value="$(arg out)"/>
     <param name="cloud_period" value="$(arg cloud_period)"/>

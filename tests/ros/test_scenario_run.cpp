@@ -3,8 +3,9 @@
 // the soil state at its cloud period, the run ends by itself, metrics.json holds every expected key
 // with a finite value (metric_keys: values checked elsewhere, by the unit tests and make validate)
 // and every bounded one inside bounds the scene sets (metric_ranges: the depth the hitch or the
-// wheels hold, the sign of a draft), metrics_node wrote its files, and the bag holds the recorded
-// topics. Expectations: tests/ros/scenarios/<scenario>.yaml.
+// wheels hold, the sign of a draft), every metric agrees with a headless tillage_run of the
+// scenario (tests/ros/headless_run.h), metrics_node wrote its files, and the bag holds the
+// recorded topics. Expectations: tests/ros/scenarios/<scenario>.yaml.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
@@ -24,6 +25,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include "headless_run.h"
 
 namespace {
 
@@ -138,6 +141,14 @@ void check_scenario_run() {
         << scenario << ": " << key << " = " << v << " outside [" << range[0] << ", " << range[1] << "]";
   }
   EXPECT_FALSE(j.at("active_modules").empty());
+  // The same scenario headless: what the node set computed is what tillage_run computes.
+  const std::string headless = tillage_test::run_headless(std::string(TILLAGE_SOURCE_DIR) + "/config/scenarios/" + scenario +
+                                                          ".yaml --profile ci --bed-cache '' --threads 0");
+  if (!headless.empty()) {
+    const auto h = nlohmann::json::parse(std::ifstream(headless + "/metrics.json"));
+    EXPECT_GE(tillage_test::expect_same_metrics(h.at("metrics"), m, scenario), 5);
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(headless);
+  }
 
   // Time advanced to the end of the run (the clock counts machine time, the pass's sim_time_s).
   const double sim_time = m.at("sim_time_s").get<double>();

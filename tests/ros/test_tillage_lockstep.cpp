@@ -10,12 +10,12 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+
+#include "headless_run.h"
 
 namespace {
 
@@ -40,16 +40,10 @@ TEST(TillageLockstep, BladePassThroughTheNodeSet) {
   // Fresh folders for both runs, so no file from an earlier run can stand in for this one's.
   std::string node_out;
   ASSERT_TRUE(ros::NodeHandle("~").getParam("node_out", node_out));
-  char headless_dir[] = "/tmp/tillage_sim_rostest_headless_XXXXXX";
-  ASSERT_NE(mkdtemp(headless_dir), nullptr);
-  const std::string out = headless_dir;
   // It inherits OMP_WAIT_POLICY=passive from tillage_lockstep.test (see there why).
-  const std::string cmd = std::string(TILLAGE_RUN_BIN) + " " + TILLAGE_SOURCE_DIR +
-                          "/tests/unit/fixtures/scenarios/blade_pass.yaml --quiet --bed-cache '' --threads 2 --out " + out;
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-      << cmd << ": " << (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                              : "exit status " + std::to_string(WEXITSTATUS(status)));
+  const std::string out = tillage_test::run_headless(std::string(TILLAGE_SOURCE_DIR) +
+                                                     "/tests/unit/fixtures/scenarios/blade_pass.yaml --bed-cache '' --threads 2");
+  ASSERT_FALSE(out.empty());
   const auto j = nlohmann::json::parse(std::ifstream(out + "/metrics.json"));
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(150.0);
   while (metrics.empty() && ros::WallTime::now() < deadline) {
@@ -68,14 +62,7 @@ TEST(TillageLockstep, BladePassThroughTheNodeSet) {
 
   // Everything but the clocks on the wall.
   const auto node = nlohmann::json::parse(std::ifstream(node_out + "/metrics.json"));
-  int compared = 0;
-  for (const auto& [key, value] : j["metrics"].items()) {
-    if (key.find("wall") != std::string::npos || key == "real_time_factor" || key == "tool_time_s") continue;
-    ASSERT_TRUE(node["metrics"].contains(key)) << key;
-    const double a = value.get<double>(), b = node["metrics"][key].get<double>();
-    EXPECT_LE(std::fabs(a - b), 1e-9 * std::max(std::fabs(a), 1e-300)) << key << ": headless " << a << ", node set " << b;
-    ++compared;
-  }
+  const int compared = tillage_test::expect_same_metrics(j["metrics"], node["metrics"], "blade_pass");
   EXPECT_GE(compared, 10);
   if (!::testing::Test::HasFailure()) std::filesystem::remove_all(out);
   // metrics_node wrote its file when the final metrics arrived.
