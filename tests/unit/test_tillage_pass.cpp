@@ -18,6 +18,14 @@ namespace {
 
 const std::string kRoot = TILLAGE_SOURCE_DIR;
 
+// The blade pass with run.rest_after_pass: its shortest and longest rest.
+Scenario blade_pass_with_rest(double min_time, double max_time) {
+  Scenario s = load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml");
+  s.run.rest_min_time = min_time;
+  s.run.rest_max_time = max_time;
+  return s;
+}
+
 TEST(TillagePass, BladeAtDepthMovesTheSoilInItsPathOnly) {
   ScenarioRunner run(load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml"));
   run.prepare();
@@ -69,10 +77,7 @@ TEST(TillagePass, BladeAtDepthMovesTheSoilInItsPathOnly) {
 // 0.2 s pass, is held within one control period (5 mm) of 0.2 m from its start, with no velocity,
 // while the soil comes to rest for at least the shortest rest (0.05 s) and at most the longest.
 TEST(TillagePass, AfterThePassTheMachineStopsAndTheSoilComesToRest) {
-  Scenario s = load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml");
-  s.run.rest_min_time = 0.05;
-  s.run.rest_max_time = 0.1;
-  ScenarioRunner run(s);
+  ScenarioRunner run(blade_pass_with_rest(0.05, 0.1));
   run.prepare();
   const dem::ToolLink& blade = run.simulation().tools()->link(0);
   const double t0 = run.start_time();
@@ -101,9 +106,7 @@ TEST(TillagePass, AfterThePassTheMachineStopsAndTheSoilComesToRest) {
 // blade, soil and metrics (before, its blade went on for one more tick, 5 mm, and the soil
 // metrics read after the rest differed: the plough's fall rate 97.0 against 100.0 % at ci).
 TEST(TillagePass, PosesHandedInTickByTickStopTheMachineWhereItsOwnKinematicsDo) {
-  Scenario s = load_scenario(kRoot + "/tests/unit/fixtures/scenarios/blade_pass.yaml");
-  s.run.rest_min_time = 0.02;
-  s.run.rest_max_time = 0.04;
+  const Scenario s = blade_pass_with_rest(0.02, 0.04);
   ScenarioRunner headless(s);
   headless.prepare();
   while (headless.advance_to(headless.end_time())) {
