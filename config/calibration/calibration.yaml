@@ -14,7 +14,11 @@ studies:
     why: >-
       Seed 000's greenhouse loam for the plough's standard grains (8 mm): the repose rig scaled to
       them (0.8 m funnel, 120 mm outlet, 1 m drop), surface energy (EDEM's gamma) swept toward the
-      paper's measured 39 deg with the printed restitution, static and rolling friction.
+      paper's measured 39 deg with the printed restitution, static and rolling friction. The rig's
+      0.15 J/m2 at 1.2 mm becomes 1.0 J/m2 at 8 mm by the rule the scenes use today (in proportion
+      to the radius: the same pull-off per grain diameter) and 6.67 J/m2 by keeping the ratio of
+      pull-off to weight (in proportion to the radius squared); the sweep spans both and the 8 J/m2
+      beyond, where the 1.2 mm rig's next step (0.2) arched its outlet.
     scenario: angle_of_repose
     profile: standard
     set:
@@ -24,7 +28,7 @@ studies:
       interactions:
         - {pair: [soil, soil], restitution: 0.282, friction: 0.629, rolling_friction: 0.051, surface_energy: 4.0}
         - {pair: [soil, steel], restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
-    sweep: {key: interactions.0.surface_energy, values: [2.0, 4.0, 6.0, 11.1]}
+    sweep: {key: interactions.0.surface_energy, values: [1.0, 3.0, 6.67, 8.0]}
     metric: angle_of_repose_deg
     columns: [discharged_pct, heap_rested]
     rule: {target: {value: 39.0, tolerance: 2.0}}
