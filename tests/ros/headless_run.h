@@ -48,10 +48,6 @@ inline int expect_same_metrics(const nlohmann::json& headless, const nlohmann::j
       continue;
     }
     const double a = value.get<double>(), b = node[key].get<double>();
-    if (std::isnan(a) && std::isnan(b)) {
-      ++compared;
-      continue;
-    }
     EXPECT_LE(std::fabs(a - b), 1e-9 * std::max(std::fabs(a), 1e-300)) << what << ": " << key << ": headless " << a << ", node set " << b;
     ++compared;
   }
