@@ -102,7 +102,7 @@ studies:
     scenario: disc_cultivator
     table: seed_003_table_3
     factors:
-      - {column: X1, name: depth, coded: true, low: 0.0782, high: 0.1318,
+      - {column: X1, name: depth, coded: true, low: 0.07825, high: 0.13175,
          set: [machine.depth_control.working_depth], implement: [disc_cultivator.working_depth]}
       - {column: X2, name: speed, coded: true, low: 4.608, high: 6.392, set: [machine.speed_kmh]}
       - {column: X3, name: angle, coded: true, low: 28.11, high: 51.89, implement: [disc_cultivator.adjusting_angle_deg]}
@@ -114,4 +114,17 @@ studies:
     note: >
       The field's experiment (no DEM in the paper): the table's responses were measured in the field,
       ours are the simulated pass's. The coded levels +-1.682 are the table's depth 0.06-0.15 m, speed
-      4-7 km/h and angle 20-60 deg.
+      4-7 km/h and angle 20-60 deg. The depth's +-1 are 78.25 and 131.75 mm, so that +-1.682 lands at
+      60.0 and 150.0 mm inside the generator's 60-150 mm (78.2 and 131.8 put them at 59.92 and 150.08). What the
+      study found (2026-12-25, build f301bab7be0a95e0, quick, 23 points in 0.64 h): the pass lowers the
+      crest at most points (H1 -19.8 to +9.7 mm against the field's 50-100: the ridge is not hilled,
+      issue 31). The working depth is the one factor ours resolves, on all three responses and with the
+      paper's sign: H1 +7.7 mm a coded unit (p 1.5e-4; paper +10.3), weeding +7.3 points (p 5e-6; paper
+      +0.66), injury +18.8 (p 6e-4; paper +0.19), 9 of 9 seedlings injured at the two deepest points.
+      For H1 the paper's speed and angle effects (+5.9 and -6.5 mm) lie 4.6 and 5.2 of our coefficient's
+      standard errors (1.46 mm) from ours (-0.9, +1.0): in the simulated pass they are not there, as the
+      hilling they would act on is not. For weeding and injury the paper's speed and angle effects (0.5-0.7
+      and 0.2-0.3 points) are below our standard errors (0.93 and 4.1 points: 98 weeds and 9 seedlings a
+      pass, one seedling 11.1 points), so the sign counts below compare our noise with them; resolving
+      them at two standard errors needs some 10 and 1000 times the markers (the error falls as one over
+      the root of their count).
