@@ -27,6 +27,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -131,10 +132,50 @@ def portable(text, case_dir):
     return text.replace(os.path.abspath(case_dir) + os.sep, "").replace(ROOT + os.sep, "")
 
 
+MESH_NAME = re.compile(r'filename="package://tillage_sim/([^"]+)"')
+
+
+def named_files(case_dir):
+    """The files outside the case folder that its scenario names by path (a URDF of the repository,
+    the tractor), and the meshes such a URDF names (package://tillage_sim/ is the folder above the
+    URDF's, as tillage_run resolves it). A case's own regenerated URDF and meshes are left out: they
+    follow from its implement parameters and the build."""
+    def strings(node):
+        if isinstance(node, dict):
+            for v in node.values():
+                yield from strings(v)
+        elif isinstance(node, list):
+            for v in node:
+                yield from strings(v)
+        elif isinstance(node, str):
+            yield node
+
+    inside = os.path.abspath(case_dir) + os.sep
+    found = set()
+    for name in strings(load_yaml(os.path.join(case_dir, "scenario.yaml"))):
+        if not (os.path.isabs(name) and os.path.isfile(name)):
+            continue
+        found.add(name)
+        if name.endswith(".urdf"):
+            with open(name) as f:
+                package_root = os.path.dirname(os.path.dirname(name))
+                found.update(os.path.join(package_root, m) for m in MESH_NAME.findall(f.read()))
+    return sorted(n for n in found if not os.path.abspath(n).startswith(inside))
+
+
+def file_digest(path):
+    """A file's sha256, or None for a missing file (the run then fails and says so)."""
+    try:
+        with open(path, "rb") as f:
+            return hashlib.sha256(f.read()).hexdigest()
+    except FileNotFoundError:
+        return None
+
+
 def case_key(case_dir):
-    """What the case runs with: the written scenario, the implement parameters, the build. Not the
-    spec that wrote them: a profile renamed, or a `set` that repeats a profile's value, runs the same
-    case, and its result stands."""
+    """What the case runs with: the written scenario, the implement parameters, the bytes of the
+    files the scenario names by path, the build. Not the spec that wrote them: a profile renamed, or
+    a `set` that repeats a profile's value, runs the same case, and its result stands."""
     files = ["scenario.yaml"]
     implement_dir = os.path.join(case_dir, "implement")
     if os.path.isdir(implement_dir):
@@ -143,7 +184,8 @@ def case_key(case_dir):
     for rel in files:
         with open(os.path.join(case_dir, rel)) as f:
             texts[rel] = portable(f.read(), case_dir)
-    return json.dumps({"files": texts, "build": build_id()}, sort_keys=True)
+    named = {portable(n, case_dir): file_digest(n) for n in named_files(case_dir)}
+    return json.dumps({"files": texts, "named": named, "build": build_id()}, sort_keys=True)
 
 
 def copy_case_files(src_dir, dst_dir, names):
@@ -462,12 +504,18 @@ def run_report_cli(doc, config, runs, record, both=()):
 
 def run_report_main(tool, args, cmd_run, cmd_report):
     """The tools' one entry: runs the subcommand; a refusal of the config or the record is its
-    message on stderr and exit code 2."""
+    message on stderr and exit code 2; an interrupt (Ctrl-C, SIGTERM) is a line saying what is kept
+    and the shell's code for the signal (130, 143), not a traceback."""
     try:
         return cmd_run(args) if args.cmd == "run" else cmd_report(args)
     except (CaseError, KeyError, ValueError, OSError, yaml.YAMLError) as e:
         print(f"{tool}: {type(e).__name__}: {e}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as e:
+        by_term = isinstance(e, Interrupted)
+        print(f"{tool}: stopped by {'SIGTERM' if by_term else 'Ctrl-C'}; the finished cases are kept, and a stopped "
+              "case resumes from its checkpoint on the next run", file=sys.stderr)
+        return 143 if by_term else 130
 
 
 if __name__ == "__main__":

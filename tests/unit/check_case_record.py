@@ -18,7 +18,10 @@ calls (test_reports runs this; exit status 0 = every check held, else the first 
      anew in the same call; a checkpoint of the case in another folder is not resumed;
  11. SIGTERM to the tool reaches tillage_run, which writes its checkpoint; the tool stops with the
      interrupt, and the checkpoint is there for the next run;
- 12. a finished case keeps no checkpoint, also when it is restored from the record.
+ 12. a finished case keeps no checkpoint, also when it is restored from the record;
+ 13. the bytes of the files the scenario names by path are part of the case: a changed tractor file
+     runs it again, and a shared URDF's meshes are among the files;
+ 14. the tools' entry turns an interrupt into exit code 143 (SIGTERM) or 130 (Ctrl-C), not a traceback.
 """
 import json
 import os
@@ -227,6 +230,30 @@ def main():
             f.write("state")
         m = tillage_cases.run_case(case, spec, beds, record_dir=record, log=quiet)
         check(calls() == 14 and not os.path.exists(ck_dir), "a case restored from the record keeps no checkpoint")
+
+        named = [tillage_cases.portable(n, case) for n in tillage_cases.named_files(case)]
+        check("config/machine/tractor.yaml" in named and "urdf/in_situ_plough.urdf" in named, f"the named files: {named}")
+        check(any(n.startswith("urdf/meshes/in_situ_plough/") and n.endswith(".stl") for n in named),
+              f"the shared URDF's meshes are named files: {named}")
+        tillage_cases.ROOT = other_root  # its config is a copy the check may change
+        third = os.path.join(work, "record", "third")
+        m = tillage_cases.run_case(moved_case, spec, beds, record_dir=third, log=quiet)
+        check(calls() == 14 and m["draft_force_N_mean"] == 1400, "the other checkout's same tractor: restored, not run")
+        with open(os.path.join(other_root, "config", "machine", "tractor.yaml"), "a") as f:
+            f.write("# another tractor\n")
+        m = tillage_cases.run_case(moved_case, spec, beds, record_dir=third, log=quiet)
+        check(calls() == 15 and m["draft_force_N_mean"] == 1500, "a changed tractor file runs the case again")
+        tillage_cases.ROOT = ROOT
+
+        class RunArgs:
+            cmd = "run"
+
+        def interrupted_by(e):
+            def cmd_run(_):
+                raise e
+            return tillage_cases.run_report_main("check", RunArgs(), cmd_run, None)
+        check(interrupted_by(tillage_cases.Interrupted()) == 143, "SIGTERM: exit code 143")
+        check(interrupted_by(KeyboardInterrupt()) == 130, "Ctrl-C: exit code 130")
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return 0
