@@ -8,6 +8,7 @@
 // The parallelogram (four-bar) unit links are represented as rigid mounts: the whole implement
 // floats on the depth wheels.
 #include <cmath>
+#include <sstream>
 
 #include "implements/description.h"
 #include "config/yaml_reader.h"
@@ -44,16 +45,23 @@ Description generate_disc_cultivator(config::YamlReader& r) {
   const double disc_offset = p.number("disc_offset", 0.15, 0.1, 0.4);  // unit centre to disc centre, across
   const double board_gap = p.number("mouldboard_gap", 0.02, 0.005, 0.05);
   const double wheel_d = p.number("depth_wheel_diameter", 0.35, 0.2, 0.6);
-  // The tines' points below the depth reference: the furrow tine's, and the ridge-side tines' at
-  // side_tine_offset across from the unit centre. On a ridged bed whose depth is measured from the
-  // crests the furrow floor lies a ridge height below the reference, hence the range.
+  // The tines' points below the soil surface the working depth is measured from: the furrow tine's,
+  // and the ridge-side tines' at side_tine_offset across from the unit centre. On a ridged bed
+  // whose depth is measured from the crests the furrow floor lies a ridge height below that
+  // surface, hence the range.
   const double tine_depth = p.number("tine_depth", 0.08, 0.03, 0.3);
   const double side_tine_offset = p.number("side_tine_offset", 0.35 * spacing, 0.05, 0.45);
-  const double side_tine_depth = p.number("side_tine_depth", tine_depth, 0.0, 0.3);
+  const double side_tine_depth = p.number("side_tine_depth", tine_depth, 0.03, 0.3);
   const int segments = p.integer("mesh_segments", 48, 12, 256);
   p.finish();
   if (!(2 * disc_offset + 0.1 < spacing))
     throw dem::ConfigError(p.path() + ": disc_offset must leave the units apart (2 disc_offset + 0.1 m < ridge_spacing)");
+  if (!(side_tine_offset < 0.5 * spacing)) {
+    std::ostringstream msg;
+    msg << p.path() << ".side_tine_offset = " << side_tine_offset << " must be below half the ridge_spacing ("
+        << 0.5 * spacing << " m): a side tine would work in the next unit's row";
+    throw dem::ConfigError(msg.str());
+  }
 
   DescriptionBuilder b("disc_cultivator", density);
   b.comment("Disc potato cultivator (seed 003: Yi et al., 2020).");

@@ -427,7 +427,9 @@ TEST(Implements, ParametersOutOfThePapersRangesAreRefusedNamingKeyAndRange) {
       {"strip_tiller", "strip_tiller", "arrangement", YAML::Node("triple_helix"), "double_helix"},
       {"strip_tiller", "strip_tiller", "rotor_radius", YAML::Node(-0.25), "[0.2, 0.3]"},
       {"disc_cultivator", "disc_cultivator", "adjusting_angle_deg", YAML::Node(70), "[20, 60]"},
-      {"disc_cultivator", "disc_cultivator", "ridge_spacing", YAML::Node(1.2), "[0.7, 0.9]"}};
+      {"disc_cultivator", "disc_cultivator", "ridge_spacing", YAML::Node(1.2), "[0.7, 0.9]"},
+      {"disc_cultivator", "disc_cultivator", "side_tine_depth", YAML::Node(0.01), "[0.03, 0.3]"},
+      {"disc_cultivator", "disc_cultivator", "side_tine_offset", YAML::Node(0.45), "below half the ridge_spacing (0.45 m)"}};
   for (const auto& c : cases) {
     YAML::Node root = YAML::LoadFile(kRoot + "/config/implements/" + c.file + ".yaml");
     root[c.section][c.key] = c.value;
