@@ -13,9 +13,10 @@
 namespace tillage::dem {
 
 // Raised whenever a sub-model's force law changes for the same parameters (2: JKR's gamma as
-// EDEM's, EDEM's per-particle rolling torque). Prepared beds are keyed by it, so a cached bed made
-// under an older law is prepared again.
-constexpr int kContactLawRevision = 2;
+// EDEM's, EDEM's per-particle rolling torque; 3: JKR's contact radius in closed form, the same law
+// to round-off, raised so that a run from a cached bed is the run a fresh checkout makes). Prepared
+// beds are keyed by it, so a cached bed made under an older law is prepared again.
+constexpr int kContactLawRevision = 3;
 
 struct ContactModelSpec {
   std::string normal = "hertz";

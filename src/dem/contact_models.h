@@ -86,11 +86,17 @@ struct JkrCohesion {
       {{"surface_energy", 0.0, 0.0, 1000.0, false, "JKR surface energy gamma (EDEM's meaning), J/m2; 0: plain Hertz"}}};
   struct Coefficients {
     double surface_energy = 0.0;
-    double e_star = 0.0;  // the normal slot's
+    double e_star = 0.0;          // the normal slot's
+    double root_factor = 0.0;     // k = sqrt(2 pi w / E*) of contact_radius
+    double adhesion_factor = 0.0; // 8 pi w E*: the adhesive force is sqrt(8 pi w E* a^3)
   };
   template <class N>
   static Coefficients mix(const Material&, const Material&, const PairParameters& p, const N& normal) {
-    return {p.get("surface_energy"), normal.e_star};
+    Coefficients c{p.get("surface_energy"), normal.e_star};
+    const double w = work_of_adhesion(c);
+    c.root_factor = std::sqrt(2.0 * kPi * w / c.e_star);
+    c.adhesion_factor = 8.0 * kPi * w * c.e_star;
+    return c;
   }
   static TILLAGE_ALWAYS_INLINE double work_of_adhesion(const Coefficients& c) { return 2.0 * c.surface_energy; }
   static TILLAGE_ALWAYS_INLINE double range(const Coefficients& c, double r_eff) {
@@ -99,32 +105,35 @@ struct JkrCohesion {
     const double ac = std::cbrt(kPi * w * r_eff * r_eff / (8.0 * c.e_star));
     return -(ac * ac / r_eff - std::sqrt(2.0 * kPi * w * ac / c.e_star));
   }
-  // Largest root x = sqrt(a) of x^4 - k R x - overlap R = 0, k = sqrt(2 pi w / E*). The
-  // function is convex for x > 0, so Newton started above the root converges monotonically.
+  // Largest root x = sqrt(a) of the quartic x^4 - p x - q = 0, p = k R*, q = overlap R*,
+  // k = sqrt(2 pi w / E*), in closed form (Ferrari): with m the positive root of the resolvent
+  // cubic m^3 + q m - p^2 / 8 = 0 and s = sqrt(2 m), x^4 - p x - q = (x^2 - s x + m - p / (2 s))
+  // (x^2 + s x + m + p / (2 s)), and x is the larger root of the first factor. Within the reach
+  // (q >= -range R*) the cubic's discriminant (p^2/16)^2 + (q/3)^3 is >= 0, zero at the reach
+  // itself, so Cardano's one real root serves, written so that no two terms of opposite sign
+  // cancel. One Newton step on the quartic then takes the rounding of the roots out.
   static TILLAGE_ALWAYS_INLINE double contact_radius(double overlap, double r_eff, double k) {
-    const double x_hi = std::cbrt(k * r_eff) + std::sqrt(std::sqrt(std::max(overlap, 0.0) * r_eff));
-    double x = x_hi;
-    for (int it = 0; it < 50; ++it) {
-      const double x3 = x * x * x;
-      const double f = x3 * x - k * r_eff * x - overlap * r_eff;
-      const double df = 4.0 * x3 - k * r_eff;
-      if (df <= 0.0) break;
-      const double step = f / df;
-      x -= step;
-      if (std::fabs(step) <= 1e-14 * x_hi) break;
-    }
+    const double p = k * r_eff, q = overlap * r_eff;
+    const double cubic_half = p * p / 16.0;  // p^2 / 16, half the cubic's constant
+    const double third_q = q / 3.0;
+    const double u = std::cbrt(cubic_half + std::sqrt(std::max(cubic_half * cubic_half + third_q * third_q * third_q, 0.0)));
+    const double v = third_q / u;  // m = u - v, u^3 - v^3 = p^2 / 8
+    const double m = q < 0.0 ? u - v : 2.0 * cubic_half / (u * u + third_q + v * v);
+    const double s = std::sqrt(2.0 * m);
+    double x = 0.5 * (s + std::sqrt(std::max(2.0 * p / s - s * s, 0.0)));
+    const double x3 = x * x * x;
+    const double slope = 4.0 * x3 - p;
+    if (slope > 0.0) x -= (x3 * x - p * x - q) / slope;
     return x * x;
   }
   static TILLAGE_ALWAYS_INLINE void apply(const ContactGeometry& g, const Coefficients& c, ContactResult& r) {
     if (c.surface_energy <= 0.0) return;  // plain Hertz for this pair
-    const double w = work_of_adhesion(c);
-    const double k = std::sqrt(2.0 * kPi * w / c.e_star);
-    const double a = contact_radius(g.overlap, g.r_eff, k);
+    const double a = contact_radius(g.overlap, g.r_eff, c.root_factor);
     const double a3 = a * a * a;
     const double repulsive = 4.0 * c.e_star * a3 / (3.0 * g.r_eff);
     r.contact_radius = a;
     r.normal_stiffness = 2.0 * c.e_star * a;
-    r.normal_force = repulsive - std::sqrt(8.0 * kPi * w * c.e_star * a3);
+    r.normal_force = repulsive - std::sqrt(c.adhesion_factor * a3);
     r.friction_load = repulsive;
   }
 };

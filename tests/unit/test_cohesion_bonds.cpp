@@ -65,6 +65,27 @@ TEST(Jkr, ForceIsEdemsPrintedEquationAtEveryOverlap) {
   }
 }
 
+// The contact radius is the root of EDEM's overlap equation: walking its curve by a and solving
+// back from the overlap gives the same a. At the reach the root is double (d overlap / da = 0), so
+// near it an overlap's rounding moves a by more; everywhere else to round-off.
+TEST(Jkr, ContactRadiusSolvesEdemsOverlapEquation) {
+  for (double gamma : {0.25, 4.19, 50.0}) {
+    const JkrModel::Coefficients pc = jkr_constants(gamma);
+    for (double r_eff : {0.0005, 0.0025, 0.0055}) {
+      const EdemJkr edem{gamma, pc.normal.e_star, r_eff};
+      const double k = 2.0 * std::sqrt(dem::kPi * gamma / edem.e_star);  // overlap R* = a^2 - k R* sqrt(a)
+      EXPECT_NEAR(pc.cohesion.root_factor / k, 1.0, 1e-15);
+      // cbrt(16): zero overlap, the root a = (k R*)^(2/3) between the tensile and compressive halves.
+      for (double f : {1.001, 1.01, 1.05, 1.2, 2.0, std::cbrt(16.0), 3.0, 5.0, 10.0, 30.0, 100.0}) {
+        const double a = f * edem.a_at_reach();
+        const double tolerance = f < 1.05 ? 1e-9 : 1e-13;
+        EXPECT_NEAR(dem::JkrCohesion::contact_radius(edem.overlap(a), r_eff, k) / a, 1.0, tolerance)
+            << "gamma " << gamma << " R* " << r_eff << " a/a_c " << f;
+      }
+    }
+  }
+}
+
 TEST(Jkr, ReachIsTheLeastOverlapOfEdemsCurve) {
   for (double gamma : {0.25, 4.19, 50.0}) {
     const JkrModel::Coefficients pc = jkr_constants(gamma);
