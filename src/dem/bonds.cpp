@@ -59,24 +59,31 @@ void BondEngine::compute(StepContext& ctx) {
   Particles& p = ctx.particles;
   const double dt = ctx.dt;
   const long nb = static_cast<long>(bonds_.size());
-  std::vector<uint8_t> broken(bonds_.size(), 0);
+  ended_.resize(omp_threads());
+  for (std::vector<EndedBond>& e : ended_) e.clear();  // also those of threads this team may not have
 #pragma omp parallel
   {
     const int t = omp_thread_id();
     Vec3* F = ctx.buffers.force(t);
     Vec3* T = ctx.buffers.torque(t);
+    std::vector<EndedBond>& ended = ended_[t];
 #pragma omp for schedule(static)
     for (long bi = 0; bi < nb; ++bi) {
       Bond& b = bonds_[bi];
       Vec3 d = p.x[b.j] - p.x[b.i];
       d.y() = periodic_.wrap(d.y());
-      const double dist = d.norm();
-      const Vec3 n = d / dist;
+      const double dist2 = d.squaredNorm();
       const double li = p.radius[b.i], lj = p.radius[b.j];
-      if (params_.ends_with_contact && dist > params_.separation_ratio() * (li + lj)) {
-        broken[bi] = 3;
-        continue;
+      if (params_.ends_with_contact) {
+        const double apart = params_.separation_ratio() * (li + lj);
+        if (dist2 > apart * apart) {
+          ended.push_back({static_cast<size_t>(bi), BreakCause::separation});
+          continue;
+        }
       }
+      // Few square roots and divisions, each a long wait the next step depends on: one of each
+      // for the normal, one of each per tangential vector carried, one division for the disc.
+      const Vec3 n = d * (1.0 / std::sqrt(dist2));
       const Vec3 v_rel = p.v[b.i] - p.v[b.j] + (li * p.omega[b.i] + lj * p.omega[b.j]).cross(n);
       const Vec3 w_rel = p.omega[b.i] - p.omega[b.j];
       const double vn = v_rel.dot(n);
@@ -85,14 +92,16 @@ void BondEngine::compute(StepContext& ctx) {
       const Vec3 wt = w_rel - wn * n;
       const double rb = b.disc_radius;
       const double area = kPi * rb * rb;
-      const double inertia = 0.25 * kPi * rb * rb * rb * rb;
+      const double inertia = 0.25 * area * rb * rb;
       const double polar = 2.0 * inertia;
+      const double inv_area = 1.0 / area;
+      const double bend_per_moment = 4.0 * kPi * rb * inv_area * inv_area;  // rb / I = 4 / (pi rb^3)
       // Carry the tangential vectors into the current tangent plane (rigid rotation).
       auto rotate = [&](Vec3& a) {
-        const double len = a.norm();
+        const double len2 = a.squaredNorm();
         a -= a.dot(n) * n;
-        const double l2 = a.norm();
-        if (l2 > 0.0) a *= len / l2;
+        const double proj2 = a.squaredNorm();
+        if (proj2 > 0.0) a *= std::sqrt(len2 / proj2);
       };
       rotate(b.shear_force);
       rotate(b.bend_moment);
@@ -100,14 +109,16 @@ void BondEngine::compute(StepContext& ctx) {
       b.shear_force -= params_.shear_stiffness * area * vt * dt;
       b.twist_moment -= params_.shear_stiffness * polar * wn * dt;
       b.bend_moment -= params_.normal_stiffness * inertia * wt * dt;
-      const double sigma = -b.normal_force / area + b.bend_moment.norm() * rb / inertia;
-      const double tau = b.shear_force.norm() / area + std::fabs(b.twist_moment) * rb / polar;
-      if (sigma > params_.critical_normal_stress) {
-        broken[bi] = 1;
+      // sigma = -Fn / A + |Mb| rb / I > critical, tau = |Fs| / A + |Mt| rb / J > critical, each
+      // tested on squares: the norms' square roots are not needed.
+      const double tension_left = params_.critical_normal_stress + b.normal_force * inv_area;  // for |Mb| rb / I
+      if (tension_left < 0.0 || b.bend_moment.squaredNorm() * bend_per_moment * bend_per_moment > tension_left * tension_left) {
+        ended.push_back({static_cast<size_t>(bi), BreakCause::tension});
         continue;
       }
-      if (tau > params_.critical_shear_stress) {
-        broken[bi] = 2;
+      const double shear_left = params_.critical_shear_stress - std::fabs(b.twist_moment) * 0.5 * bend_per_moment;  // rb / J = rb / (2 I)
+      if (shear_left < 0.0 || b.shear_force.squaredNorm() * inv_area * inv_area > shear_left * shear_left) {
+        ended.push_back({static_cast<size_t>(bi), BreakCause::shear});
         continue;
       }
       const Vec3 f = -b.normal_force * n + b.shear_force;
@@ -119,15 +130,24 @@ void BondEngine::compute(StepContext& ctx) {
       T[b.j] += lj * nxf - m;
     }
   }
-  // Remove broken bonds in bond order so the record is deterministic.
-  size_t keep = 0;
-  for (size_t bi = 0; bi < bonds_.size(); ++bi) {
-    if (broken[bi]) {
+  remove_ended(p, ctx.time);
+}
+
+// Removes this step's ended bonds and records their breaks, in bond order (the record is the same
+// at any thread count). Most steps end none; the bonds before the first that ended stay in place.
+void BondEngine::remove_ended(const Particles& p, double time) {
+  ended_all_.clear();
+  for (const std::vector<EndedBond>& e : ended_) ended_all_.insert(ended_all_.end(), e.begin(), e.end());
+  if (ended_all_.empty()) return;
+  std::sort(ended_all_.begin(), ended_all_.end(), [](const EndedBond& a, const EndedBond& b) { return a.index < b.index; });
+  size_t keep = ended_all_.front().index, next = 0;
+  for (size_t bi = keep; bi < bonds_.size(); ++bi) {
+    if (next < ended_all_.size() && ended_all_[next].index == bi) {
       const Bond& b = bonds_[bi];
       Vec3 d = p.x[b.j] - p.x[b.i];
       d.y() = periodic_.wrap(d.y());
-      const BreakCause cause = broken[bi] == 1 ? BreakCause::tension : broken[bi] == 2 ? BreakCause::shear : BreakCause::separation;
-      breaks_.push_back({p.id[b.i], p.id[b.j], ctx.time, cause, p.x[b.i] + 0.5 * d});
+      breaks_.push_back({p.id[b.i], p.id[b.j], time, ended_all_[next].cause, p.x[b.i] + 0.5 * d});
+      ++next;
     } else {
       bonds_[keep++] = bonds_[bi];
     }

@@ -69,11 +69,19 @@ class BondEngine final : public ForceEngine {
   void set_periodic(const PeriodicY& p) { periodic_ = p; }
 
  private:
+  struct EndedBond {
+    size_t index;  // in bonds_
+    BreakCause cause;
+  };
+  void remove_ended(const Particles& p, double time);
+
   BondParameters params_;
   PeriodicY periodic_;
   std::vector<Bond> bonds_;
   std::vector<BondBreak> breaks_;
   size_t formed_ = 0;
+  std::vector<std::vector<EndedBond>> ended_;  // this step's, per thread
+  std::vector<EndedBond> ended_all_;           // this step's, in bond order
 };
 
 }  // namespace tillage::dem
