@@ -68,6 +68,9 @@ add_library(tillage_dem
   src/dem/simulation_state.cpp
   src/dem/bed_file.cpp
 )
+# The bond loop's square roots and divisions over a block of bonds in vector registers: their
+# values are those of the scalar operations (no reassociation); errno and traps are not needed.
+set_source_files_properties(src/dem/bonds.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_include_directories(tillage_dem PUBLIC ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(tillage_dem PUBLIC tillage_dem_base OpenMP::OpenMP_CXX PkgConfig::BULLET)
 target_compile_options(tillage_dem PRIVATE ${TILLAGE_WARNINGS})

@@ -55,82 +55,128 @@ size_t BondEngine::form(const Particles& p, const Vec3& zone_lo, const Vec3& zon
   return made;
 }
 
+namespace {
+
+// Bonds are worked in blocks, each step of a bond's arithmetic done for the whole block before the
+// next: a bond's square roots and divisions then wait on no other (a bond alone is one long chain
+// of them), and each bond's arithmetic is the same, operation for operation, as one at a time.
+constexpr long kBondBlock = 32;
+
+// A tangential vector carried into the current tangent plane (a rigid rotation): projected here,
+// its length restored by scale_to_length once the block's square roots are taken.
+[[gnu::always_inline]] inline void project(Vec3& a, const Vec3& n, double& len2, double& proj2) {
+  len2 = a.squaredNorm();
+  a -= a.dot(n) * n;
+  proj2 = a.squaredNorm();
+}
+[[gnu::always_inline]] inline double scale_to_length(double len2, double proj2) { return proj2 > 0.0 ? std::sqrt(len2 / proj2) : 1.0; }
+
+}  // namespace
+
+struct BondEngine::BlockState {
+  Vec3 d[kBondBlock], n[kBondBlock], vt[kBondBlock], wt[kBondBlock];
+  double dist2[kBondBlock], vn[kBondBlock], wn[kBondBlock];
+  // The carried vectors' squared lengths before and after projection, shear and bend interleaved.
+  double len2[2 * kBondBlock], proj2[2 * kBondBlock], scale[2 * kBondBlock];
+  bool live[kBondBlock];
+};
+
 void BondEngine::compute(StepContext& ctx) {
-  Particles& p = ctx.particles;
-  const double dt = ctx.dt;
   const long nb = static_cast<long>(bonds_.size());
+  const long blocks = (nb + kBondBlock - 1) / kBondBlock;
   ended_.resize(omp_threads());
   for (std::vector<EndedBond>& e : ended_) e.clear();  // also those of threads this team may not have
 #pragma omp parallel
   {
     const int t = omp_thread_id();
-    Vec3* F = ctx.buffers.force(t);
-    Vec3* T = ctx.buffers.torque(t);
-    std::vector<EndedBond>& ended = ended_[t];
+    BlockState s;
 #pragma omp for schedule(static)
-    for (long bi = 0; bi < nb; ++bi) {
-      Bond& b = bonds_[bi];
-      Vec3 d = p.x[b.j] - p.x[b.i];
-      d.y() = periodic_.wrap(d.y());
-      const double dist2 = d.squaredNorm();
-      const double li = p.radius[b.i], lj = p.radius[b.j];
-      if (params_.ends_with_contact) {
-        const double apart = params_.separation_ratio() * (li + lj);
-        if (dist2 > apart * apart) {
-          ended.push_back({static_cast<size_t>(bi), BreakCause::separation});
-          continue;
-        }
+    for (long blk = 0; blk < blocks; ++blk)
+      compute_block(ctx, blk * kBondBlock, std::min(nb, (blk + 1) * kBondBlock), s, ctx.buffers.force(t), ctx.buffers.torque(t), ended_[t]);
+  }
+  remove_ended(ctx.particles, ctx.time);
+}
+
+void BondEngine::compute_block(StepContext& ctx, long lo, long hi, BlockState& s, Vec3* F, Vec3* T, std::vector<EndedBond>& ended) {
+  const Particles& p = ctx.particles;
+  const double dt = ctx.dt;
+  const long m = hi - lo;
+  for (long k = 0; k < m; ++k) {  // separation
+    const Bond& b = bonds_[lo + k];
+    const Vec3& xi = p.x[b.i];
+    const Vec3& xj = p.x[b.j];
+    // Component by component: a vector whose y is rewritten after it is formed is stored and
+    // read back whole, which waits on the store.
+    const Vec3 d(xj.x() - xi.x(), periodic_.wrap(xj.y() - xi.y()), xj.z() - xi.z());
+    s.d[k] = d;
+    s.dist2[k] = d.squaredNorm();
+    s.live[k] = true;
+    s.len2[2 * k] = s.len2[2 * k + 1] = 1.0;  // a separated bond's scales: 1
+    s.proj2[2 * k] = s.proj2[2 * k + 1] = 0.0;
+    if (params_.ends_with_contact) {
+      const double apart = params_.separation_ratio() * (p.radius[b.i] + p.radius[b.j]);
+      if (s.dist2[k] > apart * apart) {
+        ended.push_back({static_cast<size_t>(lo + k), BreakCause::separation});
+        s.live[k] = false;
       }
-      // Few square roots and divisions, each a long wait the next step depends on: one of each
-      // for the normal, one of each per tangential vector carried, one division for the disc.
-      const Vec3 n = d * (1.0 / std::sqrt(dist2));
-      const Vec3 v_rel = p.v[b.i] - p.v[b.j] + (li * p.omega[b.i] + lj * p.omega[b.j]).cross(n);
-      const Vec3 w_rel = p.omega[b.i] - p.omega[b.j];
-      const double vn = v_rel.dot(n);
-      const Vec3 vt = v_rel - vn * n;
-      const double wn = w_rel.dot(n);
-      const Vec3 wt = w_rel - wn * n;
-      const double rb = b.disc_radius;
-      const double area = kPi * rb * rb;
-      const double inertia = 0.25 * area * rb * rb;
-      const double polar = 2.0 * inertia;
-      const double inv_area = 1.0 / area;
-      const double bend_per_moment = 4.0 * kPi * rb * inv_area * inv_area;  // rb / I = 4 / (pi rb^3)
-      // Carry the tangential vectors into the current tangent plane (rigid rotation).
-      auto rotate = [&](Vec3& a) {
-        const double len2 = a.squaredNorm();
-        a -= a.dot(n) * n;
-        const double proj2 = a.squaredNorm();
-        if (proj2 > 0.0) a *= std::sqrt(len2 / proj2);
-      };
-      rotate(b.shear_force);
-      rotate(b.bend_moment);
-      b.normal_force += params_.normal_stiffness * area * vn * dt;
-      b.shear_force -= params_.shear_stiffness * area * vt * dt;
-      b.twist_moment -= params_.shear_stiffness * polar * wn * dt;
-      b.bend_moment -= params_.normal_stiffness * inertia * wt * dt;
-      // sigma = -Fn / A + |Mb| rb / I > critical, tau = |Fs| / A + |Mt| rb / J > critical, each
-      // tested on squares: the norms' square roots are not needed.
-      const double tension_left = params_.critical_normal_stress + b.normal_force * inv_area;  // for |Mb| rb / I
-      if (tension_left < 0.0 || b.bend_moment.squaredNorm() * bend_per_moment * bend_per_moment > tension_left * tension_left) {
-        ended.push_back({static_cast<size_t>(bi), BreakCause::tension});
-        continue;
-      }
-      const double shear_left = params_.critical_shear_stress - std::fabs(b.twist_moment) * 0.5 * bend_per_moment;  // rb / J = rb / (2 I)
-      if (shear_left < 0.0 || b.shear_force.squaredNorm() * inv_area * inv_area > shear_left * shear_left) {
-        ended.push_back({static_cast<size_t>(bi), BreakCause::shear});
-        continue;
-      }
-      const Vec3 f = -b.normal_force * n + b.shear_force;
-      const Vec3 nxf = n.cross(b.shear_force);
-      const Vec3 m = b.twist_moment * n + b.bend_moment;
-      F[b.i] += f;
-      F[b.j] -= f;
-      T[b.i] += li * nxf + m;
-      T[b.j] += lj * nxf - m;
     }
   }
-  remove_ended(p, ctx.time);
+  for (long k = 0; k < m; ++k) s.n[k] = s.d[k] * (1.0 / std::sqrt(s.dist2[k]));
+  for (long k = 0; k < m; ++k) {  // relative motion; the carried vectors projected
+    if (!s.live[k]) continue;
+    Bond& b = bonds_[lo + k];
+    const Vec3& n = s.n[k];
+    const Vec3 v_rel = p.v[b.i] - p.v[b.j] + (p.radius[b.i] * p.omega[b.i] + p.radius[b.j] * p.omega[b.j]).cross(n);
+    const Vec3 w_rel = p.omega[b.i] - p.omega[b.j];
+    s.vn[k] = v_rel.dot(n);
+    s.vt[k] = v_rel - s.vn[k] * n;
+    s.wn[k] = w_rel.dot(n);
+    s.wt[k] = w_rel - s.wn[k] * n;
+    project(b.shear_force, n, s.len2[2 * k], s.proj2[2 * k]);
+    project(b.bend_moment, n, s.len2[2 * k + 1], s.proj2[2 * k + 1]);
+  }
+  for (long k = 0; k < 2 * m; ++k) s.scale[k] = scale_to_length(s.len2[k], s.proj2[k]);
+  for (long k = 0; k < m; ++k)
+    if (s.live[k]) load_and_apply(p, lo + k, dt, s.n[k], s.vn[k], s.vt[k], s.wn[k], s.wt[k], s.scale[2 * k], s.scale[2 * k + 1], F, T, ended);
+}
+
+// The bond's loads stepped (its carried vectors rescaled first), its break tests, and its force
+// and moments on both particles.
+void BondEngine::load_and_apply(const Particles& p, long bi, double dt, const Vec3& n, double vn, const Vec3& vt, double wn,
+                                const Vec3& wt, double shear_scale, double bend_scale, Vec3* F, Vec3* T,
+                                std::vector<EndedBond>& ended) {
+  Bond& b = bonds_[bi];
+  b.shear_force *= shear_scale;
+  b.bend_moment *= bend_scale;
+  const double rb = b.disc_radius;
+  const double area = kPi * rb * rb;
+  const double inertia = 0.25 * area * rb * rb;
+  const double polar = 2.0 * inertia;
+  const double inv_area = 1.0 / area;
+  const double bend_per_moment = 4.0 * kPi * rb * inv_area * inv_area;  // rb / I = 4 / (pi rb^3)
+  b.normal_force += params_.normal_stiffness * area * vn * dt;
+  b.shear_force -= params_.shear_stiffness * area * vt * dt;
+  b.twist_moment -= params_.shear_stiffness * polar * wn * dt;
+  b.bend_moment -= params_.normal_stiffness * inertia * wt * dt;
+  // sigma = -Fn / A + |Mb| rb / I > critical, tau = |Fs| / A + |Mt| rb / J > critical, each
+  // tested on squares: the norms' square roots are not needed.
+  const double tension_left = params_.critical_normal_stress + b.normal_force * inv_area;  // for |Mb| rb / I
+  if (tension_left < 0.0 || b.bend_moment.squaredNorm() * bend_per_moment * bend_per_moment > tension_left * tension_left) {
+    ended.push_back({static_cast<size_t>(bi), BreakCause::tension});
+    return;
+  }
+  const double shear_left = params_.critical_shear_stress - std::fabs(b.twist_moment) * 0.5 * bend_per_moment;  // rb / J = rb / (2 I)
+  if (shear_left < 0.0 || b.shear_force.squaredNorm() * inv_area * inv_area > shear_left * shear_left) {
+    ended.push_back({static_cast<size_t>(bi), BreakCause::shear});
+    return;
+  }
+  const Vec3 f = -b.normal_force * n + b.shear_force;
+  const Vec3 nxf = n.cross(b.shear_force);
+  const Vec3 m = b.twist_moment * n + b.bend_moment;
+  F[b.i] += f;
+  F[b.j] -= f;
+  T[b.i] += p.radius[b.i] * nxf + m;
+  T[b.j] += p.radius[b.j] * nxf - m;
 }
 
 // Removes this step's ended bonds and records their breaks, in bond order (the record is the same

@@ -69,10 +69,15 @@ class BondEngine final : public ForceEngine {
   void set_periodic(const PeriodicY& p) { periodic_ = p; }
 
  private:
+  struct BlockState;  // a block of bonds' intermediate results
   struct EndedBond {
     size_t index;  // in bonds_
     BreakCause cause;
   };
+  void compute_block(StepContext& ctx, long lo, long hi, BlockState& s, Vec3* F, Vec3* T, std::vector<EndedBond>& ended);
+  [[gnu::always_inline]] inline void load_and_apply(const Particles& p, long bi, double dt, const Vec3& n, double vn,
+                                                    const Vec3& vt, double wn, const Vec3& wt, double shear_scale,
+                                                    double bend_scale, Vec3* F, Vec3* T, std::vector<EndedBond>& ended);
   void remove_ended(const Particles& p, double time);
 
   BondParameters params_;
