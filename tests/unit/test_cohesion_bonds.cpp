@@ -213,6 +213,52 @@ TEST(Bond, EndsWithItsContactBeyondTheFormationRange) {
   EXPECT_EQ(held.engine->bonds().size(), 1u);
 }
 
+TEST(Bond, BondsWorkedInBlocksEachTakeTheirOwnLoadAndThoseBeyondTheRangeEnd) {
+  // 100 separate bonded pairs (the bond loop works blocks of 32), each pulled apart in one step by
+  // its own stretch: every ninth far beyond the 0.02 r range, which ends it; every other one
+  // carries kn A stretch on both of its particles, and nothing else.
+  const double r = 0.003, dt = 1e-5;
+  const int pairs = 100;
+  dem::BondParameters bp = seed001_bond();
+  bp.ends_with_contact = true;
+  dem::Particles p;
+  for (int k = 0; k < pairs; ++k) {
+    p.add_sphere(Vec3(0, 0.05 * k, 0), r, 2650, 0);
+    p.add_sphere(Vec3(2 * r, 0.05 * k, 0), r, 2650, 0);
+  }
+  dem::BondEngine engine(bp);
+  ASSERT_EQ(engine.form(p), static_cast<size_t>(pairs));
+  const auto stretch = [&](int k) { return k % 9 == 4 ? 0.1 * r : 1e-9 * (k + 1); };
+  for (int k = 0; k < pairs; ++k) {
+    p.v[2 * k + 1] = Vec3(stretch(k) / dt, 0, 0);
+    p.x[2 * k + 1].x() += stretch(k);
+  }
+  dem::ForceBuffers buffers;
+  buffers.resize(dem::omp_threads(), p.size());
+  buffers.begin_step(p);
+  dem::StepContext ctx{p, buffers, dt, 0.0, 0};
+  engine.compute(ctx);
+  buffers.reduce_into(p);
+  const double area = dem::kPi * r * r;
+  std::vector<uint32_t> ended;
+  for (const dem::BondBreak& b : engine.breaks()) {
+    EXPECT_EQ(b.cause, dem::BreakCause::separation);
+    ended.push_back(b.id_i / 2);
+  }
+  std::vector<uint32_t> expected;
+  for (int k = 0; k < pairs; ++k)
+    if (k % 9 == 4) expected.push_back(k);
+  EXPECT_EQ(ended, expected);  // in bond order
+  EXPECT_EQ(engine.bonds().size(), pairs - expected.size());
+  for (int k = 0; k < pairs; ++k) {
+    const double load = k % 9 == 4 ? 0.0 : 4000.0 * area * stretch(k);
+    EXPECT_NEAR(p.force[2 * k].x(), load, 1e-9 * load + 1e-30) << "pair " << k;
+    EXPECT_NEAR(p.force[2 * k + 1].x(), -load, 1e-9 * load + 1e-30) << "pair " << k;
+    EXPECT_EQ(p.force[2 * k].y(), 0.0);
+    EXPECT_EQ(p.torque[2 * k].norm(), 0.0);
+  }
+}
+
 TEST(Bond, FormsOnlyWithinTheFormationDistance) {
   dem::Particles p;
   p.add_sphere(Vec3(0, 0, 0), 0.003, 2650, 0);
