@@ -34,7 +34,9 @@ runs:
   strip_double_helix: {scenario: strip_rotor}
   strip_single_helix: {scenario: strip_rotor, implement: {strip_tiller.arrangement: single_helix}}
   strip_one_way_helix: {scenario: strip_rotor, implement: {strip_tiller.arrangement: one_way_helix}}
-  disc_optimum: {scenario: disc_cultivator, profile: standard}
+  # Five fillings of the ridged bed (particle seeds), pooled: one pass has 9 seedlings, so one
+  # injured seedling there is 11.1 points of the injury rate; five passes make it 2.2.
+  disc_optimum: {scenario: disc_cultivator, profile: standard, seeds: [19, 20, 21, 22, 23]}
   # The paper's coded +-1 levels (table 2: depth 0.06-0.15 m, speed 4-7 km/h, angle 20-60 deg over
   # +-1.682), one factor at a time about the optimum (0.13 m, 4.6 km/h, 52 deg).
   disc_depth_low: {scenario: disc_cultivator, set: {machine.depth_control.working_depth: 0.078},
@@ -135,10 +137,13 @@ why_missed:
     Since 2026-12-18 the bed carries the paper's ridges (900 mm rows, assumed 150 mm high with a
     200 mm crest; config/scenarios/disc_cultivator.yaml), the working depth is set from the crests'
     top, and H1 is eq 12's rise of the crest over the ridge before the pass, from the resting soil
-    of the cross-section over 1.4 m. The standard run (12 mm grains) reads 4.2 +-5.2 mm against the
-    50-100 mm band (12.0 +-4.6 mm before 2026-12-25, when the unit's furrow tine still stood 70 mm
-    above the furrow floor; now it works 80 mm into it, docs/implements.md); with no tool in the bin
-    the crest reads -2.6 mm (quick), so the pass raises it by 7-15 mm. The discs at 52 deg and 4.6 km/h cut the flanks and push the soil across
+    of the cross-section over 1.4 m. A standard run (12 mm grains, seed 19) read 4.2 +-5.2 mm against the
+    50-100 mm band on 2026-12-25 (9.2 on the build after it; 12.0 +-4.6 mm before 2026-12-25, when the unit's furrow tine still stood 70 mm
+    above the furrow floor; now it works 80 mm into it, docs/implements.md). Since 2026-12-25 the
+    row pools five fillings of the bed (particle seeds 19-23): 9.2, 8.7, 3.2, 4.8 and 3.7 mm, mean
+    5.9 +-1.3 mm (the fillings' scatter over the root of five; each filling's own scatter between
+    stations is 5-7 mm); with no tool in the bin
+    the crest reads -2.6 mm (quick), so the pass raises it by 6-12 mm. The discs at 52 deg and 4.6 km/h cut the flanks and push the soil across
     towards the crest, but little of it climbs onto the crest (eq 13's throw height (vm cos
     alpha)^2 / 2g is only 32 mm at this deflection, under three grain diameters). The
     unit's S-shaped tines and small mouldboards, which the paper uses to lift the loosened soil
@@ -147,8 +152,9 @@ why_missed:
     within their noise or of the sign the soil volume gives.
   disc_weeding: >-
     Weeds are grains in the top 25 mm of the flanks and furrow (100 per m2 assumed), removed when
-    uprooted (moved more than 30 mm) or buried (20 mm more soil over them). The standard run removes
-    77 of 98 (78.6 %: 65 uprooted, 12 buried) against the field's 95.2 %; with no tool 0 of 98.
+    uprooted (moved more than 30 mm) or buried (20 mm more soil over them). The standard run's five
+    fillings remove 376 of 490 (76.7 %: 320 uprooted, 56 buried; 72.4-81.6 % a filling) against the
+    field's 95.2 %; with no tool 0 of 98.
     Before 2026-12-25 the furrow tine stood above the furrow floor and the run removed 52 (53.1 %:
     48 uprooted, 4 buried): the tine working the floor takes the furrow's weeds (the quick runs now
     read 60-88 %, 54 % without it). The discs reach the lower flanks, and the weeds on the upper
@@ -156,12 +162,15 @@ why_missed:
     little soil is thrown onto the ridge: the rest of the weeding rate follows the hilling.
   disc_injury: >-
     A seedling is injured when a tool strikes its stem, when it is uprooted (its anchor moved more
-    than 20 mm) or buried over half its height. The standard run injures 0 of 9 against the field's
-    3.9 %; with no tool 0 of 9 (before 2026-12-25, with the furrow tine above the floor, 2 of 9, both
-    uprooted). With 9 seedlings a single one is 11 points, so this count cannot resolve 3.9 %: the
-    quick runs (15 mm grains, where the 20 mm rule is 1.3 grain radii) read 22-78 %, all of it
-    uprooted stems, and the goal is met by a count of zero, not by a measured rate. The paper counted
-    over its whole test strip; a fair comparison needs a longer bin or more passes.
+    than 20 mm) or buried over half its height. With 9 seedlings a pass, one is 11 points, so the
+    row pools five fillings of the bed (particle seeds 19-23; 2026-12-25): 13 of 45 injured (28.9
+    +-4.4 %; 1, 3, 3, 3 and 3 a filling): 11 uprooted, 2 struck, none buried, against the field's
+    3.9 %; with no tool 0 of 9. The first filling alone had read 1 of 9 (11.1 %) and, on the build
+    before, 0 of 9, which met the goal by a count of zero. The quick runs (15 mm grains, where the
+    20 mm rule is 1.3 grain radii) read 22-78 %, all of it uprooted stems. Most injuries are the
+    20 mm uprooting rule: at 12 mm grains a stem's anchor moves a grain's diameter when the soil
+    beside it is loosened, and JB/T 7864's injury (a plant damaged or pulled) is not a 20 mm move of
+    the root; the rule's threshold against the grain size is the open question (issue 31).
   strip_width: >-
     Re-run 2026-12-24 with seed 001's breaking stretch (break_ratio 1.19, docs/calibration.md) on
     the tiled bed: one station of five read walls, at -290 and +279 mm (569 mm; the bin's side
@@ -218,15 +227,18 @@ why_missed:
     On seed 001's own scene at the standard profile (8 mm grains, 2026-12-24), with the bond's
     breaking stretch chosen on table 5's centre point (break_ratio 1.19, docs/calibration.md), the
     work zone's bonds broken read 97.5 +-1.8 % at 27 deg and 98.0 +-1.5 % at 37 deg (edge 25 mm,
-    1.6 m/s): +0.6 +-4.7, the paper's sign but within noise. With 2026-12-18's bond (break_ratio
+    1.6 m/s): +0.6 +-4.7, the paper's sign but within noise; re-run on 2026-12-25 (build 010546af,
+    the bond loop's other roundings at two threads) 98.2 +-1.2 and 97.9 +-1.6 %: -0.2 +-3.9, the sign
+    turned by the noise it sits in. With 2026-12-18's bond (break_ratio
     1.05) both ended all but a few of the zone's bonds (99.96 and 99.88 %). The paper's +6.6 is the
     mean of its four runs at each tilt, all away from the centre in edge or speed (77.7-91.2 %),
     while its centre reads 96.7-98.0 %: its surface falls steeply in every direction from the
     centre, ours hardly moves with the tilt. The share of all the bin's bonds that broke, the
-    other reading, moves the same way (22.8 to 23.1 %).
+    other reading, moves the same way (22.8 to 23.1 %; 23.1 to 23.3 % on 2026-12-25).
   tooth_speed: >-
     At the standard profile (2026-12-24, break_ratio 1.19) the zone's bonds broken read 99.5 +-0.4 %
-    at 1.1 m/s and 83.1 +-7.5 % at 2.1 m/s: -16.4 +-15.1, resolved and of the paper's sign, 14 times
+    at 1.1 m/s and 83.1 +-7.5 % at 2.1 m/s (99.4 +-0.4 and 84.0 +-7.3 on 2026-12-25): -16.4 +-15.1
+    (-15.4 +-14.6), resolved and of the paper's sign, 14 times
     its -1.16. One tooth at 274 r/min advances 0.24 m a turn at 1.1 m/s and 0.46 m at 2.1 m/s, so
     at the higher speed soil between its bites is left whole (the zone's five slabs scatter from
     one to the next, hence the error); the paper's roller teeth (seed 001's field machine) follow
